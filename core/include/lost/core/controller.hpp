@@ -1,0 +1,111 @@
+#pragma once
+// The behaviour-based controller of the paper (III-C): Navigate and Panic.
+// Pure: a laser scan, the Trail's heading hint and its own state in, (v, w) out.
+// It never knows whether its body is simulated.
+//
+// Navigate finds the openings in the scan (directions in which a corridor as
+// wide as the robot plus a margin is free for open_distance_m). With a hint
+// it takes the opening nearest the hint's bearing and steers along it; with
+// none it explores, keeping to the opening nearest its current way and
+// choosing at random when a new opening appears (an intersection or a door).
+// A hint or an exploring way behind the robot makes it turn in place.
+// Panic subsumes Navigate when anything is too close in front, or when the
+// robot has made no progress for a while: it turns in place, away from the
+// nearer obstacles, until there is room to navigate again. A disc can always
+// turn in place, so Panic never drives blind.
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "lost/core/geometry.hpp"
+
+namespace lost::core {
+
+// One laser scan, ranges in metres; a range >= range_max means no return.
+struct ScanView {
+  double angle_min = 0.0;
+  double angle_increment = 0.0;
+  double range_max = 8.0;
+  std::span<const float> ranges;
+};
+
+struct VelocityCommand {
+  double v = 0.0;      // m/s
+  double omega = 0.0;  // rad/s, counter-clockwise
+};
+
+enum class ControlState : std::uint8_t { explore, follow, turn, panic };
+std::string_view to_string(ControlState s);
+
+struct ControllerParams {
+  double cruise_speed = 0.25;       // m/s: the paper's Navigate cruise speed and top speed
+  double max_turn_rate = 1.2;       // rad/s
+  double body_radius = 0.25;        // m: Pioneer 2DX footprint as a disc
+  double path_margin = 0.1;         // m: added to the radius for a free direction's corridor
+  double open_distance = 2.0;       // m: a direction this free is an opening
+  double panic_gap = 0.08;          // m: obstacle this close to the body's edge, in front: Panic
+  double clear_gap = 0.35;          // m: Panic ends when the front is this clear
+  double wall_keep = 0.55;          // m: range below which a side wall pushes the robot away
+  double behind_angle = deg_to_rad(100.0);   // a way beyond this bearing means turn in place
+  double explore_commit_s = 8.0;    // s: after a random choice, hold it this long
+  double stuck_time_s = 5.0;        // s: commanded forward but not moving this long: Panic
+  double hint_min_distance = 0.3;   // m: a hint crumb nearer than this gives no bearing
+};
+
+struct ControlInput {
+  double now = 0.0;                    // robot time (s)
+  double heading = 0.0;                // heading in the robot's own frame (rad)
+  double speed = 0.0;                  // measured forward speed (m/s)
+  ScanView scan;
+  std::optional<double> hint_heading;  // theta_T in the robot's frame (rad), if the Trail has one
+  double hint_distance = 0.0;          // m to the hint's crumb
+};
+
+class Controller {
+ public:
+  Controller(ControllerParams params, std::uint32_t seed);
+
+  VelocityCommand step(const ControlInput& in);
+  ControlState state() const { return state_; }
+  const ControllerParams& params() const { return p_; }
+
+ private:
+  struct Opening {
+    double lo, hi;   // bearing interval (rad, robot frame)
+  };
+  void analyse(const ScanView& scan);
+  double free_along(double bearing) const;
+  std::optional<std::size_t> nearest_opening(double bearing) const;
+  double steer_within(const Opening& o, double bearing) const;
+  VelocityCommand drive_toward(double bearing);
+  VelocityCommand turn_toward(double bearing);
+  VelocityCommand panic(const ControlInput& in);
+
+  ControllerParams p_;
+  std::mt19937 rng_;
+  ControlState state_ = ControlState::explore;
+
+  // Per-scan analysis.
+  std::vector<double> cos_, sin_;
+  std::vector<double> px_, py_;            // scan points in the robot frame (returns only)
+  std::vector<double> candidate_;          // candidate bearings
+  std::vector<double> free_;               // free distance along each candidate
+  std::vector<Opening> openings_;
+  double front_min_ = 1e9, left_min_ = 1e9, right_min_ = 1e9;
+  double left_space_ = 0.0, right_space_ = 0.0;
+  double cached_min_ = 0.0, cached_inc_ = 0.0;
+
+  // Behaviour state.
+  double explore_heading_ = 0.0;           // frame heading the explorer keeps to
+  double last_choice_time_ = -1e9;
+  std::size_t last_opening_count_ = 1;
+  double panic_until_ = -1e9, panic_min_until_ = -1e9;
+  double panic_dir_ = 1.0;
+  double stuck_since_ = -1.0;
+  double turn_dir_ = 0.0;
+};
+
+}  // namespace lost::core

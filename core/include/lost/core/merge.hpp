@@ -1,0 +1,97 @@
+#pragma once
+// II-A.5 and II-C: the temporary trail a robot broadcasts, the checks a
+// received one must pass, and how it is combined into the receiver's Trail.
+//
+// What a receiver does with the sender's Places (the paper leaves it open):
+// a Place for an Event the receiver has experienced itself is used only to
+// fit the transform. A Place for an Event it has not experienced is adopted,
+// transformed into the receiver's frame, and replaces any earlier adopted
+// estimate; the receiver's own experience of that Event always replaces an
+// adopted estimate (Trail::experience), and an adopted estimate never
+// replaces an experienced one (Trail::adopt). Adopted Places count as common
+// Places for later transforms and go out in the receiver's own broadcasts.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "lost/core/events.hpp"
+#include "lost/core/expected.hpp"
+#include "lost/core/params.hpp"
+#include "lost/core/trail.hpp"
+#include "lost/core/transform.hpp"
+
+namespace lost::core {
+
+// A temporary trail as it travels between robots: names, not ids, in the
+// sender's frame. robot_agent/ converts lost::msg::TrailMsg to and from this.
+struct NamedPlace {
+  std::string event;
+  Vec2 location{0.0, 0.0};
+};
+struct NamedCrumb {
+  std::string event;
+  Vec2 location{0.0, 0.0};
+  double d = 0.0;
+  double t = 0.0;
+};
+struct TrailPacket {
+  std::string robot;
+  std::uint32_t seq = 0;
+  double stamp = 0.0;
+  std::vector<NamedPlace> places;
+  std::vector<NamedCrumb> crumbs;
+};
+
+// Why a received trail was dropped. Counted per reason by every receiver.
+enum class Reject : std::uint8_t {
+  bad_sender,            // empty or over-long robot name
+  too_many_places,
+  too_many_crumbs,
+  non_finite,            // NaN or infinite coordinate, d or t
+  out_of_range,          // a coordinate beyond TrailLimits::max_coordinate_m
+  negative_distance,     // d < 0
+  unknown_event,         // an Event the team's task does not have
+  duplicate_place,       // two Places for one Event (violates II-A.4)
+  degenerate_places,     // common Places too close for a well-conditioned transform
+  implausible_scale,     // |ln scale| over the gate
+  too_few_common_places, // pessimistic policy and fewer than two common Places
+  throttled,             // the sender exceeds the receive rate limit (robot_agent/)
+  count_
+};
+constexpr std::size_t kRejectKinds = static_cast<std::size_t>(Reject::count_);
+std::string_view to_string(Reject r);
+
+using RejectCounts = std::array<std::uint64_t, kRejectKinds>;
+
+// A received trail that passed the edge checks, with Event ids resolved.
+struct CheckedTrail {
+  std::vector<Place> places;   // `experienced` is meaningless here
+  std::vector<Crumb> crumbs;   // t_received unset
+};
+
+// Edge checks on a received packet: sizes, finiteness, ranges, known Events,
+// one Place per Event. Nothing in the receiver changes.
+Expected<CheckedTrail, Reject> check_packet(const TrailPacket& packet, const EventSet& events,
+                                            const TrailLimits& limits);
+
+// What a merge did.
+struct MergeResult {
+  Similarity2 transform;
+  std::size_t common_places = 0;
+  std::size_t crumbs_added = 0;
+  std::size_t places_adopted = 0;
+};
+
+// The transform a policy prescribes for `theirs` against `mine` (II-A.5).
+Expected<Similarity2, Reject> transform_for(const Trail& mine, const CheckedTrail& theirs,
+                                            MergePolicy policy, const TrailLimits& limits,
+                                            std::size_t* common_out = nullptr);
+
+// T_{i+1} = T_i u { f(X) | X in T }: every Crumb and Place of `theirs`, through
+// the transform, into `mine`, received at `now`. On error `mine` is untouched.
+Expected<MergeResult, Reject> merge_trail(Trail& mine, const CheckedTrail& theirs, MergePolicy policy,
+                                          const TrailLimits& limits, double now);
+
+}  // namespace lost::core

@@ -1,0 +1,42 @@
+#pragma once
+// LOST parameters as plain structs with the paper's defaults. They are loaded
+// and validated at the edge (sim/, robot_agent/); the core trusts them.
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <optional>
+
+namespace lost::core {
+
+// What a receiver does with a trail that shares fewer than two Places with its
+// own (II-A.5).
+enum class MergePolicy {
+  optimistic,   // 2+ common Places: similarity; 1: translation only; 0: copy as-is (the paper's run)
+  pessimistic,  // combine only with 2+ common Places
+  none,         // never transform, always copy as-is (the earlier system; breaks under drift)
+};
+
+std::string_view to_string(MergePolicy p);
+std::optional<MergePolicy> merge_policy_from_string(std::string_view s);
+
+// Limits on one received trail and on the transform it implies.
+struct TrailLimits {
+  std::size_t max_places = 16;       // matches lost.idl MAX_PLACES
+  std::size_t max_crumbs = 16;       // matches lost.idl MAX_CRUMBS
+  double max_coordinate_m = 1.0e6;   // |x|, |y| beyond this is not an odometric position
+  double min_baseline_m = 2.0;       // common Places closer than this make the transform ill-conditioned
+  double max_abs_log_scale = 0.2;    // odometric frames differ in scale by a few percent, not 20%
+};
+
+struct LostParams {
+  double crumb_period_s = 4.0;      // S: one temporary trail every S seconds while moving
+  double decay_s = 240.0;           // a: crumbs older than this (since received) are destroyed
+  double read_radius_m = 1.5;       // r: a little more than S x cruise speed (1 m), so the trail is continuous
+  double min_move_m = 0.2;          // "while moving": odometric travel since the last crumb
+  bool crumb_per_event = false;     // the paper's future work: one crumb per known Event, not only the last
+  std::size_t max_trail_crumbs = 4'000'000;  // hard bound on one robot's Trail; the oldest go first
+  MergePolicy policy = MergePolicy::optimistic;
+  TrailLimits limits{};
+};
+
+}  // namespace lost::core

@@ -1,0 +1,112 @@
+#pragma once
+// II-A.1 to II-A.4, II-B and II-D: one robot's Trail, the Places and Crumbs it
+// holds in its own localization space, their decay, and the reading query.
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <span>
+#include <unordered_map>
+#include <vector>
+
+#include "lost/core/events.hpp"
+#include "lost/core/geometry.hpp"
+
+namespace lost::core {
+
+// [E, L]: where this robot believes Event E happens.
+struct Place {
+  EventId event = 0;
+  Vec2 location{0.0, 0.0};
+  bool experienced = false;   // true: this robot's own Event; false: adopted from a team-mate
+  double stamp = 0.0;         // robot time it was set
+};
+
+// [P, L, d, t]: at L, Place P was d away (seconds since its Event); created at t.
+struct Crumb {
+  EventId event = 0;
+  Vec2 location{0.0, 0.0};
+  double d = 0.0;
+  double t_created = 0.0;     // the creator's clock: kept for logs only
+  double t_received = 0.0;    // this robot's clock: decay counts from here
+};
+
+// II-D: the reading's answer. d_T is `d`; theta_T is `heading` (frame angle from
+// the query point to `target`). No answer is the paper's d_T = -1.
+struct Hint {
+  double d = 0.0;
+  Vec2 target{0.0, 0.0};
+  double heading = 0.0;
+  double distance = 0.0;      // from the query point to `target`
+};
+
+class Trail {
+ public:
+  // cell_m sizes the spatial index (the read radius is the natural choice);
+  // decay_s is a; max_crumbs bounds memory, the oldest crumbs going first.
+  Trail(double cell_m, double decay_s, std::size_t max_crumbs);
+
+  // --- Places (II-A.4: at most one Place per Event) ---
+  // This robot experienced `e` at `at`: replaces any Place for `e`.
+  void experience(EventId e, const Vec2& at, double now);
+  // A team-mate's estimate of `e`, already in this frame. Adopted only when this
+  // robot has not experienced `e` itself; replaces an earlier adopted estimate.
+  // Returns whether it was adopted.
+  bool adopt(EventId e, const Vec2& at, double now);
+  const Place* place(EventId e) const;
+  std::span<const Place> places() const { return places_; }   // sorted by Event
+
+  // --- Crumbs ---
+  // Adds a crumb already in this frame. `t_received` is forced monotone so the
+  // decay order stays the insertion order.
+  void add_crumb(Crumb c);
+  // II-B: destroys every crumb whose age since receipt exceeds a. Returns how many.
+  std::size_t decay(double now);
+  std::size_t crumb_count() const { return fifo_.size(); }
+
+  // II-D: among crumbs of Event `goal` within `radius` of `at`, the one with the
+  // lowest d. Ties break by distance to `at`, then by age, then by position,
+  // so the answer never depends on hash order.
+  std::optional<Hint> best_crumb_near(EventId goal, const Vec2& at, double radius) const;
+  // The same answer by a scan of every crumb: the reference the index is tested
+  // and benchmarked against.
+  std::optional<Hint> best_crumb_near_linear(EventId goal, const Vec2& at, double radius) const;
+
+  // Visits every live crumb, oldest first.
+  template <class F>
+  void for_each_crumb(F&& f) const {
+    for (const auto& entry : fifo_) f(cells_.at(entry.key).at(entry.seq));
+  }
+
+ private:
+  struct CellKey {
+    std::int64_t ix, iy;
+    EventId event;
+    bool operator==(const CellKey&) const = default;
+  };
+  struct CellKeyHash {
+    std::size_t operator()(const CellKey& k) const noexcept;
+  };
+  struct Cell {
+    std::vector<Crumb> crumbs;
+    std::size_t head = 0;       // crumbs before head have decayed
+    std::size_t base = 0;       // how many crumbs compaction has erased from the front
+    const Crumb& at(std::size_t seq) const { return crumbs[seq - base]; }
+  };
+  struct FifoEntry {
+    CellKey key;
+    std::size_t seq;            // the crumb's position in its cell counting every crumb ever added
+  };
+
+  CellKey key_of(EventId e, const Vec2& p) const;
+  void pop_oldest();
+
+  double cell_m_;
+  double decay_s_;
+  std::size_t max_crumbs_;
+  double last_received_ = -1e300;
+  std::vector<Place> places_;
+  std::unordered_map<CellKey, Cell, CellKeyHash> cells_;
+  std::deque<FifoEntry> fifo_;
+};
+
+}  // namespace lost::core

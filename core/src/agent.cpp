@@ -1,0 +1,115 @@
+#include "lost/core/agent.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lost::core {
+
+namespace {
+EventSet events_of(const AgentConfig& c) {
+  EventSet set;
+  for (const auto& e : c.task) set.intern(e);
+  return set;
+}
+std::vector<EventId> cycle_of(const AgentConfig& c, const EventSet& events) {
+  std::vector<EventId> cycle;
+  for (const auto& e : c.task) cycle.push_back(*events.find(e));
+  return cycle;
+}
+const std::string& start_event_of(const AgentConfig& c) {
+  return c.start_event.empty() ? c.task.back() : c.start_event;
+}
+}  // namespace
+
+std::optional<Error<ConfigError>> check_config(const AgentConfig& c) {
+  auto bad = [](ConfigError e, std::string m) { return std::optional{Error<ConfigError>{e, std::move(m)}}; };
+  if (c.name.empty()) return bad(ConfigError::empty_name, "name: must not be empty");
+  if (c.task.empty()) return bad(ConfigError::empty_task, "task: must list at least one Event");
+  const std::string& start = start_event_of(c);
+  if (std::find(c.task.begin(), c.task.end(), start) == c.task.end())
+    return bad(ConfigError::unknown_start_event, "start_event: '" + start + "' is not in the task");
+  const auto& l = c.lost;
+  if (!(l.crumb_period_s > 0.0)) return bad(ConfigError::bad_parameter, "crumb_period_s: must be > 0");
+  if (!(l.decay_s > 0.0)) return bad(ConfigError::bad_parameter, "decay_s: must be > 0");
+  if (!(l.read_radius_m > 0.0)) return bad(ConfigError::bad_parameter, "read_radius_m: must be > 0");
+  if (!(c.controller.cruise_speed > 0.0)) return bad(ConfigError::bad_parameter, "cruise_speed: must be > 0");
+  if (!(c.wheel_base_m > 0.0)) return bad(ConfigError::bad_parameter, "wheel_base_m: must be > 0");
+  return std::nullopt;
+}
+
+Agent::Agent(const AgentConfig& config, double start_time)
+    : config_(config),
+      events_(events_of(config)),
+      odometry_(config.wheel_base_m),
+      trail_(config.lost.read_radius_m, config.lost.decay_s, config.lost.max_trail_crumbs),
+      task_(cycle_of(config, events_), *events_.find(start_event_of(config)), start_time, 0.0),
+      controller_(config.controller, config.seed),
+      crumb_clock_(config.lost.crumb_period_s, config.lost.min_move_m, start_time, 0.0),
+      last_now_(start_time) {
+  // III-E: "On start-up each robot is told it is at Home/A, so it creates a Place with name A at the origin."
+  trail_.experience(task_.last_event(), odometry_.pose().position, start_time);
+}
+
+void Agent::receive(const TrailPacket& packet, double now) {
+  if (packet.robot == config_.name) {
+    ++counters_.echoes_ignored;   // own crumbs went straight into the Trail
+    return;
+  }
+  ++counters_.trails_received;
+  auto checked = check_packet(packet, events_, config_.lost.limits);
+  if (!checked) {
+    count_rejection(checked.error().code);
+    return;
+  }
+  auto merged = merge_trail(trail_, checked.value(), config_.lost.policy, config_.lost.limits, now);
+  if (!merged) {
+    count_rejection(merged.error().code);
+    return;
+  }
+  ++counters_.trails_merged;
+}
+
+StepOutput Agent::step(const StepInput& in) {
+  StepOutput out;
+  const double now = std::max(in.now, last_now_);
+  const double dt = now - last_now_;
+  last_now_ = now;
+
+  odometry_.integrate(in.odometry);
+  const Pose2& pose = odometry_.pose();
+
+  for (const auto& name : in.events) {
+    const auto id = events_.find(name);
+    if (!id || *id != task_.goal()) {
+      ++counters_.events_ignored;
+      continue;
+    }
+    trail_.experience(*id, pose.position, now);   // II-C.1
+    if (auto trip = task_.experience(*id, now, odometry_.odometer())) out.trips.push_back(*trip);
+  }
+
+  for (const TrailPacket* packet : in.received) receive(*packet, now);   // II-C.2
+  counters_.crumbs_decayed += trail_.decay(now);                          // II-B
+
+  last_hint_ = trail_.best_crumb_near(task_.goal(), pose.position, config_.lost.read_radius_m);   // II-D
+  ControlInput control;
+  control.now = now;
+  control.heading = pose.theta;
+  control.speed = dt > 0.0 ? odometry_.last_speed() / dt : 0.0;
+  control.scan = in.scan;
+  if (last_hint_) {
+    control.hint_heading = last_hint_->heading;
+    control.hint_distance = last_hint_->distance;
+  }
+  out.command = controller_.step(control);
+
+  if (crumb_clock_.due(now, odometry_.odometer())) {   // II-C: every S seconds while moving
+    auto crumbs = crumbs_to_drop(task_, trail_, pose.position, now, config_.lost.crumb_per_event);
+    out.broadcast = temporary_trail(config_.name, seq_++, now, trail_, crumbs, events_);
+    for (const Crumb& c : crumbs) trail_.add_crumb(c);   // already in this frame
+    ++counters_.trails_sent;
+  }
+  return out;
+}
+
+}  // namespace lost::core

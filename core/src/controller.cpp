@@ -1,0 +1,211 @@
+#include "lost/core/controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lost::core {
+
+namespace {
+constexpr double kCandidateStep = deg_to_rad(5.0);
+constexpr double kCandidateMax = deg_to_rad(80.0);   // beyond this the 180-degree laser cannot vouch for a path
+}  // namespace
+
+std::string_view to_string(ControlState s) {
+  switch (s) {
+    case ControlState::explore: return "explore";
+    case ControlState::follow: return "follow";
+    case ControlState::turn: return "turn";
+    case ControlState::panic: return "panic";
+  }
+  return "unknown";
+}
+
+Controller::Controller(ControllerParams params, std::uint32_t seed) : p_(params), rng_(seed) {
+  for (double b = -kCandidateMax; b <= kCandidateMax + 1e-9; b += kCandidateStep) candidate_.push_back(b);
+  free_.resize(candidate_.size());
+}
+
+void Controller::analyse(const ScanView& scan) {
+  const std::size_t n = scan.ranges.size();
+  if (cos_.size() != n || cached_min_ != scan.angle_min || cached_inc_ != scan.angle_increment) {
+    cos_.resize(n);
+    sin_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double a = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+      cos_[i] = std::cos(a);
+      sin_[i] = std::sin(a);
+    }
+    cached_min_ = scan.angle_min;
+    cached_inc_ = scan.angle_increment;
+  }
+  px_.clear();
+  py_.clear();
+  front_min_ = left_min_ = right_min_ = 1e9;
+  left_space_ = right_space_ = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = scan.ranges[i];
+    const double a = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+    const double seen = std::isfinite(r) ? std::min(r, scan.range_max) : scan.range_max;
+    if (a > 0) left_space_ += seen; else right_space_ += seen;
+    if (!std::isfinite(r) || r >= scan.range_max || r <= 0.0) continue;
+    px_.push_back(r * cos_[i]);
+    py_.push_back(r * sin_[i]);
+    if (std::abs(a) < deg_to_rad(60.0)) front_min_ = std::min(front_min_, r);
+    if (a > deg_to_rad(25.0)) left_min_ = std::min(left_min_, r);
+    if (a < -deg_to_rad(25.0)) right_min_ = std::min(right_min_, r);
+  }
+  // Free distance along each candidate: how far a corridor of half-width w runs
+  // before a scan point enters it.
+  const double w = p_.body_radius + p_.path_margin;
+  const double w2 = w * w;
+  for (std::size_t k = 0; k < candidate_.size(); ++k) {
+    const double ux = std::cos(candidate_[k]), uy = std::sin(candidate_[k]);
+    double best = scan.range_max;
+    for (std::size_t j = 0; j < px_.size(); ++j) {
+      const double along = px_[j] * ux + py_[j] * uy;
+      if (along <= 0.0 || along - w >= best) continue;
+      const double lat = px_[j] * uy - py_[j] * ux;
+      if (lat * lat >= w2) continue;
+      best = std::min(best, std::max(0.0, along - std::sqrt(w2 - lat * lat)));
+    }
+    free_[k] = best;
+  }
+  openings_.clear();
+  for (std::size_t k = 0; k < candidate_.size(); ++k) {
+    if (free_[k] < p_.open_distance) continue;
+    if (!openings_.empty() && k > 0 && free_[k - 1] >= p_.open_distance)
+      openings_.back().hi = candidate_[k];
+    else
+      openings_.push_back(Opening{candidate_[k], candidate_[k]});
+  }
+}
+
+double Controller::free_along(double bearing) const {
+  const double f = (std::clamp(bearing, -kCandidateMax, kCandidateMax) + kCandidateMax) / kCandidateStep;
+  const auto k = std::min(static_cast<std::size_t>(std::lround(f)), free_.size() - 1);
+  return free_[k];
+}
+
+std::optional<std::size_t> Controller::nearest_opening(double bearing) const {
+  std::optional<std::size_t> best;
+  double best_gap = 1e9;
+  for (std::size_t i = 0; i < openings_.size(); ++i) {
+    const auto& o = openings_[i];
+    const double gap = bearing < o.lo ? o.lo - bearing : (bearing > o.hi ? bearing - o.hi : 0.0);
+    if (gap < best_gap) {
+      best_gap = gap;
+      best = i;
+    }
+  }
+  return best;
+}
+
+double Controller::steer_within(const Opening& o, double bearing) const {
+  // Keep off the edges of the opening: they graze an obstacle.
+  const double margin = std::min(deg_to_rad(10.0), 0.5 * (o.hi - o.lo));
+  return std::clamp(bearing, o.lo + margin, o.hi - margin);
+}
+
+VelocityCommand Controller::turn_toward(double bearing) {
+  if (turn_dir_ == 0.0) turn_dir_ = bearing >= 0.0 ? 1.0 : -1.0;   // commit: no dithering at 180 degrees
+  return {0.0, turn_dir_ * p_.max_turn_rate};
+}
+
+VelocityCommand Controller::drive_toward(double bearing) {
+  turn_dir_ = 0.0;
+  double omega = 1.8 * bearing;
+  // Side walls push the robot off; corridors are followed at a distance.
+  if (left_min_ < p_.wall_keep) omega -= 2.0 * (p_.wall_keep - left_min_);
+  if (right_min_ < p_.wall_keep) omega += 2.0 * (p_.wall_keep - right_min_);
+  omega = std::clamp(omega, -p_.max_turn_rate, p_.max_turn_rate);
+
+  const double free_ahead = std::min(free_along(bearing), free_along(0.0) + 0.5);
+  double v = p_.cruise_speed * std::clamp((free_ahead - 0.25) / 0.75, 0.0, 1.0);
+  v *= std::clamp(1.0 - std::abs(bearing) / deg_to_rad(75.0), 0.0, 1.0);
+  return {v, omega};
+}
+
+VelocityCommand Controller::panic(const ControlInput& in) {
+  state_ = ControlState::panic;
+  const bool clear = front_min_ > p_.body_radius + p_.clear_gap && free_along(0.0) > 0.8;
+  if (in.now >= panic_min_until_ && (clear || in.now >= panic_until_)) {
+    panic_until_ = -1e9;
+    stuck_since_ = -1.0;
+    return {0.0, 0.0};
+  }
+  return {0.0, panic_dir_ * p_.max_turn_rate};
+}
+
+VelocityCommand Controller::step(const ControlInput& in) {
+  analyse(in.scan);
+
+  // Panic: entry on a close obstacle in front, or on no progress while driving.
+  const bool too_close = front_min_ < p_.body_radius + p_.panic_gap;
+  const bool stuck = stuck_since_ >= 0.0 && in.now - stuck_since_ > p_.stuck_time_s;
+  if (panic_until_ < 0.0 && (too_close || stuck)) {
+    panic_dir_ = left_space_ >= right_space_ ? 1.0 : -1.0;
+    panic_min_until_ = in.now + 1.0;
+    panic_until_ = in.now + 6.0;
+    stuck_since_ = -1.0;
+  }
+  if (panic_until_ >= 0.0) {
+    const VelocityCommand cmd = panic(in);
+    if (panic_until_ >= 0.0) return cmd;
+  }
+
+  VelocityCommand cmd;
+  if (in.hint_heading && in.hint_distance >= p_.hint_min_distance) {
+    state_ = ControlState::follow;
+    const double bearing = wrap_angle(*in.hint_heading - in.heading);
+    explore_heading_ = in.heading;   // resume exploring from where following left off
+    if (std::abs(bearing) > p_.behind_angle) {
+      state_ = ControlState::turn;
+      cmd = turn_toward(bearing);
+    } else if (auto o = nearest_opening(bearing)) {
+      cmd = drive_toward(steer_within(openings_[*o], bearing));
+    } else {
+      cmd = drive_toward(bearing);
+    }
+  } else {
+    state_ = ControlState::explore;
+    double bearing = wrap_angle(explore_heading_ - in.heading);
+    if (openings_.empty() && std::abs(bearing) <= p_.behind_angle) {
+      // A dead end: turn round toward the side with more room.
+      explore_heading_ = in.heading + (left_space_ >= right_space_ ? 1.0 : -1.0) * 0.9 * std::numbers::pi;
+      bearing = wrap_angle(explore_heading_ - in.heading);
+    }
+    if (std::abs(bearing) > p_.behind_angle) {
+      state_ = ControlState::turn;
+      cmd = turn_toward(bearing);
+    } else {
+      const bool new_choice = openings_.size() > last_opening_count_ && openings_.size() >= 2 &&
+                              in.now - last_choice_time_ > p_.explore_commit_s;
+      if (new_choice) {
+        std::uniform_int_distribution<std::size_t> pick(0, openings_.size() - 1);
+        const Opening& o = openings_[pick(rng_)];
+        bearing = 0.5 * (o.lo + o.hi);
+        explore_heading_ = wrap_angle(in.heading + bearing);
+        last_choice_time_ = in.now;
+      }
+      if (auto o = nearest_opening(bearing)) {
+        const double steer = steer_within(openings_[*o], bearing);
+        // Outside a commitment the explorer's way bends with the corridor.
+        if (in.now - last_choice_time_ > p_.explore_commit_s) explore_heading_ = wrap_angle(in.heading + steer);
+        cmd = drive_toward(steer);
+      } else {
+        cmd = drive_toward(bearing);
+      }
+    }
+    last_opening_count_ = openings_.size();
+  }
+
+  // No progress while asked to move forward starts the stuck timer.
+  if (cmd.v > 0.05 && in.speed < 0.02) {
+    if (stuck_since_ < 0.0) stuck_since_ = in.now;
+  } else {
+    stuck_since_ = -1.0;
+  }
+  return cmd;
+}
+
+}  // namespace lost::core

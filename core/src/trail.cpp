@@ -1,0 +1,146 @@
+#include "lost/core/trail.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+namespace lost::core {
+
+namespace {
+// Strict ordering of candidates for II-D: lowest d, then nearest, then oldest, then position.
+bool better(const Crumb& a, double dist2_a, const Crumb& b, double dist2_b) {
+  return std::tie(a.d, dist2_a, a.t_received, a.location.x(), a.location.y()) <
+         std::tie(b.d, dist2_b, b.t_received, b.location.x(), b.location.y());
+}
+
+Hint make_hint(const Crumb& c, const Vec2& at) {
+  const Vec2 delta = c.location - at;
+  return Hint{c.d, c.location, std::atan2(delta.y(), delta.x()), delta.norm()};
+}
+}  // namespace
+
+std::size_t Trail::CellKeyHash::operator()(const CellKey& k) const noexcept {
+  std::uint64_t h = static_cast<std::uint64_t>(k.ix) * 0x9E3779B97F4A7C15ULL;
+  h ^= static_cast<std::uint64_t>(k.iy) * 0xC2B2AE3D27D4EB4FULL + (h << 6) + (h >> 2);
+  h ^= static_cast<std::uint64_t>(k.event) * 0x165667B19E3779F9ULL;
+  return static_cast<std::size_t>(h ^ (h >> 31));
+}
+
+Trail::Trail(double cell_m, double decay_s, std::size_t max_crumbs)
+    : cell_m_(cell_m), decay_s_(decay_s), max_crumbs_(max_crumbs) {}
+
+void Trail::experience(EventId e, const Vec2& at, double now) {
+  auto it = std::lower_bound(places_.begin(), places_.end(), e,
+                             [](const Place& p, EventId id) { return p.event < id; });
+  const Place fresh{e, at, true, now};
+  if (it != places_.end() && it->event == e)
+    *it = fresh;                 // T_{i+1} = (T_i \ P) u {[E, L]}
+  else
+    places_.insert(it, fresh);
+}
+
+bool Trail::adopt(EventId e, const Vec2& at, double now) {
+  auto it = std::lower_bound(places_.begin(), places_.end(), e,
+                             [](const Place& p, EventId id) { return p.event < id; });
+  if (it != places_.end() && it->event == e) {
+    if (it->experienced) return false;   // own experience always wins
+    *it = Place{e, at, false, now};
+    return true;
+  }
+  places_.insert(it, Place{e, at, false, now});
+  return true;
+}
+
+const Place* Trail::place(EventId e) const {
+  auto it = std::lower_bound(places_.begin(), places_.end(), e,
+                             [](const Place& p, EventId id) { return p.event < id; });
+  return (it != places_.end() && it->event == e) ? &*it : nullptr;
+}
+
+Trail::CellKey Trail::key_of(EventId e, const Vec2& p) const {
+  return CellKey{static_cast<std::int64_t>(std::floor(p.x() / cell_m_)),
+                 static_cast<std::int64_t>(std::floor(p.y() / cell_m_)), e};
+}
+
+void Trail::add_crumb(Crumb c) {
+  c.t_received = std::max(c.t_received, last_received_);
+  last_received_ = c.t_received;
+  const CellKey key = key_of(c.event, c.location);
+  Cell& cell = cells_[key];
+  cell.crumbs.push_back(c);
+  fifo_.push_back(FifoEntry{key, cell.base + cell.crumbs.size() - 1});
+  while (fifo_.size() > max_crumbs_) pop_oldest();
+}
+
+void Trail::pop_oldest() {
+  const FifoEntry oldest = fifo_.front();
+  fifo_.pop_front();
+  auto it = cells_.find(oldest.key);
+  Cell& cell = it->second;
+  ++cell.head;   // the globally oldest crumb is the oldest of its cell
+  if (cell.head == cell.crumbs.size()) {
+    cells_.erase(it);
+  } else if (cell.head >= 64 && cell.head * 2 >= cell.crumbs.size()) {
+    // Compact; FIFO entries hold sequence numbers, so they stay valid.
+    cell.crumbs.erase(cell.crumbs.begin(), cell.crumbs.begin() + static_cast<std::ptrdiff_t>(cell.head));
+    cell.base += cell.head;
+    cell.head = 0;
+  }
+}
+
+std::size_t Trail::decay(double now) {
+  std::size_t destroyed = 0;
+  while (!fifo_.empty()) {
+    const FifoEntry& oldest = fifo_.front();
+    const Crumb& c = cells_.at(oldest.key).at(oldest.seq);
+    if (now - c.t_received <= decay_s_) break;   // "older than a" is destroyed; exactly a survives
+    pop_oldest();
+    ++destroyed;
+  }
+  return destroyed;
+}
+
+std::optional<Hint> Trail::best_crumb_near(EventId goal, const Vec2& at, double radius) const {
+  const double r2 = radius * radius;
+  const auto lo = key_of(goal, at - Vec2{radius, radius});
+  const auto hi = key_of(goal, at + Vec2{radius, radius});
+  const Crumb* best = nullptr;
+  double best_d2 = 0.0;
+  for (std::int64_t ix = lo.ix; ix <= hi.ix; ++ix) {
+    for (std::int64_t iy = lo.iy; iy <= hi.iy; ++iy) {
+      auto it = cells_.find(CellKey{ix, iy, goal});
+      if (it == cells_.end()) continue;
+      const Cell& cell = it->second;
+      for (std::size_t i = cell.head; i < cell.crumbs.size(); ++i) {
+        const Crumb& c = cell.crumbs[i];
+        const double d2 = (c.location - at).squaredNorm();
+        if (d2 > r2) continue;
+        if (!best || better(c, d2, *best, best_d2)) {
+          best = &c;
+          best_d2 = d2;
+        }
+      }
+    }
+  }
+  if (!best) return std::nullopt;
+  return make_hint(*best, at);
+}
+
+std::optional<Hint> Trail::best_crumb_near_linear(EventId goal, const Vec2& at, double radius) const {
+  const double r2 = radius * radius;
+  const Crumb* best = nullptr;
+  double best_d2 = 0.0;
+  for_each_crumb([&](const Crumb& c) {
+    if (c.event != goal) return;
+    const double d2 = (c.location - at).squaredNorm();
+    if (d2 > r2) return;
+    if (!best || better(c, d2, *best, best_d2)) {
+      best = &c;
+      best_d2 = d2;
+    }
+  });
+  if (!best) return std::nullopt;
+  return make_hint(*best, at);
+}
+
+}  // namespace lost::core

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs, with apt-get only, whatever the build, the tests and the tools need
+# and the machine lacks. Idempotent: a second run installs nothing.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config
+  libfastrtps-dev fastddsgen fastdds-tools     # Fast DDS 2.9, its IDL generator, discovery server
+  libeigen3-dev libspdlog-dev libyaml-cpp-dev libcli11-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libsystemd-dev                              # sd_notify for Type=notify units
+  libxml2-utils                               # xmllint: tests parse every SVG we write
+  iproute2 nftables                           # multi-host tests: netns hosts and packet loss
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -ne 0 ] && SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

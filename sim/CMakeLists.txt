@@ -1,0 +1,1 @@
+# filled by the lost-sim issue

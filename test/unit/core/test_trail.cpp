@@ -1,0 +1,119 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "lost/core/trail.hpp"
+
+using namespace lost::core;
+
+namespace {
+constexpr EventId A = 0, B = 1;
+Crumb crumb(EventId e, Vec2 at, double d, double t_received = 0.0) { return Crumb{e, at, d, t_received, t_received}; }
+}  // namespace
+
+TEST(TrailPlaces, OnePlacePerEventReplaceRule) {
+  Trail trail(1.5, 240.0, 1000);
+  trail.experience(A, {0.0, 0.0}, 0.0);
+  trail.experience(B, {10.0, 5.0}, 10.0);
+  trail.experience(A, {0.3, -0.1}, 20.0);   // II-A.4: replaces, never duplicates
+  ASSERT_EQ(trail.places().size(), 2u);
+  EXPECT_EQ(trail.place(A)->location, Vec2(0.3, -0.1));
+  EXPECT_DOUBLE_EQ(trail.place(A)->stamp, 20.0);
+  EXPECT_EQ(trail.place(B)->location, Vec2(10.0, 5.0));
+}
+
+TEST(TrailPlaces, AdoptedEstimateNeverReplacesExperience) {
+  Trail trail(1.5, 240.0, 1000);
+  trail.experience(A, {0.0, 0.0}, 0.0);
+  EXPECT_FALSE(trail.adopt(A, {5.0, 5.0}, 1.0));
+  EXPECT_EQ(trail.place(A)->location, Vec2(0.0, 0.0));
+  EXPECT_TRUE(trail.adopt(B, {9.0, 4.0}, 2.0));     // not experienced: adopted
+  EXPECT_FALSE(trail.place(B)->experienced);
+  EXPECT_TRUE(trail.adopt(B, {9.5, 4.5}, 3.0));     // a newer estimate replaces the adopted one
+  EXPECT_EQ(trail.place(B)->location, Vec2(9.5, 4.5));
+  trail.experience(B, {10.0, 5.0}, 4.0);            // own experience replaces the estimate
+  EXPECT_TRUE(trail.place(B)->experienced);
+  EXPECT_FALSE(trail.adopt(B, {0.0, 0.0}, 5.0));
+}
+
+TEST(TrailDecay, CrumbExactlyAtAgeSurvivesAndIsGoneJustAfter) {
+  Trail trail(1.5, 240.0, 1000);
+  trail.add_crumb(crumb(A, {0.0, 0.0}, 1.0, 100.0));
+  trail.add_crumb(crumb(A, {1.0, 0.0}, 2.0, 150.0));
+  EXPECT_EQ(trail.decay(340.0), 0u);       // age exactly a = 240 s: not older than a
+  EXPECT_EQ(trail.crumb_count(), 2u);
+  EXPECT_EQ(trail.decay(340.0 + 1e-9), 1u);
+  EXPECT_EQ(trail.crumb_count(), 1u);
+  EXPECT_EQ(trail.decay(390.5), 1u);
+  EXPECT_EQ(trail.crumb_count(), 0u);
+  EXPECT_FALSE(trail.best_crumb_near(A, {0.0, 0.0}, 5.0));
+}
+
+TEST(TrailDecay, AgeCountsFromReceiptNotFromTheCreatorsClock) {
+  // The creator's clock is 10,000 s ahead; only the receipt time matters.
+  Trail trail(1.5, 240.0, 1000);
+  trail.add_crumb(Crumb{A, {0.0, 0.0}, 3.0, /*t_created=*/10'050.0, /*t_received=*/50.0});
+  EXPECT_EQ(trail.decay(289.0), 0u);
+  EXPECT_EQ(trail.decay(291.0), 1u);
+}
+
+TEST(TrailReading, Figure2SteersToLowestDistanceNotNearest) {
+  // Figure 2: several crumbs within r; the robot goes to the one with d = 7.
+  Trail trail(1.5, 240.0, 1000);
+  const Vec2 robot{0.0, 0.0};
+  trail.add_crumb(crumb(A, {0.2, 0.1}, 11.0));    // nearest, but higher d
+  trail.add_crumb(crumb(A, {-1.0, 0.5}, 9.0));
+  trail.add_crumb(crumb(A, {1.0, 1.0}, 7.0));     // the lowest d within r
+  trail.add_crumb(crumb(A, {3.0, 0.0}, 2.0));     // lower d, but outside r
+  trail.add_crumb(crumb(B, {0.5, 0.0}, 1.0));     // another Event
+  auto hint = trail.best_crumb_near(A, robot, 1.5);
+  ASSERT_TRUE(hint);
+  EXPECT_DOUBLE_EQ(hint->d, 7.0);
+  EXPECT_NEAR(hint->heading, std::atan2(1.0, 1.0), 1e-12);
+  EXPECT_NEAR(hint->distance, std::sqrt(2.0), 1e-12);
+}
+
+TEST(TrailReading, NoCrumbWithinRadiusIsNoInformation) {
+  Trail trail(1.5, 240.0, 1000);
+  trail.add_crumb(crumb(A, {5.0, 5.0}, 1.0));
+  EXPECT_FALSE(trail.best_crumb_near(A, {0.0, 0.0}, 1.5));   // the paper's d_T = -1
+}
+
+TEST(TrailReading, TiesBreakByDistanceThenAge) {
+  Trail trail(1.5, 240.0, 1000);
+  trail.add_crumb(crumb(A, {1.0, 0.0}, 5.0, 1.0));
+  trail.add_crumb(crumb(A, {0.5, 0.0}, 5.0, 2.0));
+  trail.add_crumb(crumb(A, {0.0, 0.5}, 5.0, 3.0));   // same d, same distance, newer
+  auto hint = trail.best_crumb_near(A, {0.0, 0.0}, 1.5);
+  ASSERT_TRUE(hint);
+  EXPECT_EQ(hint->target, Vec2(0.5, 0.0));
+}
+
+TEST(TrailReading, IndexAgreesWithLinearScanOnRandomTrails) {
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> pos(-30.0, 30.0), d(0.0, 50.0);
+  Trail trail(1.5, 240.0, 100'000);
+  for (int i = 0; i < 20'000; ++i)
+    trail.add_crumb(crumb(static_cast<EventId>(i % 2), {pos(rng), pos(rng)}, std::round(d(rng)), i * 0.01));
+  trail.decay(240.0 + 50.0);   // drop the oldest quarter, exercising compaction
+  for (int q = 0; q < 2000; ++q) {
+    const Vec2 at{pos(rng), pos(rng)};
+    const double r = q % 3 == 0 ? 4.0 : 1.5;   // radii beyond the cell size too
+    const auto fast = trail.best_crumb_near(A, at, r);
+    const auto slow = trail.best_crumb_near_linear(A, at, r);
+    ASSERT_EQ(fast.has_value(), slow.has_value());
+    if (fast) {
+      EXPECT_EQ(fast->target, slow->target);
+      EXPECT_EQ(fast->d, slow->d);
+    }
+  }
+}
+
+TEST(TrailCapacity, OldestCrumbsGoFirstWhenFull) {
+  Trail trail(1.5, 240.0, 3);
+  for (int i = 0; i < 5; ++i) trail.add_crumb(crumb(A, {static_cast<double>(i), 0.0}, i, i));
+  EXPECT_EQ(trail.crumb_count(), 3u);
+  std::vector<double> ds;
+  trail.for_each_crumb([&](const Crumb& c) { ds.push_back(c.d); });
+  EXPECT_EQ(ds, (std::vector<double>{2.0, 3.0, 4.0}));
+}
