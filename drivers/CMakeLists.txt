@@ -1,1 +1,17 @@
-# filled by the simulator issue
+# Robot bodies behind one Driver interface; sim/ is the 2-D world simulator.
+add_library(lost_drivers INTERFACE)
+add_library(lost::drivers ALIAS lost_drivers)
+target_include_directories(lost_drivers INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(lost_drivers INTERFACE lost::core)
+
+add_library(lost_sim_world STATIC
+  sim/src/distance_field.cpp
+  sim/src/map.cpp
+  sim/src/scenario.cpp
+  sim/src/shortest_path.cpp
+  sim/src/sim_driver.cpp
+  sim/src/world.cpp)
+add_library(lost::sim_world ALIAS lost_sim_world)
+target_include_directories(lost_sim_world PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/sim/include>)
+target_link_libraries(lost_sim_world PUBLIC lost::drivers lost::core PRIVATE yaml-cpp $<BUILD_INTERFACE:lost::warnings>)
+set_target_properties(lost_sim_world PROPERTIES POSITION_INDEPENDENT_CODE ON)

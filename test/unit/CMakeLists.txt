@@ -7,3 +7,10 @@ lost_unit_test(test_core
   core/test_laying.cpp
   core/test_agent.cpp)
 target_link_libraries(test_core PRIVATE lost::core)
+
+lost_unit_test(test_sim
+  sim/test_map.cpp
+  sim/test_world.cpp
+  sim/test_scenario.cpp)
+target_link_libraries(test_sim PRIVATE lost::sim_world)
+target_compile_definitions(test_sim PRIVATE LOST_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy")

@@ -1,0 +1,62 @@
+#pragma once
+// What a robot body gives its agent and takes from it. An agent's controller
+// sees only this: it never knows whether the body is simulated.
+//
+// Lifecycle and call order:
+//   configure()    once: check settings, open devices. Fails with a message.
+//   activate()     once, after configure(): motors and sensors live, the clock runs.
+//   step(cmd, goal) once per control period, after activate(): hands over the
+//                  command for the coming period and returns what the body sensed
+//                  in the period that just ended (odometry increment, the latest
+//                  laser scan, task Events, and the body's clock).
+//   deactivate()   once: stops the motors (zero command) and releases devices.
+// step() before activate() or after deactivate() returns an empty reading.
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "lost/core/controller.hpp"
+#include "lost/core/expected.hpp"
+#include "lost/core/odometry.hpp"
+
+namespace lost::drivers {
+
+// A laser scan as a body delivers it: start angle, increment, ranges.
+struct LaserScan {
+  double angle_min = 0.0;
+  double angle_increment = 0.0;
+  double range_max = 8.0;
+  std::vector<float> ranges;
+  core::ScanView view() const { return {angle_min, angle_increment, range_max, ranges}; }
+};
+
+struct BodyReading {
+  double time = 0.0;                  // the body's clock (s)
+  core::WheelIncrement odometry{};    // since the previous step
+  const LaserScan* scan = nullptr;    // valid until the next step
+  std::vector<std::string> events;    // "resource given/taken" and the like, since the previous step
+};
+
+enum class DriverError { bad_config, device, lifecycle };
+
+struct DriverFailure {
+  DriverError code;
+  std::string message;
+};
+
+class Driver {
+ public:
+  virtual ~Driver() = default;
+  virtual std::optional<DriverFailure> configure() = 0;
+  virtual std::optional<DriverFailure> activate() = 0;
+  // `goal` is the Event the robot seeks: a body whose Events come from its
+  // surroundings (the experimenter, a dock) may use it; others ignore it.
+  virtual BodyReading step(const core::VelocityCommand& command, std::string_view goal) = 0;
+  virtual void deactivate() = 0;
+  // An Event from outside the body (an operator, a dock sensor on the network),
+  // delivered with the next step's reading.
+  virtual void inject_event(std::string event) = 0;
+};
+
+}  // namespace lost::drivers

@@ -1,0 +1,47 @@
+#pragma once
+// Scenario files: the map, the ground-truth Places, the task cycle and the
+// robots. Every key, with its default (README "Scenario files"):
+//
+//   map:          required; ROS map_server YAML, relative to this file
+//   places:       required; list of {event (required), x, y (required, m), radius (1.0 m)}
+//   task:         required; list of Events, each one a Place's event
+//   start_event:  the Event every robot has just experienced at start (default: task's last)
+//   robots:       required, non-empty; list of
+//                 {name (required, unique), x, y (required, m), theta (0 rad), start (0 s),
+//                  drift_deg_per_min (0), wheel_scale (0), odometry_noise (0.005)}
+//
+// Unknown keys, a task Event no Place has, poses or Places inside walls,
+// duplicate names and the like are errors that name the key.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "lost/core/expected.hpp"
+#include "lost/sim/map.hpp"
+#include "lost/sim/world.hpp"
+
+namespace lost::sim {
+
+struct ScenarioRobot {
+  std::string name;
+  core::Pose2 pose;          // start pose, map frame
+  double start = 0.0;        // s of simulated time
+  OdometryError odometry;
+};
+
+struct Scenario {
+  std::filesystem::path file;
+  std::filesystem::path map_file;
+  OccupancyMap map;
+  std::vector<Place> places;
+  std::vector<std::string> task;
+  std::string start_event;
+  std::vector<ScenarioRobot> robots;
+
+  const Place* place(const std::string& event) const;
+};
+
+core::Expected<Scenario, FileError> load_scenario(const std::filesystem::path& path,
+                                                  const BodyParams& body = {});
+
+}  // namespace lost::sim

@@ -1,0 +1,110 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "lost/sim/map.hpp"
+
+using namespace lost::sim;
+namespace fs = std::filesystem;
+
+namespace {
+// A scratch folder with a map YAML and its image, written per test.
+struct MapFiles {
+  fs::path dir = fs::temp_directory_path() / ("lost_map_" + std::to_string(::getpid()) + "_" +
+                                              ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  MapFiles() { fs::create_directories(dir / "img"); }
+  ~MapFiles() { fs::remove_all(dir); }
+  fs::path write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir / name, std::ios::binary) << text;
+    return dir / name;
+  }
+  // 4x3 image: top row dark (wall), a mid-grey pixel, the rest white.
+  void p5(const std::string& name = "img/m.pgm") const {
+    std::string px = std::string(4, '\0') + std::string("\xfe\x80\xfe\xfe", 4) + std::string(4, '\xfe');
+    write(name, "P5\n# comment\n4 3\n255\n" + px);
+  }
+  fs::path yaml(const std::string& body) const { return write("m.yaml", body); }
+};
+const char* kGood = "image: img/m.pgm\nresolution: 0.5\norigin: [1.0, -2.0, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+}  // namespace
+
+TEST(LoadMap, ReadsP5WithRelativeImageAndBottomUpRows) {
+  MapFiles f;
+  f.p5();
+  auto map = load_map(f.yaml(kGood));
+  ASSERT_TRUE(map) << map.error().code.what();
+  EXPECT_EQ(map->width(), 4);
+  EXPECT_EQ(map->height(), 3);
+  EXPECT_DOUBLE_EQ(map->resolution(), 0.5);
+  EXPECT_EQ(map->origin(), lost::core::Vec2(1.0, -2.0));
+  for (int c = 0; c < 4; ++c) EXPECT_TRUE(map->occupied(c, 2)) << c;   // the image's top row is the map's top
+  EXPECT_FALSE(map->occupied(0, 1));
+  EXPECT_TRUE(map->occupied(1, 1));   // grey 0x80: neither free nor occupied, a wall to the simulator
+  EXPECT_FALSE(map->occupied(3, 0));
+  EXPECT_TRUE(map->occupied(-1, 0));  // off the map
+  EXPECT_TRUE(map->occupied_at({1.2, -0.6}));   // world point in the top row
+}
+
+TEST(LoadMap, ReadsP2AndNegate) {
+  MapFiles f;
+  f.write("img/m.pgm", "P2\n2 1\n15\n0 15\n");
+  auto map = load_map(f.yaml("image: img/m.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 1\n"));
+  ASSERT_TRUE(map) << map.error().code.what();
+  EXPECT_FALSE(map->occupied(0, 0));   // negated: dark is free
+  EXPECT_TRUE(map->occupied(1, 0));
+}
+
+struct BadMap {
+  const char* name;
+  const char* yaml;
+  const char* field;      // expected in the message
+};
+
+class LoadMapRejects : public ::testing::TestWithParam<BadMap> {};
+
+TEST_P(LoadMapRejects, NamingFileAndField) {
+  MapFiles f;
+  f.p5();
+  const fs::path path = f.yaml(GetParam().yaml);
+  auto map = load_map(path);
+  ASSERT_FALSE(map);
+  const std::string what = map.error().code.what();
+  EXPECT_NE(what.find(path.string()), std::string::npos) << what;
+  EXPECT_NE(what.find(GetParam().field), std::string::npos) << what;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Malformed, LoadMapRejects,
+    ::testing::Values(
+        BadMap{"missing_resolution", "image: img/m.pgm\norigin: [0, 0, 0]\n", "resolution"},
+        BadMap{"negative_resolution", "image: img/m.pgm\nresolution: -1\norigin: [0, 0, 0]\n", "resolution"},
+        BadMap{"text_resolution", "image: img/m.pgm\nresolution: fine\norigin: [0, 0, 0]\n", "resolution"},
+        BadMap{"short_origin", "image: img/m.pgm\nresolution: 0.1\norigin: [0, 0]\n", "origin"},
+        BadMap{"rotated_origin", "image: img/m.pgm\nresolution: 0.1\norigin: [0, 0, 0.5]\n", "origin"},
+        BadMap{"missing_image", "resolution: 0.1\norigin: [0, 0, 0]\n", "image"},
+        BadMap{"absent_image", "image: nothere.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n", "image"},
+        BadMap{"bad_negate", "image: img/m.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 2\n", "negate"},
+        BadMap{"bad_thresholds", "image: img/m.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nfree_thresh: 0.9\n", "free_thresh"},
+        BadMap{"unknown_key", "image: img/m.pgm\nresolution: 0.1\norigin: [0, 0, 0]\ncolour: red\n", "colour"},
+        BadMap{"not_yaml", "image: [unclosed\n", "YAML"}),
+    [](const ::testing::TestParamInfo<BadMap>& param_info) { return std::string(param_info.param.name); });
+
+TEST(LoadMap, RejectsTruncatedAndForeignImages) {
+  MapFiles f;
+  f.write("img/m.pgm", "P5\n4 3\n255\nabc");
+  auto map = load_map(f.yaml(kGood));
+  ASSERT_FALSE(map);
+  EXPECT_NE(map.error().code.what().find("truncated"), std::string::npos);
+  f.write("img/m.pgm", "\x89PNG\r\n");
+  map = load_map(f.yaml(kGood));
+  ASSERT_FALSE(map);
+  EXPECT_NE(map.error().code.what().find("not a PGM"), std::string::npos);
+  EXPECT_EQ(map.error().code.field, "image");
+}
+
+TEST(LoadMap, MissingYamlFile) {
+  auto map = load_map("/nonexistent/m.yaml");
+  ASSERT_FALSE(map);
+  EXPECT_NE(map.error().code.what().find("/nonexistent/m.yaml"), std::string::npos);
+}

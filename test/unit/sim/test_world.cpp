@@ -1,0 +1,177 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "lost/core/odometry.hpp"
+#include "lost/sim/shortest_path.hpp"
+#include "lost/sim/world.hpp"
+#include "scene.hpp"
+
+using namespace lost::sim;
+using lost::core::deg_to_rad;
+using lost::core::Pose2;
+using lost::core::Vec2;
+
+namespace {
+// A 10 m x 6 m room (walls 0.5 m thick), noise-free unless a test adds it.
+struct Room {
+  LaserParams laser = [] { LaserParams l; l.range_noise = 0.0; return l; }();
+  World world{test::carve(11.0, 7.0, {{0.5, 0.5, 10.5, 6.5}}), {{"home", {2.0, 2.0}, 1.0}, {"source", {9.0, 5.0}, 1.0}},
+              BodyParams{}, laser, 3};
+  OdometryError exact{0.0, 0.0, 0.0};
+};
+}  // namespace
+
+TEST(Laser, RangesMatchKnownGeometry) {
+  Room r;
+  const BodyId id = *r.world.add_body(Pose2{{3.0, 3.0}, 0.0}, r.exact);
+  std::vector<float> ranges;
+  r.world.scan(id, ranges);
+  ASSERT_EQ(ranges.size(), 361u);
+  EXPECT_NEAR(ranges[180], 7.5, 0.05);   // straight ahead to x = 10.5
+  EXPECT_NEAR(ranges[360], 3.5, 0.05);   // +90 degrees to y = 6.5
+  EXPECT_NEAR(ranges[0], 2.5, 0.05);     // -90 degrees to y = 0.5
+  // 45 degrees left: the wall y = 6.5 at 3.5 * sqrt(2).
+  EXPECT_NEAR(ranges[270], 3.5 * std::sqrt(2.0), 0.08);
+}
+
+TEST(Laser, OtherBodiesShowUpAndRangeIsCapped) {
+  Room r;
+  const BodyId a = *r.world.add_body(Pose2{{1.5, 3.5}, 0.0}, r.exact);
+  r.world.add_body(Pose2{{4.5, 3.5}, 0.0}, r.exact);
+  std::vector<float> ranges;
+  r.world.scan(a, ranges);
+  EXPECT_NEAR(ranges[180], 3.0 - 0.25, 1e-3);   // the other disc's near edge
+  EXPECT_NEAR(ranges[178], 2.75, 0.05);
+  EXPECT_GT(ranges[160], 5.0);                   // beams past the disc see the far wall
+  EXPECT_LE(*std::max_element(ranges.begin(), ranges.end()), 8.0f);
+}
+
+TEST(Laser, NoiseIsSmallAndSeeded) {
+  Room r;
+  r.laser.range_noise = 0.01;
+  World noisy(test::carve(11.0, 7.0, {{0.5, 0.5, 10.5, 6.5}}), {}, BodyParams{}, r.laser, 3);
+  const BodyId id = *noisy.add_body(Pose2{{3.0, 3.0}, 0.0}, r.exact);
+  std::vector<float> a, b;
+  noisy.scan(id, a);
+  noisy.scan(id, b);
+  EXPECT_NE(a, b);
+  EXPECT_NEAR(a[180], 7.5, 0.06);
+}
+
+TEST(Kinematics, AccelerationAndSpeedLimits) {
+  Room r;
+  const BodyId id = *r.world.add_body(Pose2{{1.5, 3.5}, 0.0}, r.exact);
+  r.world.command(id, 5.0, 0.0);   // beyond the top speed
+  r.world.step(0.1);
+  EXPECT_NEAR(r.world.true_speed(id), 0.05, 1e-12);   // 0.5 m/s^2 for 0.1 s
+  for (int i = 0; i < 30; ++i) r.world.step(0.1);
+  EXPECT_NEAR(r.world.true_speed(id), BodyParams{}.max_speed, 1e-12);
+}
+
+TEST(Kinematics, ArcMatchesUnicycleModel) {
+  Room r;
+  const BodyId id = *r.world.add_body(Pose2{{5.0, 2.0}, 0.0}, r.exact);
+  r.world.command(id, 0.25, 0.25);   // a 1 m radius circle
+  for (int i = 0; i < 40; ++i) r.world.step(0.1);   // ramp-up done
+  const Pose2 before = r.world.true_pose(id);
+  for (int i = 0; i < 10; ++i) r.world.step(0.1);
+  const Pose2 after = r.world.true_pose(id);
+  EXPECT_NEAR(lost::core::wrap_angle(after.theta - before.theta), 0.25, 1e-9);
+  // Chord of the arc; midpoint sub-steps are exact to O(dtheta^2) per step.
+  EXPECT_NEAR((after.position - before.position).norm(), 2.0 * std::sin(0.125), 1e-4);
+}
+
+TEST(Collisions, WallsStopBodiesWithoutTunnelling) {
+  Room r;
+  const BodyId id = *r.world.add_body(Pose2{{9.0, 3.5}, 0.0}, r.exact);
+  r.world.command(id, 0.75, 0.0);
+  for (int i = 0; i < 20; ++i) r.world.step(0.5);   // huge steps: 0.375 m each at top speed
+  const Pose2& p = r.world.true_pose(id);
+  EXPECT_LE(p.position.x(), 10.5 - 0.25 + 1e-9);
+  EXPECT_GT(p.position.x(), 9.8);
+  EXPECT_GT(r.world.contacts(id), 0u);
+  EXPECT_TRUE(r.world.free_of_walls(p.position));
+}
+
+TEST(Collisions, BodiesNeverOverlapAndCanMoveApart) {
+  Room r;
+  const BodyId a = *r.world.add_body(Pose2{{3.0, 3.5}, 0.0}, r.exact);
+  const BodyId b = *r.world.add_body(Pose2{{5.0, 3.5}, std::numbers::pi}, r.exact);
+  EXPECT_FALSE(r.world.add_body(Pose2{{3.2, 3.5}, 0.0}, r.exact));   // overlapping start refused
+  EXPECT_FALSE(r.world.add_body(Pose2{{0.3, 3.5}, 0.0}, r.exact));   // inside a wall
+  r.world.command(a, 0.5, 0.0);
+  r.world.command(b, 0.5, 0.0);
+  for (int i = 0; i < 60; ++i) {
+    r.world.step(0.1);
+    ASSERT_GE((r.world.true_pose(a).position - r.world.true_pose(b).position).norm(), 0.5 - 1e-9);
+  }
+  EXPECT_GT(r.world.contacts(a) + r.world.contacts(b), 0u);
+  r.world.command(b, 0.0, 0.0);
+  r.world.command(a, -0.3, 0.0);   // backing away is always possible
+  for (int i = 0; i < 20; ++i) r.world.step(0.1);
+  EXPECT_GT((r.world.true_pose(a).position - r.world.true_pose(b).position).norm(), 0.7);
+}
+
+TEST(OdometryError, HeadingDriftAccumulatesAtItsRate) {
+  // Driving for t minutes with drift X gives a heading error of X t, within noise.
+  World world(test::carve(202.0, 6.0, {{0.5, 0.5, 201.5, 5.5}}), {}, BodyParams{}, LaserParams{}, 9);
+  for (const double drift : {2.0, -1.0, 10.0}) {
+    const BodyId id = *world.add_body(Pose2{{1.0 + (drift < 0 ? 2 : 0), 1.0 + 1.5 * (drift > 5)}, 0.0},
+                                      OdometryError{drift, 0.01, 0.005});
+    lost::core::Odometry odo(BodyParams{}.wheel_base);
+    world.command(id, 0.25, 0.0);
+    const double minutes = 10.0;
+    for (int i = 0; i < static_cast<int>(minutes * 600); ++i) {
+      world.step(0.1);
+      odo.integrate(world.take_odometry(id));
+    }
+    const double error_deg = lost::core::rad_to_deg(lost::core::wrap_angle(odo.pose().theta - world.true_pose(id).theta));
+    EXPECT_NEAR(error_deg, drift * minutes, 1.0) << "drift " << drift;
+    // The wheel-scale error shows as odometric distance 1% long.
+    EXPECT_NEAR(odo.odometer() / world.distance_travelled(id), 1.01, 0.003);
+    world.set_active(id, false);
+  }
+}
+
+TEST(OdometryError, SameSeedSameReadings) {
+  auto run = [] {
+    World world(test::carve(11.0, 7.0, {{0.5, 0.5, 10.5, 6.5}}), {}, BodyParams{}, LaserParams{}, 5);
+    const BodyId id = *world.add_body(Pose2{{2.0, 3.0}, 0.0}, OdometryError{1.0, 0.0, 0.02});
+    world.command(id, 0.25, 0.1);
+    double sum = 0.0;
+    for (int i = 0; i < 100; ++i) {
+      world.step(0.1);
+      sum += world.take_odometry(id).left;
+    }
+    return sum;
+  };
+  EXPECT_EQ(run(), run());
+}
+
+TEST(Events, RaisedOnlyForTheGoalWithinItsRadius) {
+  Room r;
+  const BodyId id = *r.world.add_body(Pose2{{2.5, 2.0}, 0.0}, r.exact);
+  r.world.set_goal(id, "source");
+  r.world.step(0.1);
+  EXPECT_TRUE(r.world.take_events(id).empty());   // at home, but home is not the goal
+  r.world.set_goal(id, "home");
+  r.world.step(0.1);
+  EXPECT_EQ(r.world.take_events(id), std::vector<std::string>{"home"});
+  r.world.step(0.1);
+  EXPECT_TRUE(r.world.take_events(id).empty());   // once per arrival, not every step
+}
+
+TEST(ShortestPath, StraightInOpenRoomAndAroundAWall) {
+  World open(test::carve(11.0, 7.0, {{0.5, 0.5, 10.5, 6.5}}), {});
+  auto straight = shortest_path(open.field(), {1.5, 1.5}, {9.5, 5.5}, 0.25);
+  ASSERT_TRUE(straight);
+  EXPECT_NEAR(straight->length, std::hypot(8.0, 4.0), 0.05);
+  // A U: the path must go round the wall between two bays.
+  World u(test::carve(11.0, 7.0, {{0.5, 0.5, 4.5, 6.5}, {6.5, 0.5, 10.5, 6.5}, {0.5, 5.0, 10.5, 6.5}}), {});
+  auto around = shortest_path(u.field(), {2.5, 1.0}, {8.5, 1.0}, 0.25);
+  ASSERT_TRUE(around);
+  EXPECT_GT(around->length, 2 * (5.0 - 1.0 - 0.25) + 2.0);
+  EXPECT_FALSE(shortest_path(u.field(), {2.5, 1.0}, {0.1, 0.1}, 0.25));   // goal in a wall
+}
