@@ -22,6 +22,7 @@ find_package(CLI11 REQUIRED)
 find_package(fastcdr REQUIRED)
 find_package(fastrtps 2.9 REQUIRED)
 
+add_subdirectory(common)
 add_subdirectory(idl)
 add_subdirectory(core)
 add_subdirectory(drivers)

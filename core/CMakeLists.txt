@@ -6,9 +6,11 @@ add_library(lost_core STATIC
   src/merge.cpp
   src/odometry.cpp
   src/params.cpp
+  src/report.cpp
   src/task_cycle.cpp
   src/trail.cpp
-  src/transform.cpp)
+  src/transform.cpp
+  src/units.cpp)
 add_library(lost::core ALIAS lost_core)
 target_include_directories(lost_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(lost_core PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:lost::warnings>)

@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libsystemd-dev                              # sd_notify for Type=notify units
   libxml2-utils                               # xmllint: tests parse every SVG we write
+  librsvg2-bin                                # rsvg-convert: SVG figures to PNG for a look
   iproute2 nftables                           # multi-host tests: netns hosts and packet loss
 )
 

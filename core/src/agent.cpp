@@ -69,6 +69,43 @@ void Agent::receive(const TrailPacket& packet, double now) {
   ++counters_.trails_merged;
 }
 
+std::optional<double> Agent::TrailMemory::last_visit(double bearing, double ahead) const {
+  const Pose2& pose = agent_.odometry_.pose();
+  const Vec2 at = pose.position + ahead * Vec2{std::cos(pose.theta + bearing), std::sin(pose.theta + bearing)};
+  return agent_.trail_.newest_near(at, agent_.config_.lost.read_radius_m, agent_.events_.size());
+}
+
+void Agent::experience(EventId e, const Vec2& at, double now) {
+  std::vector<PlacePair> moved;   // this robot's Places: before -> after
+  if (config_.lost.reanchor)
+    for (const Place& p : trail_.places()) moved.push_back(PlacePair{p.location, p.event == e ? at : p.location});
+  trail_.experience(e, at, now);
+  if (moved.size() < 2) return;   // one anchor says nothing about rotation
+  auto t = similarity_from_places(moved, config_.lost.limits);
+  if (!t) return;                 // an ill-conditioned or implausible change: keep the Trail as it is
+  trail_.transform_all(t.value());
+  ++counters_.reanchors;
+}
+
+std::optional<Hint> Agent::read_trail(const Vec2& at, double now) {
+  const ReadingParams& p = config_.reading;
+  if (progress_ && ((at - progress_->at).norm() > p.forget_distance_m || now - progress_->time > p.forget_after_s))
+    progress_.reset();
+  if (now < search_until_) return std::nullopt;
+  auto hint = trail_.best_crumb_near(task_.goal(), at, config_.lost.read_radius_m);
+  if (!hint) return std::nullopt;
+  if (progress_ && hint->d >= progress_->d) return std::nullopt;   // nothing better in reach: no information
+  if (hint->distance <= p.reach_radius_m) {
+    progress_ = Progress{hint->d, at, now};
+    if (hint->d < p.goal_d_s) {   // the trail says "here", yet no Event: search
+      search_until_ = now + p.search_s;
+      progress_.reset();
+      return std::nullopt;
+    }
+  }
+  return hint;
+}
+
 StepOutput Agent::step(const StepInput& in) {
   StepOutput out;
   const double now = std::max(in.now, last_now_);
@@ -84,19 +121,22 @@ StepOutput Agent::step(const StepInput& in) {
       ++counters_.events_ignored;
       continue;
     }
-    trail_.experience(*id, pose.position, now);   // II-C.1
+    experience(*id, pose.position, now);   // II-C.1
     if (auto trip = task_.experience(*id, now, odometry_.odometer())) out.trips.push_back(*trip);
+    progress_.reset();   // a new goal
+    search_until_ = -1e300;
   }
 
   for (const TrailPacket* packet : in.received) receive(*packet, now);   // II-C.2
   counters_.crumbs_decayed += trail_.decay(now);                          // II-B
 
-  last_hint_ = trail_.best_crumb_near(task_.goal(), pose.position, config_.lost.read_radius_m);   // II-D
+  last_hint_ = read_trail(pose.position, now);   // II-D
   ControlInput control;
   control.now = now;
   control.heading = pose.theta;
   control.speed = dt > 0.0 ? odometry_.last_speed() / dt : 0.0;
   control.scan = in.scan;
+  control.memory = &memory_;
   if (last_hint_) {
     control.hint_heading = last_hint_->heading;
     control.hint_distance = last_hint_->distance;

@@ -23,6 +23,8 @@ std::string_view to_string(ControlState s) {
 Controller::Controller(ControllerParams params, std::uint32_t seed) : p_(params), rng_(seed) {
   for (double b = -kCandidateMax; b <= kCandidateMax + 1e-9; b += kCandidateStep) candidate_.push_back(b);
   free_.resize(candidate_.size());
+  is_open_.assign(candidate_.size(), false);
+  was_open_.assign(candidate_.size(), false);
 }
 
 void Controller::analyse(const ScanView& scan) {
@@ -70,14 +72,20 @@ void Controller::analyse(const ScanView& scan) {
     }
     free_[k] = best;
   }
+  // A direction opens at open_distance and closes only below it less a
+  // margin, so openings do not flicker at the threshold.
   openings_.clear();
   for (std::size_t k = 0; k < candidate_.size(); ++k) {
-    if (free_[k] < p_.open_distance) continue;
-    if (!openings_.empty() && k > 0 && free_[k - 1] >= p_.open_distance)
+    const bool open = free_[k] >= p_.open_distance - (was_open_[k] ? p_.open_hysteresis : 0.0);
+    const bool continues = k > 0 && is_open_[k - 1];
+    is_open_[k] = open;
+    if (!open) continue;
+    if (continues)
       openings_.back().hi = candidate_[k];
     else
       openings_.push_back(Opening{candidate_[k], candidate_[k]});
   }
+  was_open_ = is_open_;
 }
 
 double Controller::free_along(double bearing) const {
@@ -86,17 +94,14 @@ double Controller::free_along(double bearing) const {
   return free_[k];
 }
 
+double Controller::Opening::gap(double bearing) const {
+  return bearing < lo ? lo - bearing : (bearing > hi ? bearing - hi : 0.0);
+}
+
 std::optional<std::size_t> Controller::nearest_opening(double bearing) const {
   std::optional<std::size_t> best;
-  double best_gap = 1e9;
-  for (std::size_t i = 0; i < openings_.size(); ++i) {
-    const auto& o = openings_[i];
-    const double gap = bearing < o.lo ? o.lo - bearing : (bearing > o.hi ? bearing - o.hi : 0.0);
-    if (gap < best_gap) {
-      best_gap = gap;
-      best = i;
-    }
-  }
+  for (std::size_t i = 0; i < openings_.size(); ++i)
+    if (!best || openings_[i].gap(bearing) < openings_[*best].gap(bearing)) best = i;
   return best;
 }
 
@@ -136,6 +141,20 @@ VelocityCommand Controller::panic(const ControlInput& in) {
   return {0.0, panic_dir_ * p_.max_turn_rate};
 }
 
+std::size_t Controller::choose_opening(const ControlInput& in) {
+  constexpr double never = -1e18;
+  std::vector<double> visited(openings_.size(), never);
+  if (in.memory)
+    for (std::size_t i = 0; i < openings_.size(); ++i)
+      visited[i] = in.memory->last_visit(0.5 * (openings_[i].lo + openings_[i].hi), p_.explore_look_ahead).value_or(never);
+  const double oldest = *std::min_element(visited.begin(), visited.end());
+  std::vector<std::size_t> equals;
+  for (std::size_t i = 0; i < openings_.size(); ++i)
+    if (visited[i] <= oldest + p_.explore_same_visit_s) equals.push_back(i);
+  std::uniform_int_distribution<std::size_t> pick(0, equals.size() - 1);
+  return equals[pick(rng_)];
+}
+
 VelocityCommand Controller::step(const ControlInput& in) {
   analyse(in.scan);
 
@@ -154,13 +173,22 @@ VelocityCommand Controller::step(const ControlInput& in) {
   }
 
   VelocityCommand cmd;
-  if (in.hint_heading && in.hint_distance >= p_.hint_min_distance) {
+  const bool use_hint = in.hint_heading && in.hint_distance >= p_.hint_min_distance && in.now >= ignore_hint_until_;
+  if (use_hint) {
     state_ = ControlState::follow;
     const double bearing = wrap_angle(*in.hint_heading - in.heading);
     explore_heading_ = in.heading;   // resume exploring from where following left off
-    if (std::abs(bearing) > p_.behind_angle) {
+    if (std::abs(bearing) > p_.behind_angle) turning_ = true;
+    if (turning_ && std::abs(bearing) < p_.turn_done_angle) turning_ = false;
+    if (turning_) {
       state_ = ControlState::turn;
       cmd = turn_toward(bearing);
+    } else if (std::abs(bearing) < p_.turn_done_angle && free_along(bearing) + 0.3 < in.hint_distance &&
+               !nearest_opening(bearing).has_value()) {
+      // Facing the crumb, and something solid lies between: set the hint aside.
+      ignore_hint_until_ = in.now + p_.blocked_hint_s;
+      explore_heading_ = in.heading;
+      cmd = drive_toward(0.0);
     } else if (auto o = nearest_opening(bearing)) {
       cmd = drive_toward(steer_within(openings_[*o], bearing));
     } else {
@@ -168,9 +196,10 @@ VelocityCommand Controller::step(const ControlInput& in) {
     }
   } else {
     state_ = ControlState::explore;
+    turning_ = false;
     double bearing = wrap_angle(explore_heading_ - in.heading);
-    if (openings_.empty() && std::abs(bearing) <= p_.behind_angle) {
-      // A dead end: turn round toward the side with more room.
+    if (openings_.empty() && free_along(0.0) < p_.dead_end_distance && std::abs(bearing) <= p_.behind_angle) {
+      // A dead end, reached: turn round toward the side with more room.
       explore_heading_ = in.heading + (left_space_ >= right_space_ ? 1.0 : -1.0) * 0.9 * std::numbers::pi;
       bearing = wrap_angle(explore_heading_ - in.heading);
     }
@@ -178,19 +207,26 @@ VelocityCommand Controller::step(const ControlInput& in) {
       state_ = ControlState::turn;
       cmd = turn_toward(bearing);
     } else {
+      // III-D explores at random at intersections. Here the choice uses the
+      // Trail as a memory of where the team has been: take the opening whose
+      // region was visited least recently (never, best), at random among
+      // equals. Rooms are left by the door (its crumbs are the oldest), and
+      // unexplored corridors come first.
       const bool new_choice = openings_.size() > last_opening_count_ && openings_.size() >= 2 &&
                               in.now - last_choice_time_ > p_.explore_commit_s;
       if (new_choice) {
-        std::uniform_int_distribution<std::size_t> pick(0, openings_.size() - 1);
-        const Opening& o = openings_[pick(rng_)];
-        bearing = 0.5 * (o.lo + o.hi);
+        const std::size_t k = choose_opening(in);
+        bearing = 0.5 * (openings_[k].lo + openings_[k].hi);
         explore_heading_ = wrap_angle(in.heading + bearing);
         last_choice_time_ = in.now;
       }
       if (auto o = nearest_opening(bearing)) {
         const double steer = steer_within(openings_[*o], bearing);
-        // Outside a commitment the explorer's way bends with the corridor.
-        if (in.now - last_choice_time_ > p_.explore_commit_s) explore_heading_ = wrap_angle(in.heading + steer);
+        // A choice holds for a while, but only while its opening is there;
+        // otherwise the explorer's way bends with the corridor.
+        const bool committed = in.now - last_choice_time_ <= p_.explore_commit_s &&
+                               openings_[*o].gap(bearing) < deg_to_rad(20.0);
+        if (!committed) explore_heading_ = wrap_angle(in.heading + steer);
         cmd = drive_toward(steer);
       } else {
         cmd = drive_toward(bearing);

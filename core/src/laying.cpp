@@ -18,7 +18,6 @@ std::vector<Crumb> crumbs_to_drop(const TaskCycle& task, const Trail& trail, con
     return out;
   }
   for (const Place& p : trail.places()) {
-    if (!p.experienced) continue;
     if (auto t = task.last_time_of(p.event)) out.push_back(Crumb{p.event, at, now - *t, now, now});
   }
   return out;

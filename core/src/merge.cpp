@@ -49,7 +49,7 @@ Expected<CheckedTrail, Reject> check_packet(const TrailPacket& packet, const Eve
     if (!id) return fail(Reject::unknown_event);
     for (const auto& seen : out.places)
       if (seen.event == *id) return fail(Reject::duplicate_place);
-    out.places.push_back(Place{*id, p.location, false, 0.0});
+    out.places.push_back(Place{*id, p.location, 0.0});
   }
   for (const auto& c : packet.crumbs) {
     if (!is_finite(c.location) || !std::isfinite(c.d) || !std::isfinite(c.t)) return fail(Reject::non_finite);
@@ -95,18 +95,12 @@ Expected<MergeResult, Reject> merge_trail(Trail& mine, const CheckedTrail& their
   result.transform = transform.value();
 
   // A transform may carry a valid point out of range; check before anything changes.
-  std::vector<Vec2> mapped_places, mapped_crumbs;
-  mapped_places.reserve(theirs.places.size());
+  std::vector<Vec2> mapped_crumbs;
   mapped_crumbs.reserve(theirs.crumbs.size());
-  for (const auto& p : theirs.places) mapped_places.push_back(result.transform.apply(p.location));
   for (const auto& c : theirs.crumbs) mapped_crumbs.push_back(result.transform.apply(c.location));
-  for (const auto& v : mapped_places)
-    if (!in_range(v, limits)) return fail(Reject::out_of_range);
   for (const auto& v : mapped_crumbs)
     if (!in_range(v, limits)) return fail(Reject::out_of_range);
 
-  for (std::size_t i = 0; i < theirs.places.size(); ++i)
-    if (mine.adopt(theirs.places[i].event, mapped_places[i], now)) ++result.places_adopted;
   for (std::size_t i = 0; i < theirs.crumbs.size(); ++i) {
     Crumb c = theirs.crumbs[i];
     c.location = mapped_crumbs[i];

@@ -1,5 +1,7 @@
 #include "lost/core/trail.hpp"
 
+#include "lost/core/transform.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <tuple>
@@ -32,23 +34,11 @@ Trail::Trail(double cell_m, double decay_s, std::size_t max_crumbs)
 void Trail::experience(EventId e, const Vec2& at, double now) {
   auto it = std::lower_bound(places_.begin(), places_.end(), e,
                              [](const Place& p, EventId id) { return p.event < id; });
-  const Place fresh{e, at, true, now};
+  const Place fresh{e, at, now};
   if (it != places_.end() && it->event == e)
     *it = fresh;                 // T_{i+1} = (T_i \ P) u {[E, L]}
   else
     places_.insert(it, fresh);
-}
-
-bool Trail::adopt(EventId e, const Vec2& at, double now) {
-  auto it = std::lower_bound(places_.begin(), places_.end(), e,
-                             [](const Place& p, EventId id) { return p.event < id; });
-  if (it != places_.end() && it->event == e) {
-    if (it->experienced) return false;   // own experience always wins
-    *it = Place{e, at, false, now};
-    return true;
-  }
-  places_.insert(it, Place{e, at, false, now});
-  return true;
 }
 
 const Place* Trail::place(EventId e) const {
@@ -124,6 +114,42 @@ std::optional<Hint> Trail::best_crumb_near(EventId goal, const Vec2& at, double 
   }
   if (!best) return std::nullopt;
   return make_hint(*best, at);
+}
+
+std::optional<double> Trail::newest_near(const Vec2& at, double radius, std::size_t event_count) const {
+  const double r2 = radius * radius;
+  std::optional<double> newest;
+  for (EventId e = 0; e < event_count; ++e) {
+    const auto lo = key_of(e, at - Vec2{radius, radius});
+    const auto hi = key_of(e, at + Vec2{radius, radius});
+    for (std::int64_t ix = lo.ix; ix <= hi.ix; ++ix)
+      for (std::int64_t iy = lo.iy; iy <= hi.iy; ++iy) {
+        auto it = cells_.find(CellKey{ix, iy, e});
+        if (it == cells_.end()) continue;
+        const Cell& cell = it->second;
+        // Crumbs in a cell are in receipt order: scan from the newest.
+        for (std::size_t i = cell.crumbs.size(); i-- > cell.head;) {
+          const Crumb& c = cell.crumbs[i];
+          if ((c.location - at).squaredNorm() > r2) continue;
+          if (!newest || c.t_received > *newest) newest = c.t_received;
+          break;
+        }
+      }
+  }
+  return newest;
+}
+
+void Trail::transform_all(const Similarity2& t) {
+  std::vector<Crumb> all;
+  all.reserve(fifo_.size());
+  for_each_crumb([&](const Crumb& c) { all.push_back(c); });
+  cells_.clear();
+  fifo_.clear();
+  last_received_ = -1e300;   // re-added in the same receipt order
+  for (Crumb& c : all) {
+    c.location = t.apply(c.location);
+    add_crumb(c);
+  }
 }
 
 std::optional<Hint> Trail::best_crumb_near_linear(EventId goal, const Vec2& at, double radius) const {

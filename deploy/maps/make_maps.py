@@ -5,7 +5,9 @@
 
 office: the paper's environment (Fig. 1, III-B): home and source separated by
 about 31 m of corridor with two corners, so a robot makes two correct turning
-decisions; at each corner a corridor runs on straight to a room (a wrong turn),
+decisions. Both lie in a corridor near its closed end, as in the paper, so a
+robot that comes along the corridor passes within the 1 m at which the
+experimenter gives or takes resource; at each corner a corridor runs on straight to a room (a wrong turn),
 a side corridor leads away, and offices open off the corridors through 1 m
 doors. Everything not carved out is wall. Coordinates are metres in the map
 frame, origin at the lower-left corner.
@@ -43,8 +45,8 @@ def office(out_dir):
         # Main route: corridor A east from home, B north, C east to the source room.
         (0.8, 1.0, 22.0, 3.0),    # A: home at its west end (2, 2)
         (12.0, 1.0, 14.0, 18.0),  # B: left turn at x = 13; runs on north past C (wrong way)
-        (4.0, 11.0, 24.5, 13.0),  # C: right turn at y = 12; also runs west (wrong way)
-        (24.5, 9.5, 29.5, 14.5),  # source room, source at (26, 12)
+        (4.0, 11.0, 27.5, 13.0),  # C: right turn at y = 12, source at (26, 12) near its east end;
+                                  # also runs west (wrong way)
         # Where wrong turns lead.
         (22.0, 0.5, 27.0, 5.5),   # room at A's east end
         (10.0, 18.0, 16.0, 23.0), # room at B's north end

@@ -11,6 +11,7 @@ target_link_libraries(test_core PRIVATE lost::core)
 lost_unit_test(test_sim
   sim/test_map.cpp
   sim/test_world.cpp
-  sim/test_scenario.cpp)
+  sim/test_scenario.cpp
+  sim/test_controller_worlds.cpp)
 target_link_libraries(test_sim PRIVATE lost::sim_world)
 target_compile_definitions(test_sim PRIVATE LOST_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy")

@@ -21,12 +21,10 @@ std::optional<drivers::DriverFailure> SimDriver::activate() {
   return std::nullopt;
 }
 
-drivers::BodyReading SimDriver::step(const core::VelocityCommand& command, std::string_view goal) {
+drivers::BodyReading SimDriver::read() {
   drivers::BodyReading reading;
   reading.time = world_.time();
   if (phase_ != Phase::active) return reading;
-  world_.command(body_, command.v, command.omega);
-  world_.set_goal(body_, std::string(goal));
   reading.odometry = world_.take_odometry(body_);
   reading.events = world_.take_events(body_);
   for (auto& e : injected_) reading.events.push_back(std::move(e));
@@ -34,6 +32,12 @@ drivers::BodyReading SimDriver::step(const core::VelocityCommand& command, std::
   world_.scan(body_, scan_.ranges);
   reading.scan = &scan_;
   return reading;
+}
+
+void SimDriver::write(const core::VelocityCommand& command, std::string_view goal) {
+  if (phase_ != Phase::active) return;
+  world_.command(body_, command.v, command.omega);
+  world_.set_goal(body_, std::string(goal));
 }
 
 void SimDriver::deactivate() {

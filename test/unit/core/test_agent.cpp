@@ -83,7 +83,6 @@ TEST(Agent, GoalEventSetsPlaceAndCompletesATrip) {
   EXPECT_EQ(agent.events().name(agent.task().goal()), "home");
   const Place* source = agent.trail().place(*agent.events().find("source"));
   ASSERT_NE(source, nullptr);
-  EXPECT_TRUE(source->experienced);
   EXPECT_NEAR(source->location.x(), 101 * 0.02, 1e-9);
 }
 

@@ -95,19 +95,15 @@ TEST(MergeTrail, PoliciesSideBySide) {
   }
 }
 
-TEST(MergeTrail, AdoptsTransformedPlacesOnlyForUnexperiencedEvents) {
+TEST(MergeTrail, SendersPlacesFitTheTransformButAreNeverAdopted) {
   TwoFrames f;
-  f.receiver_knows({"A", "B"});
+  f.receiver_knows({"A"});
   TrailPacket p = f.paper_trail();
   p.places.push_back({"C", {-4.0, 6.0}});
-  auto result = merge_trail(f.receiver, f.checked(p), MergePolicy::optimistic, f.limits, 1.0);
-  ASSERT_TRUE(result);
-  EXPECT_EQ(result->places_adopted, 1u);
-  const Place* c = f.receiver.place(*f.events.find("C"));
-  ASSERT_NE(c, nullptr);
-  EXPECT_FALSE(c->experienced);
-  EXPECT_NEAR(c->location.x(), f.sender_to_receiver.apply({-4.0, 6.0}).x(), 1e-9);
-  EXPECT_TRUE(f.receiver.place(*f.events.find("A"))->experienced);   // own experience kept
+  ASSERT_TRUE(merge_trail(f.receiver, f.checked(p), MergePolicy::optimistic, f.limits, 1.0));
+  EXPECT_EQ(f.receiver.places().size(), 1u);           // only its own A
+  EXPECT_EQ(f.receiver.place(*f.events.find("B")), nullptr);
+  EXPECT_EQ(f.receiver.place(*f.events.find("C")), nullptr);
 }
 
 TEST(MergeTrail, ThreeCommonPlacesUseTheLeastSquaresFit) {

@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <numbers>
 #include <random>
 
 #include "lost/core/trail.hpp"
+#include "lost/core/transform.hpp"
 
 using namespace lost::core;
 
@@ -22,18 +24,20 @@ TEST(TrailPlaces, OnePlacePerEventReplaceRule) {
   EXPECT_EQ(trail.place(B)->location, Vec2(10.0, 5.0));
 }
 
-TEST(TrailPlaces, AdoptedEstimateNeverReplacesExperience) {
+TEST(TrailTransformAll, MovesCrumbsKeepsPlacesAndDecayOrder) {
   Trail trail(1.5, 240.0, 1000);
   trail.experience(A, {0.0, 0.0}, 0.0);
-  EXPECT_FALSE(trail.adopt(A, {5.0, 5.0}, 1.0));
-  EXPECT_EQ(trail.place(A)->location, Vec2(0.0, 0.0));
-  EXPECT_TRUE(trail.adopt(B, {9.0, 4.0}, 2.0));     // not experienced: adopted
-  EXPECT_FALSE(trail.place(B)->experienced);
-  EXPECT_TRUE(trail.adopt(B, {9.5, 4.5}, 3.0));     // a newer estimate replaces the adopted one
-  EXPECT_EQ(trail.place(B)->location, Vec2(9.5, 4.5));
-  trail.experience(B, {10.0, 5.0}, 4.0);            // own experience replaces the estimate
-  EXPECT_TRUE(trail.place(B)->experienced);
-  EXPECT_FALSE(trail.adopt(B, {0.0, 0.0}, 5.0));
+  trail.add_crumb(crumb(A, {1.0, 0.0}, 5.0, 10.0));
+  trail.add_crumb(crumb(B, {0.0, 2.0}, 6.0, 20.0));
+  const Similarity2 quarter{1.0, std::numbers::pi / 2, Vec2{3.0, 0.0}};
+  trail.transform_all(quarter);
+  EXPECT_EQ(trail.place(A)->location, Vec2(0.0, 0.0));   // anchors stay
+  auto hint = trail.best_crumb_near(A, {3.0, 1.0}, 0.1);
+  ASSERT_TRUE(hint);   // (1, 0) rotated a quarter turn and shifted: (3, 1)
+  EXPECT_NEAR(hint->target.x(), 3.0, 1e-12);
+  EXPECT_NEAR(hint->target.y(), 1.0, 1e-12);
+  EXPECT_EQ(trail.decay(250.5), 1u);   // still the older one first
+  EXPECT_TRUE(trail.best_crumb_near(B, {1.0, 0.0}, 0.1));
 }
 
 TEST(TrailDecay, CrumbExactlyAtAgeSurvivesAndIsGoneJustAfter) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include "lost/core/odometry.hpp"
 #include "lost/sim/shortest_path.hpp"
@@ -174,4 +175,57 @@ TEST(ShortestPath, StraightInOpenRoomAndAroundAWall) {
   ASSERT_TRUE(around);
   EXPECT_GT(around->length, 2 * (5.0 - 1.0 - 0.25) + 2.0);
   EXPECT_FALSE(shortest_path(u.field(), {2.5, 1.0}, {0.1, 0.1}, 0.25));   // goal in a wall
+}
+
+TEST(Laser, WallEdgeCastingAgreesWithSphereTracing) {
+  // Random poses in the corridors and rooms of a small office: the scan agrees
+  // with the distance-field reference to a map cell, but for the rare beam that
+  // grazes a door jamb's corner, where the two may fairly differ.
+  World world(test::carve(14.0, 12.0, {{0.5, 1.0, 12.0, 3.0}, {10.0, 1.0, 12.0, 11.0}, {2.0, 3.0, 3.0, 3.2},
+                                       {1.0, 3.2, 6.0, 8.0}, {6.0, 5.0, 10.0, 6.0}}),
+              {}, BodyParams{}, LaserParams{0.0, 361, 8.0, 0.0}, 1);
+  LaserParams exact;
+  exact.range_noise = 0.0;
+  World scanner(test::carve(14.0, 12.0, {{0.5, 1.0, 12.0, 3.0}, {10.0, 1.0, 12.0, 11.0}, {2.0, 3.0, 3.0, 3.2},
+                                         {1.0, 3.2, 6.0, 8.0}, {6.0, 5.0, 10.0, 6.0}}),
+                {}, BodyParams{}, exact, 1);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> x(0.0, 14.0), y(0.0, 12.0), th(-3.14159, 3.14159);
+  int poses = 0, beams = 0, disagree = 0;
+  while (poses < 200) {
+    const Pose2 pose{{x(rng), y(rng)}, th(rng)};
+    if (!scanner.free_of_walls(pose.position)) continue;
+    auto id = scanner.add_body(pose, OdometryError{});
+    ASSERT_TRUE(id);
+    std::vector<float> ranges;
+    scanner.scan(*id, ranges);
+    for (int i = 0; i < 361; ++i) {
+      const double angle = pose.theta + scanner.laser_angle_min() + i * scanner.laser_increment();
+      const double ref = scanner.cast_ray(pose.position, angle, 8.0);
+      if (std::abs(ranges[i] - ref) > 0.08) ++disagree;
+      ++beams;
+    }
+    scanner.set_active(*id, false);
+    ++poses;
+  }
+  EXPECT_EQ(beams, 200 * 361);
+  EXPECT_LT(disagree, beams / 500) << disagree << " of " << beams << " beams disagree";
+}
+
+TEST(Laser, SeesBothSideWallsOfACorridor) {
+  LaserParams exact;
+  exact.range_noise = 0.0;
+  World world(test::carve(13.0, 4.0, {{0.5, 1.0, 12.0, 3.0}}), {}, BodyParams{}, exact, 1);
+  for (const double x : {2.0, 6.0, 10.2, 11.0}) {
+    const BodyId id = *world.add_body(Pose2{{x, 2.0}, 0.0}, OdometryError{});
+    std::vector<float> ranges;
+    world.scan(id, ranges);
+    EXPECT_NEAR(ranges[360], 1.0, 1e-3) << x;
+    EXPECT_NEAR(ranges[0], 1.0, 1e-3) << x;
+    EXPECT_NEAR(ranges[180], std::min(12.0 - x, 8.0), 1e-3) << x;
+    for (int i = 0; i < 361; ++i)
+      EXPECT_NEAR(ranges[i], world.cast_ray({x, 2.0}, world.laser_angle_min() + i * world.laser_increment(), 8.0), 0.08)
+          << "x " << x << " beam " << i;
+    world.set_active(id, false);
+  }
 }

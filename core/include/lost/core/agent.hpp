@@ -11,6 +11,23 @@
 // Event sets its Place and completes a trip); check and merge received trails;
 // decay the Trail; read the Trail for the goal; run the controller; drop a
 // crumb if one is due. The same code runs in lost-sim and in lost-agent.
+//
+// Re-anchoring (LostParams::reanchor): the robot's frame drifts, so its own
+// older crumbs drift away from where it now believes things are. When an
+// Event moves one of its Places, the Places before and after define a
+// similarity, exactly as between two robots (II-A.5): the robot treats its
+// past self as a team-mate and carries its whole Trail into the present frame.
+//
+// Reading with progress: II-D's lowest-d crumb within r can be one the robot
+// has already passed, where the trail ends (decayed) or turns away; steering
+// to the best crumb left in reach would then climb d, away from the goal.
+// So the Agent remembers the lowest d it has reached (come within
+// reach_radius_m of) and takes a hint only if it is lower still. The memory
+// clears on a new goal, once the robot is forget_distance_m from where it
+// last made progress, or after forget_after_s without progress, so that
+// another trail can take over. And when the robot reaches a crumb that
+// says the goal is here (d below goal_d_s) but no Event comes, its picture
+// is off: it sets the trail aside for search_s and explores on.
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -28,12 +45,21 @@
 
 namespace lost::core {
 
+struct ReadingParams {
+  double reach_radius_m = 0.5;      // a hint crumb this close counts as reached
+  double forget_distance_m = 4.0;   // m from the last progress: forget it
+  double forget_after_s = 60.0;     // s without progress: forget it
+  double goal_d_s = 4.0;            // a reached crumb this near the goal (s) means "the goal is here"
+  double search_s = 30.0;           // s of exploring when the goal is not where the trail says
+};
+
 struct AgentConfig {
   std::string name;
   std::vector<std::string> task;     // the cycle of goal Events, e.g. {"source", "home"}
   std::string start_event;           // experienced at start; empty means the task's last
   LostParams lost{};
   ControllerParams controller{};
+  ReadingParams reading{};
   double wheel_base_m = 0.33;        // Pioneer 2DX
   std::uint32_t seed = 1;            // the controller's random choices
 };
@@ -63,6 +89,7 @@ struct AgentCounters {
   std::uint64_t echoes_ignored = 0;
   std::uint64_t events_ignored = 0;    // unknown or not the goal
   std::uint64_t crumbs_decayed = 0;
+  std::uint64_t reanchors = 0;         // Trail carried into a moved frame
   RejectCounts rejected{};
 };
 
@@ -88,6 +115,18 @@ class Agent {
   void count_rejection(Reject r) { ++counters_.rejected[static_cast<std::size_t>(r)]; }
 
  private:
+  std::optional<Hint> read_trail(const Vec2& at, double now);
+  void experience(EventId e, const Vec2& at, double now);
+
+  // The explorer's memory: the Trail's newest crumb ahead of the robot.
+  class TrailMemory final : public VisitMemory {
+   public:
+    explicit TrailMemory(const Agent& agent) : agent_(agent) {}
+    std::optional<double> last_visit(double bearing, double ahead) const override;
+   private:
+    const Agent& agent_;
+  };
+
   AgentConfig config_;
   EventSet events_;
   Odometry odometry_;
@@ -97,6 +136,14 @@ class Agent {
   CrumbClock crumb_clock_;
   AgentCounters counters_;
   std::optional<Hint> last_hint_;
+  struct Progress {
+    double d;
+    Vec2 at;
+    double time;
+  };
+  std::optional<Progress> progress_;   // lowest d reached toward the current goal
+  double search_until_ = -1e300;       // exploring without the trail until then
+  TrailMemory memory_{*this};
   std::uint32_t seq_ = 0;
   double last_now_;
 };

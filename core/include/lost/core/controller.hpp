@@ -7,8 +7,12 @@
 // wide as the robot plus a margin is free for open_distance_m). With a hint
 // it takes the opening nearest the hint's bearing and steers along it; with
 // none it explores, keeping to the opening nearest its current way and
-// choosing at random when a new opening appears (an intersection or a door).
-// A hint or an exploring way behind the robot makes it turn in place.
+// choosing when a new opening appears (an intersection or a door): the
+// opening least recently visited by the team, at random among equals.
+// A hint or an exploring way behind the robot makes it turn in place, until
+// it is nearly ahead. A hint the laser shows to lie beyond an obstacle while
+// the robot faces it (a crumb in the next corridor, through a wall) is set
+// aside for a few seconds, and the robot navigates on without it.
 // Panic subsumes Navigate when anything is too close in front, or when the
 // robot has made no progress for a while: it turns in place, away from the
 // nearer obstacles, until there is room to navigate again. A disc can always
@@ -46,13 +50,28 @@ struct ControllerParams {
   double body_radius = 0.25;        // m: Pioneer 2DX footprint as a disc
   double path_margin = 0.1;         // m: added to the radius for a free direction's corridor
   double open_distance = 2.0;       // m: a direction this free is an opening
+  double open_hysteresis = 0.4;     // m: an open direction closes only this much below open_distance
+  double dead_end_distance = 0.7;   // m: with no opening, drive on until the way ahead is this short
   double panic_gap = 0.08;          // m: obstacle this close to the body's edge, in front: Panic
   double clear_gap = 0.35;          // m: Panic ends when the front is this clear
   double wall_keep = 0.55;          // m: range below which a side wall pushes the robot away
   double behind_angle = deg_to_rad(100.0);   // a way beyond this bearing means turn in place
-  double explore_commit_s = 8.0;    // s: after a random choice, hold it this long
+  double explore_commit_s = 8.0;    // s: after a choice, hold it this long
+  double explore_look_ahead = 3.0;  // m: where along an opening the explorer asks about visits
+  double explore_same_visit_s = 20.0;   // s: visits this close in time count as equally old
   double stuck_time_s = 5.0;        // s: commanded forward but not moving this long: Panic
   double hint_min_distance = 0.3;   // m: a hint crumb nearer than this gives no bearing
+  double turn_done_angle = deg_to_rad(30.0);   // a turn in place ends with the way this near ahead
+  double blocked_hint_s = 6.0;      // s a hint beyond an obstacle is set aside
+};
+
+// What the explorer may ask about where the team has been: the robot time of
+// the newest crumb near the point `ahead` metres along `bearing` (robot frame),
+// or nothing if none is there. The Agent answers from its Trail.
+class VisitMemory {
+ public:
+  virtual ~VisitMemory() = default;
+  virtual std::optional<double> last_visit(double bearing, double ahead) const = 0;
 };
 
 struct ControlInput {
@@ -62,6 +81,7 @@ struct ControlInput {
   ScanView scan;
   std::optional<double> hint_heading;  // theta_T in the robot's frame (rad), if the Trail has one
   double hint_distance = 0.0;          // m to the hint's crumb
+  const VisitMemory* memory = nullptr; // for the explorer's choices; none: choose at random
 };
 
 class Controller {
@@ -75,6 +95,7 @@ class Controller {
  private:
   struct Opening {
     double lo, hi;   // bearing interval (rad, robot frame)
+    double gap(double bearing) const;   // 0 inside, else the angle to the nearer edge
   };
   void analyse(const ScanView& scan);
   double free_along(double bearing) const;
@@ -83,6 +104,7 @@ class Controller {
   VelocityCommand drive_toward(double bearing);
   VelocityCommand turn_toward(double bearing);
   VelocityCommand panic(const ControlInput& in);
+  std::size_t choose_opening(const ControlInput& in);
 
   ControllerParams p_;
   std::mt19937 rng_;
@@ -93,6 +115,7 @@ class Controller {
   std::vector<double> px_, py_;            // scan points in the robot frame (returns only)
   std::vector<double> candidate_;          // candidate bearings
   std::vector<double> free_;               // free distance along each candidate
+  std::vector<bool> is_open_, was_open_;   // per candidate, this scan and the last
   std::vector<Opening> openings_;
   double front_min_ = 1e9, left_min_ = 1e9, right_min_ = 1e9;
   double left_space_ = 0.0, right_space_ = 0.0;
@@ -106,6 +129,8 @@ class Controller {
   double panic_dir_ = 1.0;
   double stuck_since_ = -1.0;
   double turn_dir_ = 0.0;
+  bool turning_ = false;
+  double ignore_hint_until_ = -1e9;
 };
 
 }  // namespace lost::core

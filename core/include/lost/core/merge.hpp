@@ -3,13 +3,13 @@
 // received one must pass, and how it is combined into the receiver's Trail.
 //
 // What a receiver does with the sender's Places (the paper leaves it open):
-// a Place for an Event the receiver has experienced itself is used only to
-// fit the transform. A Place for an Event it has not experienced is adopted,
-// transformed into the receiver's frame, and replaces any earlier adopted
-// estimate; the receiver's own experience of that Event always replaces an
-// adopted estimate (Trail::experience), and an adopted estimate never
-// replaces an experienced one (Trail::adopt). Adopted Places count as common
-// Places for later transforms and go out in the receiver's own broadcasts.
+// it uses them only to fit the transform, and never adopts them. A robot's
+// Places come from its own experience alone. An estimate taken from a
+// team-mate carries the error of the transform that brought it (translation
+// only, while the receiver knows one Place), and once used as an anchor it
+// locks that error in: every later sender's Place is mapped onto it. In
+// lost-sim a robot that adopted a source estimate 3 m off circled it for the
+// rest of the run; without adoption the same run converges.
 #include <array>
 #include <cstdint>
 #include <string>
@@ -67,7 +67,7 @@ using RejectCounts = std::array<std::uint64_t, kRejectKinds>;
 
 // A received trail that passed the edge checks, with Event ids resolved.
 struct CheckedTrail {
-  std::vector<Place> places;   // `experienced` is meaningless here
+  std::vector<Place> places;
   std::vector<Crumb> crumbs;   // t_received unset
 };
 
@@ -81,7 +81,6 @@ struct MergeResult {
   Similarity2 transform;
   std::size_t common_places = 0;
   std::size_t crumbs_added = 0;
-  std::size_t places_adopted = 0;
 };
 
 // The transform a policy prescribes for `theirs` against `mine` (II-A.5).
@@ -89,8 +88,9 @@ Expected<Similarity2, Reject> transform_for(const Trail& mine, const CheckedTrai
                                             MergePolicy policy, const TrailLimits& limits,
                                             std::size_t* common_out = nullptr);
 
-// T_{i+1} = T_i u { f(X) | X in T }: every Crumb and Place of `theirs`, through
-// the transform, into `mine`, received at `now`. On error `mine` is untouched.
+// T_{i+1} = T_i u { f(X) | X in T }: every Crumb of `theirs`, through the
+// transform, into `mine`, received at `now` (the Places only fit the
+// transform; see above). On error `mine` is untouched.
 Expected<MergeResult, Reject> merge_trail(Trail& mine, const CheckedTrail& theirs, MergePolicy policy,
                                           const TrailLimits& limits, double now);
 

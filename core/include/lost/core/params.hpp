@@ -34,6 +34,8 @@ struct LostParams {
   double read_radius_m = 1.5;       // r: a little more than S x cruise speed (1 m), so the trail is continuous
   double min_move_m = 0.2;          // "while moving": odometric travel since the last crumb
   bool crumb_per_event = false;     // the paper's future work: one crumb per known Event, not only the last
+  bool reanchor = true;             // when an Event moves one of this robot's Places, carry its whole Trail
+                                    // through the old-to-new Place similarity (II-C's "transform the local Trail")
   std::size_t max_trail_crumbs = 4'000'000;  // hard bound on one robot's Trail; the oldest go first
   MergePolicy policy = MergePolicy::optimistic;
   TrailLimits limits{};

@@ -17,7 +17,6 @@ namespace lost::core {
 struct Place {
   EventId event = 0;
   Vec2 location{0.0, 0.0};
-  bool experienced = false;   // true: this robot's own Event; false: adopted from a team-mate
   double stamp = 0.0;         // robot time it was set
 };
 
@@ -48,10 +47,6 @@ class Trail {
   // --- Places (II-A.4: at most one Place per Event) ---
   // This robot experienced `e` at `at`: replaces any Place for `e`.
   void experience(EventId e, const Vec2& at, double now);
-  // A team-mate's estimate of `e`, already in this frame. Adopted only when this
-  // robot has not experienced `e` itself; replaces an earlier adopted estimate.
-  // Returns whether it was adopted.
-  bool adopt(EventId e, const Vec2& at, double now);
   const Place* place(EventId e) const;
   std::span<const Place> places() const { return places_; }   // sorted by Event
 
@@ -70,6 +65,13 @@ class Trail {
   // The same answer by a scan of every crumb: the reference the index is tested
   // and benchmarked against.
   std::optional<Hint> best_crumb_near_linear(EventId goal, const Vec2& at, double radius) const;
+
+  // The newest receipt time among crumbs of any Event within `radius` of `at`.
+  std::optional<double> newest_near(const Vec2& at, double radius, std::size_t event_count) const;
+
+  // Moves every crumb through `t` (the Places stay: they are the anchors).
+  // Receipt order, and so decay, is kept.
+  void transform_all(const class Similarity2& t);
 
   // Visits every live crumb, oldest first.
   template <class F>

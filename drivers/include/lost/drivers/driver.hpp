@@ -5,12 +5,13 @@
 // Lifecycle and call order:
 //   configure()    once: check settings, open devices. Fails with a message.
 //   activate()     once, after configure(): motors and sensors live, the clock runs.
-//   step(cmd, goal) once per control period, after activate(): hands over the
-//                  command for the coming period and returns what the body sensed
-//                  in the period that just ended (odometry increment, the latest
-//                  laser scan, task Events, and the body's clock).
+//   step, once per control period, after activate(), in two calls:
+//     read()       what the body sensed in the period that just ended: the
+//                  odometry increment, the latest laser scan, task Events, and
+//                  the body's clock;
+//     write(cmd, goal)  the command for the coming period, computed from that reading.
 //   deactivate()   once: stops the motors (zero command) and releases devices.
-// step() before activate() or after deactivate() returns an empty reading.
+// read() outside activate()..deactivate() returns an empty reading, and write() does nothing.
 #include <optional>
 #include <string>
 #include <string_view>
@@ -50,9 +51,10 @@ class Driver {
   virtual ~Driver() = default;
   virtual std::optional<DriverFailure> configure() = 0;
   virtual std::optional<DriverFailure> activate() = 0;
+  virtual BodyReading read() = 0;
   // `goal` is the Event the robot seeks: a body whose Events come from its
   // surroundings (the experimenter, a dock) may use it; others ignore it.
-  virtual BodyReading step(const core::VelocityCommand& command, std::string_view goal) = 0;
+  virtual void write(const core::VelocityCommand& command, std::string_view goal) = 0;
   virtual void deactivate() = 0;
   // An Event from outside the body (an operator, a dock sensor on the network),
   // delivered with the next step's reading.

@@ -15,7 +15,8 @@ class SimDriver : public drivers::Driver {
 
   std::optional<drivers::DriverFailure> configure() override;
   std::optional<drivers::DriverFailure> activate() override;
-  drivers::BodyReading step(const core::VelocityCommand& command, std::string_view goal) override;
+  drivers::BodyReading read() override;
+  void write(const core::VelocityCommand& command, std::string_view goal) override;
   void deactivate() override;
   void inject_event(std::string event) override { injected_.push_back(std::move(event)); }
 

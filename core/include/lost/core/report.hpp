@@ -1,0 +1,92 @@
+#pragma once
+// The paper's results from trip logs: Table I, trips per hour, efficiency, and
+// the figures as SVG text (Figure 3: event times; Figure 4: crumbs in each
+// robot's localization space; the map with ground-truth paths; frame drift).
+// Pure: data in, text out. lost-sim and lost-monitor both write these, so
+// their reports are the same code.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lost/core/geometry.hpp"
+
+namespace lost::core::report {
+
+struct TripRow {
+  std::string robot;
+  std::uint32_t index = 0;
+  std::string from, to;
+  double start_s = 0.0, end_s = 0.0;
+  double distance_m = 0.0;
+  double duration_s() const { return end_s - start_s; }
+};
+
+struct RobotLife {
+  std::string name;
+  double start_s = 0.0, end_s = 0.0;   // when it ran
+  double distance_m = 0.0;             // travelled
+};
+
+struct RobotStats {
+  std::string name;
+  std::size_t trips = 0;
+  double distance_m = 0.0;
+  double lifetime_min = 0.0;
+};
+
+struct TeamStats {
+  std::size_t total_trips = 0;
+  std::optional<double> first_trip_s;   // when the first robot first completed a trip
+  std::optional<double> mean_trip_s;
+  std::vector<std::size_t> trips_per_hour;   // by the hour in which the trip ended
+  std::vector<RobotStats> per_robot;
+};
+
+TeamStats team_stats(const std::vector<TripRow>& trips, const std::vector<RobotLife>& robots, double duration_s);
+
+// Table I as text: trips, distance and lifetime per robot, and totals; then the
+// efficiency line when optimal_trip_s is known.
+std::string table_i(const TeamStats& stats, std::optional<double> optimal_trip_s);
+
+// Escapes a string for a JSON or XML text value.
+std::string json_escape(const std::string& s);
+std::string xml_escape(const std::string& s);
+
+// --- Figures ---
+struct Visit {
+  double t_s;
+  std::size_t place;   // index into the place names
+};
+// Figure 3: a band per robot, a mark per visit, each Place at its own height.
+std::string events_svg(const std::vector<std::string>& robots, const std::vector<std::vector<Visit>>& visits,
+                       const std::vector<std::string>& places, double duration_s);
+
+// Figure 4: each robot's crumbs in its own localization space, one panel per robot.
+std::string trails_svg(const std::vector<std::string>& robots, const std::vector<std::vector<Vec2>>& crumbs);
+
+// A wall bitmap for the map figure: cells[row * width + col], row 0 at the bottom.
+struct WallGrid {
+  int width = 0, height = 0;
+  double resolution = 0.05;
+  Vec2 origin{0.0, 0.0};
+  std::vector<std::uint8_t> wall;
+};
+struct MarkedPlace {
+  std::string event;
+  Vec2 position;
+  double radius;
+};
+// The map in ground truth, with each robot's path and the Places.
+std::string map_svg(const WallGrid& grid, const std::vector<MarkedPlace>& places, const std::vector<std::string>& robots,
+                    const std::vector<std::vector<Vec2>>& paths);
+
+// Frame divergence: rotation (degrees) of each robot's frame against a reference, over time.
+struct DriftSample {
+  double t_s;
+  double rotation_deg;
+};
+std::string drift_svg(const std::vector<std::string>& robots, const std::vector<std::vector<DriftSample>>& series,
+                      const std::string& reference);
+
+}  // namespace lost::core::report

@@ -1,0 +1,36 @@
+#pragma once
+// What lost-sim writes to --out DIR: summary.json, trips.csv, crumbs.csv,
+// events.svg (Figure 3), trails.svg (Figure 4) and map.svg.
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "lost/core/report.hpp"
+#include "lost/team/team.hpp"
+
+namespace lost::team {
+
+struct RunInfo {
+  std::string scenario;
+  std::string policy;
+  std::uint64_t seed = 0;
+  double loss = 0.0;
+  std::optional<double> drift;
+  double wall_seconds = 0.0;
+  std::optional<double> optimal_trip_s;
+};
+
+std::string summary_json(const Team& team, const core::report::TeamStats& stats, const RunInfo& info);
+std::string trips_csv(const Team& team);
+std::string crumbs_csv(const Team& team);
+std::string events_svg(const Team& team, const sim::Scenario& scenario);
+std::string trails_svg(const Team& team);
+std::string map_svg(const Team& team, const sim::Scenario& scenario);
+
+// Writes every output into dir (created if missing); each file goes through a
+// temporary name and a rename, so a reader never sees half a file. Throws
+// std::runtime_error naming the file on failure.
+void write_outputs(const std::filesystem::path& dir, const Team& team, const sim::Scenario& scenario,
+                   const core::report::TeamStats& stats, const RunInfo& info);
+
+}  // namespace lost::team

@@ -1,0 +1,98 @@
+#pragma once
+// A whole team in one process: N core Agents, N simulated bodies in one World,
+// and the lossy in-memory broadcast between them. The host calls step() once
+// per control period (10 Hz of simulated time) until done().
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lost/core/agent.hpp"
+#include "lost/core/report.hpp"
+#include "lost/sim/scenario.hpp"
+#include "lost/sim/sim_driver.hpp"
+#include "lost/sim/world.hpp"
+#include "lost/team/bus.hpp"
+
+namespace lost::team {
+
+struct TeamOptions {
+  std::size_t robots = 0;                    // 0: the scenario's robots
+  double duration_s = 3 * 3600.0;
+  std::uint64_t seed = 1;
+  std::optional<double> drift_deg_per_min;   // every robot's drift magnitude, keeping its sign
+  double loss = 0.0;                         // per receiver
+  double latency_s = 0.02;
+  double control_period_s = 0.1;
+  double path_sample_s = 2.0;                // ground-truth path samples kept for map.svg
+  core::LostParams lost{};                   // policy lives here
+  core::ControllerParams controller{};
+  core::ReadingParams reading{};
+};
+
+// --robots N: the first N robots of the scenario; beyond those, robots at the
+// last listed start pose, each starting 30 s after the previous, with drift
+// magnitudes cycled from the listed robots and alternating signs.
+// --drift X then sets every magnitude to X, keeping each sign.
+std::vector<sim::ScenarioRobot> team_robots(const sim::Scenario& scenario, std::size_t n,
+                                            std::optional<double> drift_deg_per_min);
+
+// One crumb as dropped, in the robot's frame and in ground truth.
+struct CrumbRecord {
+  std::size_t robot;
+  double t_s;
+  std::string event;
+  double d;
+  core::Vec2 own, truth;
+};
+
+class Team {
+ public:
+  Team(const sim::Scenario& scenario, const TeamOptions& options);
+
+  void step();
+  bool done() const { return world_.time() >= options_.duration_s - 1e-9; }
+  double time() const { return world_.time(); }
+
+  const std::vector<sim::ScenarioRobot>& robots() const { return specs_; }
+  const std::vector<core::report::TripRow>& trips() const { return trips_; }
+  const std::vector<CrumbRecord>& crumbs() const { return crumbs_; }
+  // Ground-truth paths, sampled every path_sample_s.
+  const std::vector<std::vector<core::Vec2>>& paths() const { return paths_; }
+  // Per robot: when it ran and how far it went.
+  std::vector<core::report::RobotLife> lives() const;
+  // Rejected trails by reason, summed over the team.
+  core::RejectCounts rejected() const;
+  std::uint64_t contacts() const;
+  const sim::World& world() const { return world_; }
+  const LossyBroadcast& bus() const { return bus_; }
+  // The Agent of robot i, once it has started.
+  const core::Agent* agent(std::size_t i) const { return members_[i].agent.get(); }
+
+ private:
+  struct Member {
+    std::optional<sim::BodyId> body;
+    std::unique_ptr<sim::SimDriver> driver;
+    std::unique_ptr<core::Agent> agent;
+    std::size_t inbox = 0;
+    double started_s = 0.0;
+    double next_sample_s = 0.0;
+  };
+  void try_start(std::size_t i);
+
+  const sim::Scenario& scenario_;
+  TeamOptions options_;
+  std::vector<sim::ScenarioRobot> specs_;
+  sim::World world_;
+  LossyBroadcast bus_;
+  std::vector<Member> members_;
+  std::vector<core::report::TripRow> trips_;
+  std::vector<CrumbRecord> crumbs_;
+  std::vector<std::vector<core::Vec2>> paths_;
+};
+
+// The physical best for the task: each leg's shortest path over the cruise
+// speed, averaged over the legs of the cycle. Nothing if a leg has no path.
+std::optional<double> optimal_trip_s(const sim::Scenario& scenario, const sim::World& world, double cruise_speed);
+
+}  // namespace lost::team

@@ -1,0 +1,125 @@
+// lost-sim: the whole team in one process, faster than real time.
+//
+//   lost-sim --scenario FILE [--robots N] [--duration 3h] [--seed 1] [--drift DEG_PER_MIN]
+//            [--policy optimistic|pessimistic|none] [--loss P] [--out DIR] [--progress|--no-progress]
+//
+// Writes summary.json, trips.csv, crumbs.csv, events.svg, trails.svg and map.svg
+// to --out (default ./lost-out) and ends stdout with Table I and the efficiency.
+#include <CLI/CLI.hpp>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "lost/common/log.hpp"
+#include "lost/core/units.hpp"
+#include "lost/sim/scenario.hpp"
+#include "lost/team/outputs.hpp"
+#include "lost/team/team.hpp"
+
+namespace {
+
+struct Args {
+  std::string scenario;
+  std::size_t robots = 0;
+  std::string duration = "3h";
+  std::uint64_t seed = 1;
+  std::optional<double> drift;
+  std::string policy = "optimistic";
+  double loss = 0.0;
+  std::string out = "lost-out";
+  std::optional<bool> progress;
+};
+
+int fail(const std::string& message) {
+  std::fprintf(stderr, "lost-sim: error: %s\n", message.c_str());
+  return 2;
+}
+
+void show_progress(const lost::team::Team& team, double wall_s, bool final_line) {
+  const double t = team.time();
+  const int h = static_cast<int>(t) / 3600, m = static_cast<int>(t) / 60 % 60, s = static_cast<int>(t) % 60;
+  std::fprintf(stderr, "\rsim %02d:%02d:%02d  trips %zu  speed-up %.0fx   %s", h, m, s, team.trips().size(),
+               wall_s > 0 ? t / wall_s : 0.0, final_line ? "\n" : "");
+  std::fflush(stderr);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  lost::common::setup_logging("lost-sim", spdlog::level::warn);
+  Args a;
+  CLI::App app{"lost-sim: a LOST robot team in one process, faster than real time"};
+  app.add_option("--scenario", a.scenario, "scenario YAML")->required();
+  app.add_option("--robots", a.robots, "team size (default: the scenario's robots)")->check(CLI::Range(1, 100000));
+  app.add_option("--duration", a.duration, "simulated time: 90s, 20min, 3h")->capture_default_str();
+  app.add_option("--seed", a.seed, "random seed; the same seed gives the same outputs")->capture_default_str();
+  app.add_option("--drift", a.drift, "every robot's heading-drift magnitude (deg/min), keeping its sign")
+      ->check(CLI::Range(0.0, 360.0));
+  app.add_option("--policy", a.policy, "merge policy")
+      ->check(CLI::IsMember({"optimistic", "pessimistic", "none"}))
+      ->capture_default_str();
+  app.add_option("--loss", a.loss, "probability a trail is lost, per receiver")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  app.add_option("--out", a.out, "output folder")->capture_default_str();
+  bool progress_on = false, progress_off = false;
+  auto* on = app.add_flag("--progress", progress_on, "progress line on stderr even when not a terminal");
+  auto* off = app.add_flag("--no-progress", progress_off, "no progress line");
+  on->excludes(off);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return fail(e.what());
+  }
+  if (progress_on) a.progress = true;
+  if (progress_off) a.progress = false;
+  const bool progress = a.progress.value_or(::isatty(STDERR_FILENO) != 0);
+
+  auto duration = lost::core::parse_duration(a.duration);
+  if (!duration) return fail("--duration: " + duration.error().message);
+  auto scenario = lost::sim::load_scenario(a.scenario);
+  if (!scenario) return fail(scenario.error().code.what());
+
+  lost::team::TeamOptions options;
+  options.robots = a.robots;
+  options.duration_s = *duration;
+  options.seed = a.seed;
+  options.drift_deg_per_min = a.drift;
+  options.loss = a.loss;
+  options.lost.policy = *lost::core::merge_policy_from_string(a.policy);
+
+  const auto wall_start = std::chrono::steady_clock::now();
+  auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
+  lost::team::Team team(*scenario, options);
+  double next_progress = 0.5;
+  while (!team.done()) {
+    team.step();
+    if (progress && wall() >= next_progress) {
+      show_progress(team, wall(), false);
+      next_progress = wall() + 0.5;
+    }
+  }
+  if (progress) show_progress(team, wall(), true);
+
+  lost::team::RunInfo info;
+  info.scenario = a.scenario;
+  info.policy = a.policy;
+  info.seed = a.seed;
+  info.loss = a.loss;
+  info.drift = a.drift;
+  info.wall_seconds = wall();
+  info.optimal_trip_s = lost::team::optimal_trip_s(*scenario, team.world(), options.controller.cruise_speed);
+  const auto stats = lost::core::report::team_stats(team.trips(), team.lives(), team.time());
+  try {
+    lost::team::write_outputs(a.out, team, *scenario, stats, info);
+  } catch (const std::exception& e) {
+    return fail(e.what());
+  }
+  std::printf("lost-sim: %zu robots, %s, policy %s, seed %llu: %.0f s simulated in %.2f s (%.0fx)\n", team.robots().size(),
+              a.scenario.c_str(), a.policy.c_str(), static_cast<unsigned long long>(a.seed), team.time(), info.wall_seconds,
+              team.time() / std::max(info.wall_seconds, 1e-9));
+  std::printf("outputs in %s/\n\n%s", a.out.c_str(), lost::core::report::table_i(stats, info.optimal_trip_s).c_str());
+  return 0;
+}

@@ -1,0 +1,153 @@
+#include "lost/team/outputs.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace lost::team {
+
+namespace rep = core::report;
+
+namespace {
+std::string num(double v, int decimals = 3) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+std::string opt(const std::optional<double>& v, int decimals = 3) { return v ? num(*v, decimals) : "null"; }
+std::string quoted(const std::string& s) { return "\"" + rep::json_escape(s) + "\""; }
+// A CSV field: robot and Event names are checked to be plain, but quote anything odd.
+std::string field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+void write_file(const std::filesystem::path& path, const std::string& content) {
+  const auto tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + tmp);
+    out << content;
+    if (!out.flush()) throw std::runtime_error("cannot write " + tmp);
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw std::runtime_error("cannot rename " + tmp + " to " + path.string() + ": " + ec.message());
+}
+}  // namespace
+
+std::string summary_json(const Team& team, const rep::TeamStats& stats, const RunInfo& info) {
+  std::ostringstream j;
+  j << "{\n";
+  j << "  \"scenario\": " << quoted(info.scenario) << ",\n";
+  j << "  \"policy\": " << quoted(info.policy) << ",\n";
+  j << "  \"robots\": " << team.robots().size() << ",\n";
+  j << "  \"seed\": " << info.seed << ",\n";
+  j << "  \"loss\": " << num(info.loss, 3) << ",\n";
+  j << "  \"drift_deg_per_min\": " << opt(info.drift) << ",\n";
+  j << "  \"sim_seconds\": " << num(team.time(), 1) << ",\n";
+  j << "  \"wall_seconds\": " << num(info.wall_seconds, 3) << ",\n";
+  j << "  \"total_trips\": " << stats.total_trips << ",\n";
+  j << "  \"first_trip_s\": " << opt(stats.first_trip_s, 1) << ",\n";
+  j << "  \"mean_trip_s\": " << opt(stats.mean_trip_s, 2) << ",\n";
+  j << "  \"optimal_trip_s\": " << opt(info.optimal_trip_s, 2) << ",\n";
+  std::optional<double> efficiency;
+  if (stats.mean_trip_s && info.optimal_trip_s) efficiency = *info.optimal_trip_s / *stats.mean_trip_s;
+  j << "  \"efficiency\": " << opt(efficiency, 4) << ",\n";
+  j << "  \"trips_per_hour\": [";
+  for (std::size_t h = 0; h < stats.trips_per_hour.size(); ++h) j << (h ? ", " : "") << stats.trips_per_hour[h];
+  j << "],\n";
+  j << "  \"per_robot\": [\n";
+  for (std::size_t i = 0; i < stats.per_robot.size(); ++i) {
+    const auto& r = stats.per_robot[i];
+    j << "    {\"name\": " << quoted(r.name) << ", \"trips\": " << r.trips << ", \"distance_m\": " << num(r.distance_m, 1)
+      << ", \"lifetime_min\": " << num(r.lifetime_min, 2) << "}" << (i + 1 < stats.per_robot.size() ? "," : "") << "\n";
+  }
+  j << "  ],\n";
+  const auto rejected = team.rejected();
+  j << "  \"rejected\": {";
+  for (std::size_t k = 0; k < rejected.size(); ++k)
+    j << (k ? ", " : "") << quoted(std::string(core::to_string(static_cast<core::Reject>(k)))) << ": " << rejected[k];
+  j << "},\n";
+  j << "  \"trails\": {\"sent\": " << team.bus().sent() << ", \"delivered\": " << team.bus().delivered()
+    << ", \"lost\": " << team.bus().lost() << "},\n";
+  j << "  \"contacts\": " << team.contacts() << "\n";
+  j << "}\n";
+  return j.str();
+}
+
+std::string trips_csv(const Team& team) {
+  std::ostringstream out;
+  out << "robot,index,from,to,start_s,end_s,duration_s,distance_m\n";
+  for (const auto& t : team.trips())
+    out << field(t.robot) << ',' << t.index << ',' << field(t.from) << ',' << field(t.to) << ',' << num(t.start_s, 1) << ','
+        << num(t.end_s, 1) << ',' << num(t.duration_s(), 1) << ',' << num(t.distance_m, 2) << '\n';
+  return out.str();
+}
+
+std::string crumbs_csv(const Team& team) {
+  std::ostringstream out;
+  out << "robot,t,event,d,x,y,true_x,true_y\n";
+  for (const auto& c : team.crumbs())
+    out << field(team.robots()[c.robot].name) << ',' << num(c.t_s, 1) << ',' << field(c.event) << ',' << num(c.d, 1) << ','
+        << num(c.own.x()) << ',' << num(c.own.y()) << ',' << num(c.truth.x()) << ',' << num(c.truth.y()) << '\n';
+  return out.str();
+}
+
+namespace {
+std::vector<std::string> names(const Team& team) {
+  std::vector<std::string> out;
+  for (const auto& r : team.robots()) out.push_back(r.name);
+  return out;
+}
+}  // namespace
+
+std::string events_svg(const Team& team, const sim::Scenario& scenario) {
+  // Places in the task's order, the start Event first (plotted low, as in Figure 3).
+  std::vector<std::string> places{scenario.start_event};
+  for (const auto& e : scenario.task)
+    if (std::find(places.begin(), places.end(), e) == places.end()) places.push_back(e);
+  std::vector<std::vector<rep::Visit>> visits(team.robots().size());
+  for (const auto& t : team.trips()) {
+    std::size_t robot = 0;
+    while (robot < team.robots().size() && team.robots()[robot].name != t.robot) ++robot;
+    const auto place = static_cast<std::size_t>(std::find(places.begin(), places.end(), t.to) - places.begin());
+    if (robot < visits.size()) visits[robot].push_back(rep::Visit{t.end_s, place});
+  }
+  return rep::events_svg(names(team), visits, places, team.time());
+}
+
+std::string trails_svg(const Team& team) {
+  std::vector<std::vector<core::Vec2>> crumbs(team.robots().size());
+  for (const auto& c : team.crumbs()) crumbs[c.robot].push_back(c.own);
+  return rep::trails_svg(names(team), crumbs);
+}
+
+std::string map_svg(const Team& team, const sim::Scenario& scenario) {
+  const auto& map = scenario.map;
+  rep::WallGrid grid{map.width(), map.height(), map.resolution(), map.origin(), {}};
+  grid.wall.resize(static_cast<std::size_t>(map.width()) * map.height());
+  for (int r = 0; r < map.height(); ++r)
+    for (int c = 0; c < map.width(); ++c) grid.wall[map.index(c, r)] = map.occupied(c, r) ? 1 : 0;
+  std::vector<rep::MarkedPlace> places;
+  for (const auto& p : scenario.places) places.push_back({p.event, p.position, p.radius});
+  return rep::map_svg(grid, places, names(team), team.paths());
+}
+
+void write_outputs(const std::filesystem::path& dir, const Team& team, const sim::Scenario& scenario,
+                   const rep::TeamStats& stats, const RunInfo& info) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("cannot create " + dir.string() + ": " + ec.message());
+  write_file(dir / "summary.json", summary_json(team, stats, info));
+  write_file(dir / "trips.csv", trips_csv(team));
+  write_file(dir / "crumbs.csv", crumbs_csv(team));
+  write_file(dir / "events.svg", events_svg(team, scenario));
+  write_file(dir / "trails.svg", trails_svg(team));
+  write_file(dir / "map.svg", map_svg(team, scenario));
+}
+
+}  // namespace lost::team

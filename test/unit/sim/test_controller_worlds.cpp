@@ -1,0 +1,109 @@
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "lost/core/controller.hpp"
+#include "lost/core/trail.hpp"
+#include "lost/sim/world.hpp"
+#include "scene.hpp"
+
+using namespace lost;
+using core::Vec2;
+
+namespace {
+// One body in a hand-made world, driven by the core controller. Heading and
+// position come from ground truth: these tests are about behaviour, not drift.
+struct Drive {
+  sim::World world;
+  sim::BodyId body;
+  core::Controller controller{core::ControllerParams{}, 11};
+  core::Trail trail{1.5, 1e9, 10'000};
+  std::vector<float> ranges;
+  double now = 0.0;
+  double max_x = -1e9, max_y = -1e9, min_y = 1e9;
+
+  Drive(sim::OccupancyMap map, core::Pose2 start)
+      : world(std::move(map), {}), body(*world.add_body(start, sim::OdometryError{0.0, 0.0, 0.0})) {}
+
+  void run(double seconds) {
+    for (int i = 0; i < static_cast<int>(seconds * 10); ++i) {
+      world.scan(body, ranges);
+      const core::Pose2& pose = world.true_pose(body);
+      core::ControlInput in;
+      in.now = now;
+      in.heading = pose.theta;
+      in.speed = world.true_speed(body);
+      in.scan = core::ScanView{world.laser_angle_min(), world.laser_increment(), 8.0, ranges};
+      if (auto hint = trail.best_crumb_near(0, pose.position, 1.5)) {
+        in.hint_heading = hint->heading;
+        in.hint_distance = hint->distance;
+      }
+      const auto cmd = controller.step(in);
+      world.command(body, cmd.v, cmd.omega);
+      world.step(0.1);
+      now += 0.1;
+      max_x = std::max(max_x, pose.position.x());
+      max_y = std::max(max_y, pose.position.y());
+      min_y = std::min(min_y, pose.position.y());
+    }
+  }
+  // Crumbs every metre along a polyline, d falling toward its end: a trail to follow.
+  void lay_trail(std::vector<Vec2> line) {
+    double d = 0.0;
+    std::vector<core::Crumb> crumbs;
+    for (std::size_t i = line.size() - 1; i > 0; --i) {
+      const Vec2 a = line[i], b = line[i - 1];
+      const int n = static_cast<int>(std::ceil((b - a).norm()));
+      for (int k = 0; k < n; ++k) crumbs.push_back(core::Crumb{0, a + (b - a) * (double(k) / n), d += 4.0, 0.0, 0.0});
+    }
+    for (const auto& c : crumbs) trail.add_crumb(c);
+  }
+};
+
+// An L: 2 m corridor east from x = 0.5 to 12, then north from y = 1 to 14 (a dead end).
+sim::OccupancyMap l_corridor() { return sim::test::carve(13.0, 15.0, {{0.5, 1.0, 12.0, 3.0}, {10.0, 1.0, 12.0, 14.0}}); }
+// A T: a stem east along y = 10 meets a north-south bar at x = 12.
+sim::OccupancyMap t_junction() { return sim::test::carve(15.0, 21.0, {{0.5, 9.0, 12.0, 11.0}, {12.0, 0.5, 14.0, 20.5}}); }
+}  // namespace
+
+TEST(ControllerWorlds, FollowsACorridorRoundACornerToItsEnd) {
+  Drive drive(l_corridor(), core::Pose2{{2.0, 2.0}, 0.0});
+  drive.run(90.0);
+  EXPECT_GT(drive.max_y, 12.5) << "did not reach the end of the north arm";
+  EXPECT_EQ(drive.world.contacts(drive.body), 0u);
+}
+
+TEST(ControllerWorlds, TakesTheBranchTheHintPointsTo) {
+  for (const bool north : {true, false}) {
+    Drive drive(t_junction(), core::Pose2{{2.0, 10.0}, 0.0});
+    drive.lay_trail({{2.0, 10.0}, {13.0, 10.0}, {13.0, north ? 19.5 : 1.5}});
+    drive.run(80.0);
+    SCOPED_TRACE(north ? "north" : "south");
+    if (north) {
+      EXPECT_GT(drive.max_y, 17.0);
+      EXPECT_GT(drive.min_y, 8.0);   // never went the wrong way
+    } else {
+      EXPECT_LT(drive.min_y, 3.0);
+      EXPECT_LT(drive.max_y, 12.0);
+    }
+    EXPECT_EQ(drive.world.contacts(drive.body), 0u);
+  }
+}
+
+TEST(ControllerWorlds, TurnsRoundAtADeadEnd) {
+  Drive drive(sim::test::carve(13.0, 4.0, {{0.5, 1.0, 12.0, 3.0}}), core::Pose2{{2.0, 2.0}, 0.0});
+  drive.run(60.0);
+  EXPECT_GT(drive.max_x, 10.0);
+  EXPECT_LT(drive.world.true_pose(drive.body).position.x(), 8.0) << "did not come back from the dead end";
+  EXPECT_EQ(drive.world.contacts(drive.body), 0u);
+}
+
+TEST(ControllerWorlds, PanicsAndRecoversWhenBoxedIn) {
+  // Started facing a wall 0.07 m from its edge: Panic turns it away, then it drives on.
+  Drive drive(sim::test::carve(8.0, 4.0, {{0.5, 0.5, 7.5, 3.5}}), core::Pose2{{7.18, 2.0}, 0.0});
+  drive.run(0.3);
+  EXPECT_EQ(drive.controller.state(), core::ControlState::panic);
+  drive.run(20.0);
+  EXPECT_LT(drive.world.true_pose(drive.body).position.x(), 5.0);
+  EXPECT_EQ(drive.world.contacts(drive.body), 0u);
+}
