@@ -7,3 +7,4 @@ function(lost_unit_test name)
 endfunction()
 
 add_subdirectory(unit)
+add_subdirectory(system)

@@ -12,6 +12,7 @@ lost_unit_test(test_sim
   sim/test_map.cpp
   sim/test_world.cpp
   sim/test_scenario.cpp
-  sim/test_controller_worlds.cpp)
-target_link_libraries(test_sim PRIVATE lost::sim_world)
+  sim/test_controller_worlds.cpp
+  sim/test_team.cpp)
+target_link_libraries(test_sim PRIVATE lost::sim_world lost::team)
 target_compile_definitions(test_sim PRIVATE LOST_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy")

@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# System test of the lost-sim process: its command-line contract, its outputs,
+# and reproducibility. Usage: lost_sim_cli.sh LOST_SIM DEPLOY_DIR
+set -euo pipefail
+sim=$1
+deploy=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fails=0
+check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails + 1)); fi; }
+
+# Bad arguments and scenarios: non-zero exit and one clear line.
+for args in "" "--scenario /nonexistent.yaml" "--scenario $deploy/scenarios/office.yaml --duration 3parsecs" \
+            "--scenario $deploy/scenarios/office.yaml --policy greedy" "--scenario $deploy/scenarios/office.yaml --loss 2" \
+            "--scenario $deploy/scenarios/office.yaml --robots 0" "--scenario $deploy/scenarios/office.yaml --bogus"; do
+  set +e
+  "$sim" $args > "$work/out" 2> "$work/err"
+  rc=$?
+  set -e
+  check "rejects '$args' (exit $rc)" "[ $rc -ne 0 ] && [ \$(wc -l < '$work/err') -eq 1 ] && grep -q 'lost-sim: error' '$work/err'"
+done
+printf 'map: nowhere.yaml\n' > "$work/bad.yaml"
+set +e; "$sim" --scenario "$work/bad.yaml" > /dev/null 2> "$work/err"; rc=$?; set -e
+check "a bad scenario names its key" "[ $rc -ne 0 ] && grep -q \"field 'places'\" '$work/err'"
+
+# A short run: 4 robots, 20 simulated minutes, every output written, trips made.
+"$sim" --scenario "$deploy/scenarios/office.yaml" --robots 4 --duration 20min --seed 1 --out "$work/a" > "$work/a.stdout"
+for f in summary.json trips.csv crumbs.csv events.svg trails.svg map.svg; do
+  check "writes $f" "[ -s '$work/a/$f' ]"
+done
+check "stdout ends with Table I and the efficiency" "grep -q 'TABLE I' '$work/a.stdout' && tail -1 '$work/a.stdout' | grep -q '^efficiency: '"
+trips=$(grep -o '"total_trips": [0-9]*' "$work/a/summary.json" | grep -o '[0-9]*$')
+check "completes trips ($trips)" "[ '$trips' -gt 0 ]"
+check "trips.csv has one line per trip" "[ \$((\$(wc -l < '$work/a/trips.csv') - 1)) -eq $trips ]"
+for key in scenario policy robots seed sim_seconds wall_seconds total_trips first_trip_s mean_trip_s optimal_trip_s \
+           efficiency trips_per_hour per_robot rejected; do
+  check "summary.json has $key" "grep -q '\"$key\":' '$work/a/summary.json'"
+done
+for f in events.svg trails.svg map.svg; do
+  check "$f is valid XML/SVG" "xmllint --noout '$work/a/$f'"
+done
+
+# The same seed gives byte-identical outputs, wall_seconds apart.
+"$sim" --scenario "$deploy/scenarios/office.yaml" --robots 4 --duration 20min --seed 1 --out "$work/b" > /dev/null
+for f in trips.csv crumbs.csv events.svg trails.svg map.svg; do
+  check "same seed, same $f" "cmp -s '$work/a/$f' '$work/b/$f'"
+done
+check "same seed, same summary.json but wall_seconds" \
+  "diff <(grep -v wall_seconds '$work/a/summary.json') <(grep -v wall_seconds '$work/b/summary.json') > /dev/null"
+"$sim" --scenario "$deploy/scenarios/office.yaml" --robots 4 --duration 20min --seed 2 --out "$work/c" > /dev/null
+check "another seed, another run" "! cmp -s '$work/a/crumbs.csv' '$work/c/crumbs.csv'"
+
+# Half the trails lost: the team still makes trips.
+"$sim" --scenario "$deploy/scenarios/office.yaml" --robots 4 --duration 30min --loss 0.5 --seed 1 --out "$work/l" > /dev/null
+lost=$(grep -o '"lost": [0-9]*' "$work/l/summary.json" | grep -o '[0-9]*$')
+ltrips=$(grep -o '"total_trips": [0-9]*' "$work/l/summary.json" | grep -o '[0-9]*$')
+check "loss 0.5 loses trails ($lost) and still makes trips ($ltrips)" "[ '$lost' -gt 0 ] && [ '$ltrips' -gt 0 ]"
+
+echo "lost_sim_cli: $fails failed"
+[ "$fails" -eq 0 ]

@@ -1,0 +1,85 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "lost/sim/scenario.hpp"
+#include "lost/team/bus.hpp"
+#include "lost/team/team.hpp"
+
+using namespace lost;
+
+namespace {
+const std::filesystem::path kDeploy = LOST_DEPLOY_DIR;
+
+struct Office {
+  sim::Scenario scenario = sim::load_scenario(kDeploy / "scenarios/office.yaml").value();
+};
+}  // namespace
+
+TEST(TeamRobots, FirstNThenCopiesAtTheLastPoseWithAlternatingDrift) {
+  Office o;
+  const auto two = team::team_robots(o.scenario, 2, std::nullopt);
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_EQ(two[1].name, "bug");
+  const auto seven = team::team_robots(o.scenario, 7, std::nullopt);
+  ASSERT_EQ(seven.size(), 7u);
+  EXPECT_EQ(seven[4].name, "robot5");
+  EXPECT_DOUBLE_EQ(seven[4].start, seven[3].start + 30.0);
+  EXPECT_DOUBLE_EQ(seven[5].start, seven[4].start + 30.0);
+  EXPECT_EQ(seven[4].pose.position, o.scenario.robots.back().pose.position);
+  // Magnitudes cycle through the listed robots (|0.35|, |-1.0|, ...), signs alternate.
+  EXPECT_DOUBLE_EQ(seven[4].odometry.drift_deg_per_min, 0.35);
+  EXPECT_DOUBLE_EQ(seven[5].odometry.drift_deg_per_min, -1.0);
+  EXPECT_DOUBLE_EQ(seven[6].odometry.drift_deg_per_min, 2.0);
+}
+
+TEST(TeamRobots, DriftOverrideKeepsEachSign) {
+  Office o;
+  const auto robots = team::team_robots(o.scenario, 4, 10.0);
+  EXPECT_DOUBLE_EQ(robots[0].odometry.drift_deg_per_min, 10.0);
+  EXPECT_DOUBLE_EQ(robots[1].odometry.drift_deg_per_min, -10.0);   // bug turns the other way
+}
+
+TEST(LossyBroadcast, DeliversAfterLatencyToOthersOnly) {
+  team::LossyBroadcast bus(0.02, 0.0, 1);
+  const auto a = bus.join(), b = bus.join(), c = bus.join();
+  bus.send(a, core::TrailPacket{"a", 1, 0.0, {}, {}}, 10.0);
+  EXPECT_TRUE(bus.deliver(b, 10.01).empty());   // not yet
+  ASSERT_EQ(bus.deliver(b, 10.02).size(), 1u);
+  EXPECT_EQ(bus.deliver(c, 10.1).at(0)->robot, "a");
+  EXPECT_TRUE(bus.deliver(a, 10.1).empty());    // never to the sender
+  EXPECT_TRUE(bus.deliver(b, 10.2).empty());    // once
+}
+
+TEST(LossyBroadcast, LosesAboutPIndependentlyPerReceiver) {
+  team::LossyBroadcast bus(0.0, 0.3, 7);
+  const auto a = bus.join();
+  bus.join();
+  bus.join();
+  for (int i = 0; i < 10'000; ++i) bus.send(a, core::TrailPacket{"a", 0, 0.0, {}, {}}, 0.0);
+  const double lost_share = static_cast<double>(bus.lost()) / 20'000.0;
+  EXPECT_NEAR(lost_share, 0.3, 0.02);
+}
+
+TEST(LoneRobot, AnHourInTheOfficeWithoutCollisionOrBeingStuck) {
+  // One robot explores office.yaml alone for a simulated hour: it never
+  // touches a wall and never stays within 0.5 m of one spot for more than 30 s.
+  Office o;
+  team::TeamOptions options;
+  options.robots = 1;
+  options.duration_s = 3600.0;
+  options.path_sample_s = 1.0;
+  team::Team team(o.scenario, options);
+  while (!team.done()) team.step();
+  EXPECT_EQ(team.contacts(), 0u);
+  const auto& path = team.paths().at(0);
+  ASSERT_GE(path.size(), 3590u);
+  double longest_still = 0.0;
+  for (std::size_t i = 0; i + 31 < path.size(); ++i) {
+    std::size_t j = i;
+    while (j + 1 < path.size() && (path[j + 1] - path[i]).norm() < 0.5) ++j;
+    longest_still = std::max(longest_still, static_cast<double>(j - i));
+  }
+  EXPECT_LE(longest_still, 30.0);
+  EXPECT_GT(team.lives().at(0).distance_m, 0.15 * 3600.0);   // it kept moving, at well over half cruise speed
+}
