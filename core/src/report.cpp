@@ -221,7 +221,7 @@ std::string map_svg(const WallGrid& grid, const std::vector<MarkedPlace>& places
   std::string svg = svg_open(width, height);
   svg += text(width / 2, 20, "Map in ground truth with the team's paths", "middle", 14);
   // Walls as horizontal runs of cells: one rect per run.
-  std::string walls = "<g fill=\"#444\">";
+  std::string walls = "<g fill=\"#444\" shape-rendering=\"crispEdges\">";
   for (int row = 0; row < grid.height; ++row) {
     int col = 0;
     while (col < grid.width) {
