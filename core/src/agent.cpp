@@ -76,15 +76,31 @@ std::optional<double> Agent::TrailMemory::last_visit(double bearing, double ahea
 }
 
 void Agent::experience(EventId e, const Vec2& at, double now) {
+  const LostParams& lp = config_.lost;
   std::vector<PlacePair> moved;   // this robot's Places: before -> after
-  if (config_.lost.reanchor)
-    for (const Place& p : trail_.places()) moved.push_back(PlacePair{p.location, p.event == e ? at : p.location});
+  std::optional<double> previous_visit;
+  for (const Place& p : trail_.places()) {
+    moved.push_back(PlacePair{p.location, p.event == e ? at : p.location});
+    if (p.event == e) previous_visit = p.stamp;
+  }
   trail_.experience(e, at, now);
-  if (moved.size() < 2) return;   // one anchor says nothing about rotation
-  auto t = similarity_from_places(moved, config_.lost.limits);
+  if (moved.size() < 2 || !previous_visit) return;   // one anchor says nothing about rotation
+  auto t = similarity_from_places(moved, lp.limits);
   if (!t) return;                 // an ill-conditioned or implausible change: keep the Trail as it is
-  trail_.transform_all(t.value());
-  ++counters_.reanchors;
+  if (lp.reanchor) {
+    trail_.transform_all(t.value());
+    ++counters_.reanchors;
+  }
+  const double half_cycle = 0.5 * (now - *previous_visit);
+  if (lp.calibrate_drift && half_cycle > 2.0 * lp.crumb_period_s) {
+    // A heading that gains w per second lays each leg rotated by w t, so the
+    // way back is measured turned by (w - estimate) x half_cycle from the way out.
+    const double measured = drift_rate_ + t->rotation / half_cycle;
+    if (std::abs(measured) <= deg_to_rad(lp.max_drift_deg_per_min) / 60.0) {
+      drift_rate_ += lp.drift_gain * (measured - drift_rate_);
+      ++counters_.drift_updates;
+    }
+  }
 }
 
 std::optional<Hint> Agent::read_trail(const Vec2& at, double now) {
@@ -113,6 +129,7 @@ StepOutput Agent::step(const StepInput& in) {
   last_now_ = now;
 
   odometry_.integrate(in.odometry);
+  if (config_.lost.calibrate_drift) odometry_.correct_heading(-drift_rate_ * dt);
   const Pose2& pose = odometry_.pose();
 
   for (const auto& name : in.events) {

@@ -177,7 +177,6 @@ VelocityCommand Controller::step(const ControlInput& in) {
   if (use_hint) {
     state_ = ControlState::follow;
     const double bearing = wrap_angle(*in.hint_heading - in.heading);
-    explore_heading_ = in.heading;   // resume exploring from where following left off
     if (std::abs(bearing) > p_.behind_angle) turning_ = true;
     if (turning_ && std::abs(bearing) < p_.turn_done_angle) turning_ = false;
     if (turning_) {
@@ -185,14 +184,16 @@ VelocityCommand Controller::step(const ControlInput& in) {
       cmd = turn_toward(bearing);
     } else if (std::abs(bearing) < p_.turn_done_angle && free_along(bearing) + 0.3 < in.hint_distance &&
                !nearest_opening(bearing).has_value()) {
-      // Facing the crumb, and something solid lies between: set the hint aside.
+      // Facing the crumb, and something solid lies between: set the hint
+      // aside and go on the way the robot was driving before it turned.
       ignore_hint_until_ = in.now + p_.blocked_hint_s;
-      explore_heading_ = in.heading;
-      cmd = drive_toward(0.0);
-    } else if (auto o = nearest_opening(bearing)) {
-      cmd = drive_toward(steer_within(openings_[*o], bearing));
+      cmd = turn_toward(wrap_angle(explore_heading_ - in.heading));
     } else {
-      cmd = drive_toward(bearing);
+      // Exploring resumes along the way actually driven, never a turn's heading.
+      const auto o = nearest_opening(bearing);
+      const double steer = o ? steer_within(openings_[*o], bearing) : bearing;
+      explore_heading_ = wrap_angle(in.heading + steer);
+      cmd = drive_toward(steer);
     }
   } else {
     state_ = ControlState::explore;

@@ -83,3 +83,33 @@ TEST(LoneRobot, AnHourInTheOfficeWithoutCollisionOrBeingStuck) {
   EXPECT_LE(longest_still, 30.0);
   EXPECT_GT(team.lives().at(0).distance_m, 0.15 * 3600.0);   // it kept moving, at well over half cruise speed
 }
+
+TEST(DriftCalibration, EachRobotLearnsItsOwnHeadingDrift) {
+  // The paper's four robots for an hour: every robot that has shuttled a few
+  // times estimates its systematic drift from its Place revisits, sign
+  // included (Bug turns the other way), to within 0.3 deg/min.
+  Office o;
+  team::TeamOptions options;
+  options.duration_s = 3600.0;
+  team::Team team(o.scenario, options);
+  while (!team.done()) team.step();
+  int calibrated = 0;
+  for (std::size_t i = 0; i < team.robots().size(); ++i) {
+    const core::Agent* agent = team.agent(i);
+    if (agent->counters().drift_updates < 4) continue;
+    const double estimate_deg_per_min = core::rad_to_deg(agent->drift_estimate()) * 60.0;
+    EXPECT_NEAR(estimate_deg_per_min, team.robots()[i].odometry.drift_deg_per_min, 0.3) << team.robots()[i].name;
+    ++calibrated;
+  }
+  EXPECT_GE(calibrated, 2);
+}
+
+TEST(DriftCalibration, OffMeansNoCorrection) {
+  Office o;
+  team::TeamOptions options;
+  options.duration_s = 1200.0;
+  options.lost.calibrate_drift = false;
+  team::Team team(o.scenario, options);
+  while (!team.done()) team.step();
+  for (std::size_t i = 0; i < team.robots().size(); ++i) EXPECT_EQ(team.agent(i)->drift_estimate(), 0.0);
+}

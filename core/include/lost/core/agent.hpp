@@ -18,6 +18,15 @@
 // similarity, exactly as between two robots (II-A.5): the robot treats its
 // past self as a team-mate and carries its whole Trail into the present frame.
 //
+// Drift calibration (LostParams::calibrate_drift): the rotation of that
+// similarity is the robot's heading drift over the interval. In a shuttle
+// between two Places, coming back to a Place after T seconds, the vectors to
+// the other Place were measured half a cycle apart, so the rotation is
+// drift x T/2. The Agent keeps an estimate of its drift rate, corrects it by a
+// share of each new measurement, and takes it out of its odometric heading
+// every step. Its frame then stays put, and what is left between robots is a
+// constant difference of frames: exactly what the Place transform removes.
+//
 // Reading with progress: II-D's lowest-d crumb within r can be one the robot
 // has already passed, where the trail ends (decayed) or turns away; steering
 // to the best crumb left in reach would then climb d, away from the goal.
@@ -90,6 +99,7 @@ struct AgentCounters {
   std::uint64_t events_ignored = 0;    // unknown or not the goal
   std::uint64_t crumbs_decayed = 0;
   std::uint64_t reanchors = 0;         // Trail carried into a moved frame
+  std::uint64_t drift_updates = 0;     // drift-rate measurements taken
   RejectCounts rejected{};
 };
 
@@ -112,6 +122,8 @@ class Agent {
   ControlState state() const { return controller_.state(); }
   const AgentCounters& counters() const { return counters_; }
   const std::optional<Hint>& last_hint() const { return last_hint_; }
+  // The estimated systematic heading drift of this robot's odometry (rad/s).
+  double drift_estimate() const { return drift_rate_; }
   void count_rejection(Reject r) { ++counters_.rejected[static_cast<std::size_t>(r)]; }
 
  private:
@@ -143,6 +155,7 @@ class Agent {
   };
   std::optional<Progress> progress_;   // lowest d reached toward the current goal
   double search_until_ = -1e300;       // exploring without the trail until then
+  double drift_rate_ = 0.0;            // rad/s, taken out of the odometric heading
   TrailMemory memory_{*this};
   std::uint32_t seq_ = 0;
   double last_now_;

@@ -17,6 +17,8 @@ class Odometry {
   explicit Odometry(double wheel_base_m, Pose2 start = {}) : wheel_base_(wheel_base_m), pose_(start) {}
 
   void integrate(const WheelIncrement& inc);
+  // Adds `dtheta` to the heading: a correction for a known systematic drift.
+  void correct_heading(double dtheta) { pose_.theta = wrap_angle(pose_.theta + dtheta); }
 
   const Pose2& pose() const { return pose_; }
   double odometer() const { return odometer_; }   // total |distance| travelled (m)

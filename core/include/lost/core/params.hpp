@@ -36,6 +36,10 @@ struct LostParams {
   bool crumb_per_event = false;     // the paper's future work: one crumb per known Event, not only the last
   bool reanchor = true;             // when an Event moves one of this robot's Places, carry its whole Trail
                                     // through the old-to-new Place similarity (II-C's "transform the local Trail")
+  bool calibrate_drift = true;      // estimate this robot's systematic heading drift from Place revisits
+                                    // and take it out of its odometry (see agent.hpp)
+  double drift_gain = 0.6;          // share of each new drift measurement taken into the estimate
+  double max_drift_deg_per_min = 20.0;  // estimates beyond this are implausible and ignored
   std::size_t max_trail_crumbs = 4'000'000;  // hard bound on one robot's Trail; the oldest go first
   MergePolicy policy = MergePolicy::optimistic;
   TrailLimits limits{};
