@@ -23,6 +23,10 @@ std::string_view to_string(ControlState s) {
 Controller::Controller(ControllerParams params, std::uint32_t seed) : p_(params), rng_(seed) {
   for (double b = -kCandidateMax; b <= kCandidateMax + 1e-9; b += kCandidateStep) candidate_.push_back(b);
   free_.resize(candidate_.size());
+  for (double c : candidate_) {
+    ucos_.push_back(std::cos(c));
+    usin_.push_back(std::sin(c));
+  }
   is_open_.assign(candidate_.size(), false);
   was_open_.assign(candidate_.size(), false);
 }
@@ -42,6 +46,7 @@ void Controller::analyse(const ScanView& scan) {
   }
   px_.clear();
   py_.clear();
+  pa_.clear();
   front_min_ = left_min_ = right_min_ = 1e9;
   left_space_ = right_space_ = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -50,27 +55,34 @@ void Controller::analyse(const ScanView& scan) {
     const double seen = std::isfinite(r) ? std::min(r, scan.range_max) : scan.range_max;
     if (a > 0) left_space_ += seen; else right_space_ += seen;
     if (!std::isfinite(r) || r >= scan.range_max || r <= 0.0) continue;
-    px_.push_back(r * cos_[i]);
-    py_.push_back(r * sin_[i]);
     if (std::abs(a) < deg_to_rad(60.0)) front_min_ = std::min(front_min_, r);
     if (a > deg_to_rad(25.0)) left_min_ = std::min(left_min_, r);
     if (a < -deg_to_rad(25.0)) right_min_ = std::min(right_min_, r);
+    // Openings need no finer than a degree: every other beam of a SICK's half-degree scan.
+    if (i % 2 == 1 && scan.angle_increment < deg_to_rad(0.75)) continue;
+    px_.push_back(r * cos_[i]);
+    py_.push_back(r * sin_[i]);
+    pa_.push_back(a);
   }
   // Free distance along each candidate: how far a corridor of half-width w runs
-  // before a scan point enters it.
+  // before a scan point enters it. A point at range r can only enter the
+  // corridors of candidates within asin(w / r) of its own bearing.
   const double w = p_.body_radius + p_.path_margin;
   const double w2 = w * w;
-  for (std::size_t k = 0; k < candidate_.size(); ++k) {
-    const double ux = std::cos(candidate_[k]), uy = std::sin(candidate_[k]);
-    double best = scan.range_max;
-    for (std::size_t j = 0; j < px_.size(); ++j) {
-      const double along = px_[j] * ux + py_[j] * uy;
-      if (along <= 0.0 || along - w >= best) continue;
-      const double lat = px_[j] * uy - py_[j] * ux;
+  std::fill(free_.begin(), free_.end(), scan.range_max);
+  const auto last = static_cast<long>(candidate_.size()) - 1;
+  for (std::size_t j = 0; j < px_.size(); ++j) {
+    const double r2 = px_[j] * px_[j] + py_[j] * py_[j];
+    const double reach = r2 <= w2 ? std::numbers::pi / 2 : std::asin(w / std::sqrt(r2));
+    const long k0 = std::max(0L, static_cast<long>(std::ceil((pa_[j] - reach + kCandidateMax) / kCandidateStep)));
+    const long k1 = std::min(last, static_cast<long>(std::floor((pa_[j] + reach + kCandidateMax) / kCandidateStep)));
+    for (long k = k0; k <= k1; ++k) {
+      const double along = px_[j] * ucos_[k] + py_[j] * usin_[k];
+      if (along <= 0.0) continue;
+      const double lat = px_[j] * usin_[k] - py_[j] * ucos_[k];
       if (lat * lat >= w2) continue;
-      best = std::min(best, std::max(0.0, along - std::sqrt(w2 - lat * lat)));
+      free_[k] = std::min(free_[k], std::max(0.0, along - std::sqrt(w2 - lat * lat)));
     }
-    free_[k] = best;
   }
   // A direction opens at open_distance and closes only below it less a
   // margin, so openings do not flicker at the threshold.

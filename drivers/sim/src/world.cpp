@@ -313,9 +313,25 @@ void World::scan(BodyId id, std::vector<float>& ranges) {
     }
   });
   if (laser_.range_noise > 0.0) {
-    std::normal_distribution<double> noise(0.0, laser_.range_noise);
-    for (auto& r : ranges)
-      if (r < laser_.range_max) r = static_cast<float>(std::clamp(r + noise(b.rng), 0.0, laser_.range_max - 1e-3));
+    // Range noise is drawn 361 times a scan: a table of normal samples indexed
+    // by a xorshift stream is as good for a sensor and far cheaper than
+    // std::normal_distribution.
+    static const std::vector<float> normal_table = [] {
+      std::mt19937_64 gen(20260101);
+      std::normal_distribution<float> n(0.0f, 1.0f);
+      std::vector<float> t(1 << 16);
+      for (auto& v : t) v = n(gen);
+      return t;
+    }();
+    std::uint64_t x = b.rng() | 1;
+    const auto sigma = static_cast<float>(laser_.range_noise);
+    const auto top = static_cast<float>(laser_.range_max - 1e-3);
+    for (auto& r : ranges) {
+      if (r >= laser_.range_max) continue;
+      x ^= x >> 12; x ^= x << 25; x ^= x >> 27;
+      const float noise = sigma * normal_table[(x * 0x2545F4914F6CDD1DULL) >> 48];
+      r = std::clamp(r + noise, 0.0f, top);
+    }
   }
 }
 

@@ -112,7 +112,8 @@ class Controller {
 
   // Per-scan analysis.
   std::vector<double> cos_, sin_;
-  std::vector<double> px_, py_;            // scan points in the robot frame (returns only)
+  std::vector<double> px_, py_, pa_;       // scan points in the robot frame (returns only) and their bearings
+  std::vector<double> ucos_, usin_;        // candidate directions as unit vectors
   std::vector<double> candidate_;          // candidate bearings
   std::vector<double> free_;               // free distance along each candidate
   std::vector<bool> is_open_, was_open_;   // per candidate, this scan and the last
