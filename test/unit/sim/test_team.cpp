@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 
 #include "lost/sim/scenario.hpp"
@@ -112,4 +113,26 @@ TEST(DriftCalibration, OffMeansNoCorrection) {
   team::Team team(o.scenario, options);
   while (!team.done()) team.step();
   for (std::size_t i = 0; i < team.robots().size(); ++i) EXPECT_EQ(team.agent(i)->drift_estimate(), 0.0);
+}
+
+TEST(Policies, UnderStrongDriftNoneFallsBehindLost) {
+  // 2 deg/min on every robot for two simulated hours, two seeds each. The
+  // earlier system (copy as-is) loses the trail as the frames rotate apart;
+  // LOST keeps it. Measured when written: 100 trips (optimistic) against 45
+  // (none) over both seeds; the test asks for 1.5 x none + 10.
+  Office o;
+  auto trips = [&](core::MergePolicy policy, std::uint64_t seed) {
+    team::TeamOptions options;
+    options.duration_s = 2 * 3600.0;
+    options.drift_deg_per_min = 2.0;
+    options.seed = seed;
+    options.lost.policy = policy;
+    team::Team team(o.scenario, options);
+    while (!team.done()) team.step();
+    return team.trips().size();
+  };
+  const std::size_t lost = trips(core::MergePolicy::optimistic, 1) + trips(core::MergePolicy::optimistic, 2);
+  const std::size_t none = trips(core::MergePolicy::none, 1) + trips(core::MergePolicy::none, 2);
+  std::printf("2 deg/min, 2 h, seeds 1+2: optimistic %zu trips, none %zu trips\n", lost, none);
+  EXPECT_GT(lost, none + none / 2 + 10);
 }
