@@ -156,7 +156,7 @@ VelocityCommand Controller::panic(const ControlInput& in) {
 std::size_t Controller::choose_opening(const ControlInput& in) {
   constexpr double never = -1e18;
   std::vector<double> visited(openings_.size(), never);
-  if (in.memory)
+  if (in.memory && p_.explore_by_memory)
     for (std::size_t i = 0; i < openings_.size(); ++i)
       visited[i] = in.memory->last_visit(0.5 * (openings_[i].lo + openings_[i].hi), p_.explore_look_ahead).value_or(never);
   const double oldest = *std::min_element(visited.begin(), visited.end());
@@ -220,11 +220,9 @@ VelocityCommand Controller::step(const ControlInput& in) {
       state_ = ControlState::turn;
       cmd = turn_toward(bearing);
     } else {
-      // III-D explores at random at intersections. Here the choice uses the
-      // Trail as a memory of where the team has been: take the opening whose
-      // region was visited least recently (never, best), at random among
-      // equals. Rooms are left by the door (its crumbs are the oldest), and
-      // unexplored corridors come first.
+      // III-D explores at random at intersections. Optionally the choice uses
+      // the Trail as a memory of where the team has been: the opening whose
+      // region was visited least recently (never, best), at random among equals.
       const bool new_choice = openings_.size() > last_opening_count_ && openings_.size() >= 2 &&
                               in.now - last_choice_time_ > p_.explore_commit_s;
       if (new_choice) {

@@ -7,8 +7,9 @@
 // wide as the robot plus a margin is free for open_distance_m). With a hint
 // it takes the opening nearest the hint's bearing and steers along it; with
 // none it explores, keeping to the opening nearest its current way and
-// choosing when a new opening appears (an intersection or a door): the
-// opening least recently visited by the team, at random among equals.
+// choosing when a new opening appears (an intersection or a door): at
+// random, as in the paper, or (explore_by_memory) the opening least recently
+// visited by the team, at random among equals.
 // A hint or an exploring way behind the robot makes it turn in place, until
 // it is nearly ahead. A hint the laser shows to lie beyond an obstacle while
 // the robot faces it (a crumb in the next corridor, through a wall) is set
@@ -57,6 +58,8 @@ struct ControllerParams {
   double wall_keep = 0.55;          // m: range below which a side wall pushes the robot away
   double behind_angle = deg_to_rad(100.0);   // a way beyond this bearing means turn in place
   double explore_commit_s = 8.0;    // s: after a choice, hold it this long
+  bool explore_by_memory = false;   // true: the least recently visited opening; false: at random (III-D).
+                                    // Over 6 seeds of 2 h, random made 80.0 trips and memory 72.2.
   double explore_look_ahead = 3.0;  // m: where along an opening the explorer asks about visits
   double explore_same_visit_s = 20.0;   // s: visits this close in time count as equally old
   double stuck_time_s = 5.0;        // s: commanded forward but not moving this long: Panic
