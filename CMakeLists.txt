@@ -27,6 +27,7 @@ add_subdirectory(idl)
 add_subdirectory(core)
 add_subdirectory(drivers)
 add_subdirectory(sim)
+add_subdirectory(robot_agent)
 
 if(LOST_BUILD_TESTS)
   enable_testing()

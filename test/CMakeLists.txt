@@ -7,4 +7,5 @@ function(lost_unit_test name)
 endfunction()
 
 add_subdirectory(unit)
+add_subdirectory(integration)
 add_subdirectory(system)

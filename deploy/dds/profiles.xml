@@ -1,0 +1,119 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<!-- QoS of the LOST topics (../../../shared/DESIGN.md, "Topics and QoS"). Code
+     chooses these by name and holds no QoS of its own. Fast DDS 2.x reads this
+     file from FASTRTPS_DEFAULT_PROFILES_FILE, or from the path an agent's
+     config gives under dds.profiles. -->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <transport_descriptors>
+      <!-- UDP only: for hosts in separate network namespaces on one machine,
+           where shared memory would cross between them. -->
+      <transport_descriptor>
+        <transport_id>lost_udp</transport_id>
+        <type>UDPv4</type>
+      </transport_descriptor>
+    </transport_descriptors>
+
+    <participant profile_name="lost_participant" is_default_profile="true">
+      <rtps>
+        <name>lost</name>
+      </rtps>
+    </participant>
+
+    <participant profile_name="lost_participant_udp">
+      <rtps>
+        <name>lost</name>
+        <userTransports>
+          <transport_id>lost_udp</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+      </rtps>
+    </participant>
+
+    <!-- lost/trail: best-effort, volatile, keep-last 1 (per robot: the topic is keyed). -->
+    <data_writer profile_name="lost_trail_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="lost_trail_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_reader>
+
+    <!-- lost/trip: reliable, transient-local, deep history, so a monitor that
+         restarts gets every trip back. -->
+    <data_writer profile_name="lost_trip_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>5000</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>5000</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>5000</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="lost_trip_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>5000</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+    </data_reader>
+
+    <!-- lost/status: reliable, transient-local, keep-last 1. -->
+    <data_writer profile_name="lost_status_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="lost_status_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+    </data_reader>
+
+    <!-- lost/event: reliable, volatile. -->
+    <data_writer profile_name="lost_event_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="lost_event_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_reader>
+  </profiles>
+</dds>

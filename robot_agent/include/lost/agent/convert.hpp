@@ -1,0 +1,16 @@
+#pragma once
+// The one place where wire types (lost::msg, generated) and core types meet.
+// Conversions copy; they do not validate: core::check_packet does, at the edge.
+#include "lost/core/merge.hpp"
+#include "lost/core/report.hpp"
+#include "lost/msg/lost.h"
+
+namespace lost::agent {
+
+msg::TrailMsg to_msg(const core::TrailPacket& packet);
+core::TrailPacket from_msg(const msg::TrailMsg& m);
+
+msg::TripEvent to_msg(const core::report::TripRow& trip);
+core::report::TripRow from_msg(const msg::TripEvent& m);
+
+}  // namespace lost::agent

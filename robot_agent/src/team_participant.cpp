@@ -1,0 +1,167 @@
+#include "lost/agent/team_participant.hpp"
+
+#include <fastdds/dds/core/condition/WaitSet.hpp>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <memory>
+#include <stdexcept>
+
+#include "lost/msg/lostPubSubTypes.h"
+
+namespace lost::agent {
+
+namespace dds = eprosima::fastdds::dds;
+using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
+
+struct TeamParticipant::Channel {
+  dds::Topic* topic = nullptr;
+  dds::DataWriter* writer = nullptr;
+  dds::DataReader* reader = nullptr;
+};
+
+namespace {
+[[noreturn]] void fail(const std::string& what) { throw std::runtime_error("DDS: " + what); }
+
+template <class T>
+bool take_one(dds::DataReader* reader, T& out) {
+  if (reader == nullptr) return false;
+  dds::SampleInfo info;
+  while (reader->take_next_sample(&out, &info) == ReturnCode::RETCODE_OK)
+    if (info.valid_data) return true;   // skip disposal and unregistration notices
+  return false;
+}
+}  // namespace
+
+TeamParticipant::TeamParticipant(const ParticipantConfig& config, const Endpoints& endpoints) {
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  if (!config.profiles_file.empty() && factory->load_XML_profiles_file(config.profiles_file) != ReturnCode::RETCODE_OK)
+    fail("cannot load QoS profiles from '" + config.profiles_file + "'");
+  dds::DomainParticipantQos pqos;
+  if (factory->get_participant_qos_from_profile(config.participant_profile, pqos) != ReturnCode::RETCODE_OK)
+    fail("no participant profile '" + config.participant_profile + "'");
+  pqos.name(config.name);
+  participant_ = factory->create_participant(static_cast<dds::DomainId_t>(config.domain), pqos);
+  if (participant_ == nullptr) fail("cannot create a participant on domain " + std::to_string(config.domain));
+
+  try {
+    auto register_type = [&](dds::TopicDataType* t) {
+      dds::TypeSupport type(t);
+      if (type.register_type(participant_) != ReturnCode::RETCODE_OK) fail("cannot register type " + type.get_type_name());
+      return type.get_type_name();
+    };
+    const auto trail_type = register_type(new msg::TrailMsgPubSubType());
+    const auto trip_type = register_type(new msg::TripEventPubSubType());
+    const auto status_type = register_type(new msg::AgentStatusPubSubType());
+    const auto event_type = register_type(new msg::TaskEventPubSubType());
+
+    // The team is the partition: teams on one network stay apart.
+    dds::PublisherQos pub_qos = dds::PUBLISHER_QOS_DEFAULT;
+    pub_qos.partition().push_back(config.team.c_str());
+    dds::SubscriberQos sub_qos = dds::SUBSCRIBER_QOS_DEFAULT;
+    sub_qos.partition().push_back(config.team.c_str());
+    publisher_ = participant_->create_publisher(pub_qos);
+    subscriber_ = participant_->create_subscriber(sub_qos);
+    if (publisher_ == nullptr || subscriber_ == nullptr) fail("cannot create publisher or subscriber");
+    waitset_ = new dds::WaitSet();
+
+    auto make = [&](const char* name, const std::string& type, bool want_writer, bool want_reader, const char* writer_profile,
+                    const char* reader_profile) {
+      auto* c = new Channel();
+      c->topic = participant_->create_topic(name, type, dds::TOPIC_QOS_DEFAULT);
+      if (c->topic == nullptr) fail(std::string("cannot create topic ") + name);
+      if (want_writer) {
+        c->writer = publisher_->create_datawriter_with_profile(c->topic, writer_profile);
+        if (c->writer == nullptr) fail(std::string("cannot create a writer on ") + name + " with profile " + writer_profile);
+      }
+      if (want_reader) {
+        c->reader = subscriber_->create_datareader_with_profile(c->topic, reader_profile);
+        if (c->reader == nullptr) fail(std::string("cannot create a reader on ") + name + " with profile " + reader_profile);
+        c->reader->get_statuscondition().set_enabled_statuses(dds::StatusMask::data_available());
+        waitset_->attach_condition(c->reader->get_statuscondition());
+      }
+      return c;
+    };
+    trail_ = make("lost/trail", trail_type, endpoints.trail_writer, endpoints.trail_reader, "lost_trail_writer", "lost_trail_reader");
+    trip_ = make("lost/trip", trip_type, endpoints.trip_writer, endpoints.trip_reader, "lost_trip_writer", "lost_trip_reader");
+    status_ = make("lost/status", status_type, endpoints.status_writer, endpoints.status_reader, "lost_status_writer",
+                   "lost_status_reader");
+    event_ = make("lost/event", event_type, endpoints.event_writer, endpoints.event_reader, "lost_event_writer",
+                  "lost_event_reader");
+  } catch (...) {
+    this->~TeamParticipant();
+    throw;
+  }
+}
+
+TeamParticipant::~TeamParticipant() {
+  for (Channel** c : {&trail_, &trip_, &status_, &event_}) {
+    if (*c == nullptr) continue;
+    if ((*c)->reader) {
+      if (waitset_) waitset_->detach_condition((*c)->reader->get_statuscondition());
+      subscriber_->delete_datareader((*c)->reader);
+    }
+    if ((*c)->writer) publisher_->delete_datawriter((*c)->writer);
+    if ((*c)->topic) participant_->delete_topic((*c)->topic);
+    delete *c;
+    *c = nullptr;
+  }
+  delete waitset_;
+  waitset_ = nullptr;
+  if (participant_) {
+    if (publisher_) participant_->delete_publisher(publisher_);
+    if (subscriber_) participant_->delete_subscriber(subscriber_);
+    publisher_ = nullptr;
+    subscriber_ = nullptr;
+    dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+    participant_ = nullptr;
+  }
+}
+
+bool TeamParticipant::write(const msg::TrailMsg& m) {
+  return trail_->writer && trail_->writer->write(const_cast<msg::TrailMsg*>(&m));
+}
+bool TeamParticipant::write(const msg::TripEvent& m) {
+  return trip_->writer && trip_->writer->write(const_cast<msg::TripEvent*>(&m));
+}
+bool TeamParticipant::write(const msg::AgentStatus& m) {
+  return status_->writer && status_->writer->write(const_cast<msg::AgentStatus*>(&m));
+}
+bool TeamParticipant::write(const msg::TaskEvent& m) {
+  return event_->writer && event_->writer->write(const_cast<msg::TaskEvent*>(&m));
+}
+
+bool TeamParticipant::wait(std::chrono::milliseconds timeout) {
+  dds::ConditionSeq active;
+  const auto seconds = static_cast<int32_t>(timeout.count() / 1000);
+  const auto nanos = static_cast<uint32_t>((timeout.count() % 1000) * 1'000'000);
+  return waitset_->wait(active, eprosima::fastrtps::Duration_t(seconds, nanos)) == ReturnCode::RETCODE_OK;
+}
+
+bool TeamParticipant::take(msg::TrailMsg& out) { return take_one(trail_->reader, out); }
+bool TeamParticipant::take(msg::TripEvent& out) { return take_one(trip_->reader, out); }
+bool TeamParticipant::take(msg::AgentStatus& out) { return take_one(status_->reader, out); }
+bool TeamParticipant::take(msg::TaskEvent& out) { return take_one(event_->reader, out); }
+
+int TeamParticipant::matched_trail_readers() const {
+  if (!trail_->writer) return 0;
+  dds::PublicationMatchedStatus s;
+  trail_->writer->get_publication_matched_status(s);
+  return s.current_count;
+}
+
+int TeamParticipant::matched_trail_writers() const {
+  if (!trail_->reader) return 0;
+  dds::SubscriptionMatchedStatus s;
+  trail_->reader->get_subscription_matched_status(s);
+  return s.current_count;
+}
+
+}  // namespace lost::agent

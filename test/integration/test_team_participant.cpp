@@ -1,0 +1,154 @@
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <thread>
+
+#include "lost/agent/convert.hpp"
+#include "lost/agent/team_participant.hpp"
+#include "lost/core/agent.hpp"
+
+using namespace lost;
+using namespace std::chrono_literals;
+
+namespace {
+// A writer and a reader participant in this process, on a domain of the test's own.
+struct Pair {
+  std::unique_ptr<agent::TeamParticipant> writer, reader;
+  Pair(int domain, const std::string& profile, agent::Endpoints w, agent::Endpoints r) {
+    agent::ParticipantConfig c{domain, "it-team", LOST_DDS_PROFILES, profile, "test"};
+    writer = std::make_unique<agent::TeamParticipant>(c, w);
+    reader = std::make_unique<agent::TeamParticipant>(c, r);
+  }
+  bool matched(std::chrono::seconds limit = 10s) const {
+    const auto until = std::chrono::steady_clock::now() + limit;
+    while (std::chrono::steady_clock::now() < until) {
+      if (writer->matched_trail_readers() > 0 && reader->matched_trail_writers() > 0) return true;
+      std::this_thread::sleep_for(20ms);
+    }
+    return false;
+  }
+  // Takes the next trail within the limit.
+  std::optional<msg::TrailMsg> next_trail(std::chrono::seconds limit = 5s) const {
+    const auto until = std::chrono::steady_clock::now() + limit;
+    msg::TrailMsg m;
+    while (std::chrono::steady_clock::now() < until) {
+      if (reader->take(m)) return m;
+      reader->wait(100ms);
+    }
+    return std::nullopt;
+  }
+};
+
+agent::Endpoints trail_writer() { agent::Endpoints e; e.trail_writer = true; return e; }
+agent::Endpoints trail_reader() { agent::Endpoints e; e.trail_reader = true; return e; }
+
+core::TrailPacket paper_trail(const std::string& robot) {
+  return core::TrailPacket{robot, 7, 201.0, {{"home", {0.0, 0.0}}, {"source", {10.0, 5.0}}}, {{"home", {3.0, 4.0}, 20.0, 201.0}}};
+}
+}  // namespace
+
+class TrailRoundTrip : public ::testing::TestWithParam<std::pair<const char*, int>> {};
+
+TEST_P(TrailRoundTrip, ThroughLostTrail) {
+  const auto [profile, domain] = GetParam();
+  Pair pair(domain, profile, trail_writer(), trail_reader());
+  ASSERT_TRUE(pair.matched()) << "no discovery on domain " << domain << " with " << profile;
+  const core::TrailPacket sent = paper_trail("ant");
+  // Best effort: a sample may be lost, so send until one arrives.
+  std::optional<msg::TrailMsg> got;
+  for (int i = 0; i < 20 && !got; ++i) {
+    ASSERT_TRUE(pair.writer->write(agent::to_msg(sent)));
+    got = pair.next_trail(1s);
+  }
+  ASSERT_TRUE(got);
+  const core::TrailPacket back = agent::from_msg(*got);
+  EXPECT_EQ(back.robot, "ant");
+  EXPECT_EQ(back.seq, 7u);
+  ASSERT_EQ(back.places.size(), 2u);
+  EXPECT_EQ(back.places[1].event, "source");
+  EXPECT_EQ(back.places[1].location, core::Vec2(10.0, 5.0));
+  ASSERT_EQ(back.crumbs.size(), 1u);
+  EXPECT_EQ(back.crumbs[0].location, core::Vec2(3.0, 4.0));
+  EXPECT_DOUBLE_EQ(back.crumbs[0].d, 20.0);
+  EXPECT_DOUBLE_EQ(back.crumbs[0].t, 201.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(EachParticipantProfile, TrailRoundTrip,
+                         ::testing::Values(std::pair{"lost_participant", 61}, std::pair{"lost_participant_udp", 62}),
+                         [](const auto& param_info) { return std::string(param_info.param.first); });
+
+TEST(HostileTrails, AreRejectedCountedAndLeaveTheTrailAsItWas) {
+  Pair pair(63, "lost_participant", trail_writer(), trail_reader());
+  ASSERT_TRUE(pair.matched());
+  core::AgentConfig config;
+  config.name = "bug";
+  config.task = {"source", "home"};
+  core::Agent receiver(config, 0.0);
+
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<std::pair<core::TrailPacket, core::Reject>> hostile;
+  auto spoil = [&](core::Reject why, auto&& f) {
+    core::TrailPacket p = paper_trail("mallory");
+    f(p);
+    hostile.emplace_back(p, why);
+  };
+  spoil(core::Reject::non_finite, [&](core::TrailPacket& p) { p.crumbs[0].location.x() = nan; });
+  spoil(core::Reject::negative_distance, [](core::TrailPacket& p) { p.crumbs[0].d = -5.0; });
+  spoil(core::Reject::unknown_event, [](core::TrailPacket& p) { p.crumbs[0].event = "dock"; });
+  spoil(core::Reject::bad_sender, [](core::TrailPacket& p) { p.robot.clear(); });
+  spoil(core::Reject::duplicate_place, [](core::TrailPacket& p) { p.places[1].event = "home"; });
+  spoil(core::Reject::out_of_range, [](core::TrailPacket& p) { p.crumbs[0].location.y() = 1e9; });
+
+  const std::size_t crumbs_before = receiver.trail().crumb_count();
+  for (const auto& [packet, why] : hostile) {
+    std::optional<msg::TrailMsg> got;
+    for (int i = 0; i < 20 && !got; ++i) {
+      ASSERT_TRUE(pair.writer->write(agent::to_msg(packet)));
+      got = pair.next_trail(1s);
+    }
+    ASSERT_TRUE(got) << core::to_string(why);
+    receiver.receive(agent::from_msg(*got), 1.0);
+    EXPECT_GE(receiver.counters().rejected[static_cast<std::size_t>(why)], 1u) << core::to_string(why);
+    while (pair.reader->take(*got)) {}   // a resend may still be in flight
+  }
+  EXPECT_EQ(receiver.trail().crumb_count(), crumbs_before);
+  EXPECT_EQ(receiver.counters().trails_merged, 0u);
+  ASSERT_EQ(receiver.trail().places().size(), 1u);   // only its own home, where it started
+  EXPECT_EQ(receiver.trail().places()[0].location, core::Vec2(0.0, 0.0));
+}
+
+TEST(TripHistory, ALateReaderGetsEveryTripBack) {
+  // lost/trip is reliable and transient-local: a monitor that starts late still gets the trips.
+  agent::Endpoints w;
+  w.trip_writer = true;
+  agent::ParticipantConfig c{64, "it-team", LOST_DDS_PROFILES, "lost_participant", "agent"};
+  agent::TeamParticipant writer(c, w);
+  for (std::uint32_t i = 0; i < 5; ++i)
+    ASSERT_TRUE(writer.write(agent::to_msg(core::report::TripRow{"ant", i, "home", "source", 10.0 * i, 10.0 * i + 9, 31.0})));
+  agent::Endpoints r;
+  r.trip_reader = true;
+  agent::TeamParticipant late(c, r);
+  std::vector<std::uint32_t> indices;
+  const auto until = std::chrono::steady_clock::now() + 10s;
+  msg::TripEvent m;
+  while (indices.size() < 5 && std::chrono::steady_clock::now() < until) {
+    while (late.take(m)) indices.push_back(m.index());
+    late.wait(100ms);
+  }
+  EXPECT_EQ(indices, (std::vector<std::uint32_t>{0, 1, 2, 3, 4}));
+}
+
+TEST(TeamParticipant, BadProfilesFailWithAMessage) {
+  agent::ParticipantConfig c{65, "it-team", "/nonexistent/profiles.xml", "lost_participant", "x"};
+  try {
+    agent::TeamParticipant p(c, trail_writer());
+    FAIL() << "constructed with a missing profiles file";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/profiles.xml"), std::string::npos) << e.what();
+  }
+  agent::ParticipantConfig bad_profile{65, "it-team", LOST_DDS_PROFILES, "no_such_profile", "x"};
+  EXPECT_THROW(agent::TeamParticipant(bad_profile, trail_writer()), std::runtime_error);
+}
