@@ -3,3 +3,14 @@ add_library(lost_agent_dds STATIC src/convert.cpp src/team_participant.cpp)
 add_library(lost::agent_dds ALIAS lost_agent_dds)
 target_include_directories(lost_agent_dds PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(lost_agent_dds PUBLIC lost::idl lost::core PRIVATE $<BUILD_INTERFACE:lost::warnings>)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
+
+add_library(lost_agent_node STATIC src/agent_config.cpp src/agent_node.cpp)
+add_library(lost::agent_node ALIAS lost_agent_node)
+target_link_libraries(lost_agent_node PUBLIC lost::agent_dds lost::sim_world lost::common
+                      PRIVATE yaml-cpp PkgConfig::SYSTEMD $<BUILD_INTERFACE:lost::warnings>)
+
+add_executable(lost-agent src/main.cpp)
+target_link_libraries(lost-agent PRIVATE lost::agent_node CLI11::CLI11 lost::warnings)

@@ -2,3 +2,11 @@
 add_test(NAME system.lost_sim_cli
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lost_sim_cli.sh $<TARGET_FILE:lost-sim> ${PROJECT_SOURCE_DIR}/deploy)
 set_tests_properties(system.lost_sim_cli PROPERTIES LABELS system TIMEOUT 600)
+
+add_executable(trip_listener trip_listener.cpp)
+target_link_libraries(trip_listener PRIVATE lost::agent_dds CLI11::CLI11 lost::warnings)
+
+add_test(NAME system.agents_team
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/agents_team.sh $<TARGET_FILE:lost-agent> $<TARGET_FILE:trip_listener>
+                 ${PROJECT_SOURCE_DIR}/deploy 71)
+set_tests_properties(system.agents_team PROPERTIES LABELS system TIMEOUT 1200)

@@ -1,0 +1,57 @@
+#pragma once
+// The agent config file (YAML). Every key, with its default:
+//
+//   name: bug                    required; the robot's name, 1-32 characters
+//   team: lost                   the DDS partition; teams on one network stay apart
+//   domain: 0                    DDS domain id, 0-232
+//   driver:
+//     kind: sim                  sim (a ROS 2 bridge later)
+//     scenario: FILE             sim: required; relative to this file
+//     robot: NAME                sim: which robot of the scenario this body is (default: name)
+//     time_scale: 1.0            sim: robot time runs this many times faster than wall time (0.01-1000)
+//     epoch: 0                   sim: shared wall-clock epoch (s since 1970) of the team's clock; 0 = now
+//   lost: {crumb_period_s: 4, decay_s: 240, read_radius_m: 1.5, policy: optimistic,
+//          reanchor: true, calibrate_drift: true}
+//   dds:
+//     profiles: ../dds/profiles.xml   QoS profiles, relative to this file (default: Fast DDS's own lookup)
+//     participant_profile: lost_participant
+//   log: {level: info}           trace, debug, info, warn, error, critical, off
+//   max_trails_per_s: 2          per sender, in robot time: beyond this a sender is throttled
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "lost/core/agent.hpp"
+#include "lost/core/expected.hpp"
+#include "lost/sim/map.hpp"
+
+namespace lost::agent {
+
+struct AgentFileConfig {
+  std::filesystem::path file;
+  std::string name;
+  std::string team = "lost";
+  int domain = 0;
+  std::string driver_kind = "sim";
+  std::filesystem::path scenario;
+  std::string robot;
+  double time_scale = 1.0;
+  double epoch = 0.0;
+  core::LostParams lost{};
+  std::filesystem::path profiles;
+  std::string participant_profile = "lost_participant";
+  std::string log_level = "info";
+  double max_trails_per_s = 2.0;
+};
+
+// Command-line values that override the file.
+struct Overrides {
+  std::optional<std::string> name;
+  std::optional<int> domain;
+  std::optional<std::string> log_level;
+};
+
+core::Expected<AgentFileConfig, sim::FileError> load_agent_config(const std::filesystem::path& path,
+                                                                  const Overrides& overrides = {});
+
+}  // namespace lost::agent

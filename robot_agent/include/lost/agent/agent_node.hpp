@@ -1,0 +1,108 @@
+#pragma once
+// lost-agent's one role: a robot on the team. It owns the Driver, the core
+// Agent (the same code lost-sim runs) and the team participant.
+//
+//   AgentNode node(config);   // throws std::runtime_error with a message on failure
+//   node.run();               // blocks: the control loop, 10 Hz of robot time
+//   node.stop();              // from another thread (main's signal wait): run() returns
+//
+// Threads: run() is the control thread and the only one that touches the
+// Agent and the Driver. A reader thread waits on the DDS WaitSet, takes
+// samples, drops the robot's own echo, throttles each sender to
+// max_trails_per_s of robot time, and hands trails and Events over through
+// bounded queues (the oldest go first when full, counted). The control loop
+// never waits on the network.
+#include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "lost/agent/agent_config.hpp"
+#include "lost/agent/team_participant.hpp"
+#include "lost/core/agent.hpp"
+#include "lost/drivers/driver.hpp"
+#include "lost/sim/scenario.hpp"
+
+namespace lost::agent {
+
+// A bounded FIFO between threads: the oldest item goes when it is full.
+template <class T>
+class BoundedQueue {
+ public:
+  explicit BoundedQueue(std::size_t capacity) : capacity_(capacity) {}
+  void push(T item) {
+    std::lock_guard lock(mutex_);
+    if (items_.size() == capacity_) {
+      items_.pop_front();
+      ++dropped_;
+    }
+    items_.push_back(std::move(item));
+  }
+  std::vector<T> drain() {
+    std::lock_guard lock(mutex_);
+    std::vector<T> out(std::make_move_iterator(items_.begin()), std::make_move_iterator(items_.end()));
+    items_.clear();
+    return out;
+  }
+  std::uint64_t dropped() const {
+    std::lock_guard lock(mutex_);
+    return dropped_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::deque<T> items_;
+  std::size_t capacity_;
+  std::uint64_t dropped_ = 0;
+};
+
+// A token bucket per sender, in robot time: `rate` per second, bursts of `burst`.
+class SenderThrottle {
+ public:
+  SenderThrottle(double rate, double burst, std::size_t max_senders) : rate_(rate), burst_(burst), max_senders_(max_senders) {}
+  bool admit(const std::string& sender, double now);
+
+ private:
+  struct Bucket {
+    double tokens, last;
+  };
+  double rate_, burst_;
+  std::size_t max_senders_;
+  std::map<std::string, Bucket> buckets_;
+};
+
+class AgentNode {
+ public:
+  explicit AgentNode(const AgentFileConfig& config);
+  ~AgentNode();
+
+  void run();
+  void stop();
+  double robot_time() const;
+
+ private:
+  void read_network();
+  void publish_status(double now);
+
+  AgentFileConfig config_;
+  std::chrono::steady_clock::time_point wall_start_;
+  double clock_offset_;                      // robot time at wall_start_
+  sim::Scenario scenario_;
+  std::unique_ptr<drivers::Driver> driver_;
+  std::unique_ptr<core::Agent> agent_;
+  std::unique_ptr<TeamParticipant> dds_;
+  BoundedQueue<core::TrailPacket> trails_{1024};
+  BoundedQueue<std::string> events_{64};
+  SenderThrottle throttle_;
+  std::atomic<std::uint64_t> throttled_{0};
+  std::atomic<bool> running_{false};
+  std::mutex stop_mutex_;
+  std::condition_variable stop_cv_;
+  std::thread reader_;
+};
+
+}  // namespace lost::agent

@@ -1,0 +1,117 @@
+#include "lost/agent/agent_config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace lost::agent {
+
+namespace {
+struct KeyError {
+  std::string field, message;
+};
+
+void only_keys(const YAML::Node& node, const std::string& where, std::initializer_list<const char*> keys) {
+  if (!node.IsMap()) throw KeyError{where, "expected a mapping"};
+  for (const auto& kv : node) {
+    const auto key = kv.first.as<std::string>();
+    if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; }))
+      throw KeyError{where.empty() ? key : where + "." + key, "unknown key"};
+  }
+}
+
+template <class T>
+T get(const YAML::Node& node, const char* key, const std::string& where, T fallback) {
+  const std::string field = where.empty() ? key : where + "." + key;
+  const YAML::Node n = node[key];
+  if (!n) return fallback;
+  try {
+    return n.as<T>();
+  } catch (const YAML::Exception&) {
+    throw KeyError{field, "has the wrong type"};
+  }
+}
+
+double number(const YAML::Node& node, const char* key, const std::string& where, double fallback, double lo, double hi) {
+  const double v = get<double>(node, key, where, fallback);
+  if (!std::isfinite(v) || v < lo || v > hi)
+    throw KeyError{where.empty() ? key : where + "." + key,
+                   "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]"};
+  return v;
+}
+
+std::filesystem::path relative_to(const std::filesystem::path& file, const std::string& p) {
+  std::filesystem::path path(p);
+  return path.is_relative() ? file.parent_path() / path : path;
+}
+}  // namespace
+
+core::Expected<AgentFileConfig, sim::FileError> load_agent_config(const std::filesystem::path& path,
+                                                                  const Overrides& overrides) {
+  auto fail = [&](std::string field, std::string message) {
+    return core::Error<sim::FileError>{sim::FileError{path.string(), std::move(field), std::move(message)}, {}};
+  };
+  YAML::Node doc;
+  try {
+    doc = YAML::LoadFile(path.string());
+  } catch (const YAML::BadFile&) {
+    return fail("", "cannot open the config file");
+  } catch (const YAML::Exception& e) {
+    return fail("", std::string("not valid YAML: ") + e.what());
+  }
+  AgentFileConfig c;
+  c.file = path;
+  try {
+    only_keys(doc, "", {"name", "team", "domain", "driver", "lost", "dds", "log", "max_trails_per_s"});
+    c.name = get<std::string>(doc, "name", "", "");
+    c.team = get<std::string>(doc, "team", "", c.team);
+    c.domain = static_cast<int>(number(doc, "domain", "", 0, 0, 232));
+    c.max_trails_per_s = number(doc, "max_trails_per_s", "", c.max_trails_per_s, 0.01, 1000);
+    if (const YAML::Node d = doc["driver"]) {
+      only_keys(d, "driver", {"kind", "scenario", "robot", "time_scale", "epoch"});
+      c.driver_kind = get<std::string>(d, "kind", "driver", c.driver_kind);
+      if (c.driver_kind != "sim") throw KeyError{"driver.kind", "'" + c.driver_kind + "' is not a driver (sim)"};
+      if (d["scenario"]) c.scenario = relative_to(path, get<std::string>(d, "scenario", "driver", ""));
+      c.robot = get<std::string>(d, "robot", "driver", "");
+      c.time_scale = number(d, "time_scale", "driver", 1.0, 0.01, 1000.0);
+      c.epoch = number(d, "epoch", "driver", 0.0, 0.0, 1e11);
+    }
+    if (c.driver_kind == "sim" && c.scenario.empty()) throw KeyError{"driver.scenario", "missing (the sim driver needs a scenario)"};
+    if (const YAML::Node l = doc["lost"]) {
+      only_keys(l, "lost", {"crumb_period_s", "decay_s", "read_radius_m", "policy", "reanchor", "calibrate_drift"});
+      c.lost.crumb_period_s = number(l, "crumb_period_s", "lost", c.lost.crumb_period_s, 0.1, 3600);
+      c.lost.decay_s = number(l, "decay_s", "lost", c.lost.decay_s, 1, 86400);
+      c.lost.read_radius_m = number(l, "read_radius_m", "lost", c.lost.read_radius_m, 0.1, 100);
+      const auto policy = get<std::string>(l, "policy", "lost", "optimistic");
+      const auto parsed = core::merge_policy_from_string(policy);
+      if (!parsed) throw KeyError{"lost.policy", "'" + policy + "' is not optimistic, pessimistic or none"};
+      c.lost.policy = *parsed;
+      c.lost.reanchor = get<bool>(l, "reanchor", "lost", c.lost.reanchor);
+      c.lost.calibrate_drift = get<bool>(l, "calibrate_drift", "lost", c.lost.calibrate_drift);
+    }
+    if (const YAML::Node d = doc["dds"]) {
+      only_keys(d, "dds", {"profiles", "participant_profile"});
+      if (d["profiles"]) c.profiles = relative_to(path, get<std::string>(d, "profiles", "dds", ""));
+      c.participant_profile = get<std::string>(d, "participant_profile", "dds", c.participant_profile);
+    }
+    if (const YAML::Node l = doc["log"]) {
+      only_keys(l, "log", {"level"});
+      c.log_level = get<std::string>(l, "level", "log", c.log_level);
+    }
+  } catch (const KeyError& e) {
+    return fail(e.field, e.message);
+  } catch (const YAML::Exception& e) {
+    return fail("", std::string("malformed: ") + e.what());
+  }
+  if (overrides.name) c.name = *overrides.name;
+  if (overrides.domain) c.domain = *overrides.domain;
+  if (overrides.log_level) c.log_level = *overrides.log_level;
+  if (c.name.empty() || c.name.size() > 32) return fail("name", "required, 1 to 32 characters");
+  if (c.team.empty() || c.team.size() > 64) return fail("team", "must be 1 to 64 characters");
+  if (c.domain < 0 || c.domain > 232) return fail("domain", "must be in [0, 232]");
+  if (c.robot.empty()) c.robot = c.name;
+  return c;
+}
+
+}  // namespace lost::agent

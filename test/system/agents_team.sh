@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# System test: four lost-agent processes on office.yaml at time scale 20, on
+# this test's own DDS domain, share trails and make trips, seen by a test
+# subscriber on lost/trip. kill -9 one agent: the other three keep making
+# trips. Restart it: it makes trips again. Every wait is bounded; every
+# process started is stopped, whatever happens.
+# Usage: agents_team.sh LOST_AGENT TRIP_LISTENER DEPLOY_DIR DOMAIN
+set -euo pipefail
+agent=$1 listener=$2 deploy=$(cd "$3" && pwd) domain=$4
+work=$(mktemp -d)
+pids=()
+cleanup() {
+  if [ "${fails:-0}" -ne 0 ]; then
+    for f in "$work"/*.log; do echo "--- $f"; tail -20 "$f"; done
+  fi
+  for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null || true; done
+  sleep 1
+  for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null || true; done
+  rm -rf "$work"
+}
+trap cleanup EXIT
+epoch=$(date +%s)
+for r in tanis bug fly ant; do
+  cat > "$work/$r.yaml" <<YAML
+name: $r
+team: system-test-$domain
+domain: $domain
+driver: {kind: sim, scenario: $deploy/scenarios/office.yaml, time_scale: 20, epoch: $epoch}
+dds: {profiles: $deploy/dds/profiles.xml}
+log: {level: warn}
+YAML
+done
+"$listener" --domain "$domain" --team "system-test-$domain" --profiles "$deploy/dds/profiles.xml" --seconds 600 > "$work/trips" &
+pids+=($!)
+declare -A agent_pid
+for r in tanis bug fly ant; do
+  "$agent" --config "$work/$r.yaml" 2> "$work/$r.log" &
+  agent_pid[$r]=$!
+  pids+=($!)
+done
+
+trips() { wc -l < "$work/trips"; }
+trips_of() { grep -c "^$1 " "$work/trips" || true; }
+wait_for() {   # wait_for SECONDS CONDITION...
+  local limit=$1; shift
+  for _ in $(seq 1 "$limit"); do eval "$*" && return 0; sleep 1; done
+  return 1
+}
+fails=0
+check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails + 1)); fi; }
+
+check "the team makes trips (3 within 240 s)" "wait_for ${FIRST_WAIT:-240} '[ \$(trips) -ge 3 ]'"
+[ "$fails" -eq 0 ] || exit 1
+echo "trips so far: $(trips)"
+
+kill -KILL "${agent_pid[ant]}"
+before=$(trips)
+ant_before=$(trips_of ant)
+check "after kill -9 of ant the other three keep making trips" "wait_for 240 '[ \$(trips) -ge \$((before + 3)) ]'"
+check "a killed agent makes no trips" "[ \$(trips_of ant) -eq $ant_before ]"
+
+"$agent" --config "$work/ant.yaml" 2> "$work/ant2.log" &
+agent_pid[ant]=$!
+pids+=($!)
+check "restarted, ant makes trips again" "wait_for 300 '[ \$(trips_of ant) -gt $ant_before ]'"
+
+# SIGTERM stops an agent cleanly: exit 0.
+for r in tanis bug fly; do kill -TERM "${agent_pid[$r]}"; done
+for r in tanis bug fly; do
+  rc=0
+  wait "${agent_pid[$r]}" || rc=$?
+  check "$r stops on SIGTERM with exit 0 (got $rc)" "[ $rc -eq 0 ]"
+done
+echo "trips: $(trips) ($(cut -d' ' -f1 "$work/trips" | sort | uniq -c | tr '\n' ' '))"
+echo "agents_team: $fails failed"
+[ "$fails" -eq 0 ]
