@@ -16,3 +16,6 @@ lost_unit_test(test_sim
   sim/test_team.cpp)
 target_link_libraries(test_sim PRIVATE lost::sim_world lost::team)
 target_compile_definitions(test_sim PRIVATE LOST_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy")
+
+lost_unit_test(test_agent agent/test_agent_config.cpp)
+target_link_libraries(test_agent PRIVATE lost::agent_node)

@@ -1,0 +1,114 @@
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "lost/agent/agent_node.hpp"
+#include "lost/agent/convert.hpp"
+
+using namespace lost;
+using namespace std::chrono_literals;
+
+namespace {
+// An AgentNode running in a thread at time scale 20, and a tool participant
+// on the same domain and team that talks to it.
+struct RunningAgent {
+  agent::AgentFileConfig config;
+  std::unique_ptr<agent::AgentNode> node;
+  std::unique_ptr<agent::TeamParticipant> tool;
+  std::thread thread;
+
+  explicit RunningAgent(int domain) {
+    config.name = "ant";
+    config.team = "node-test";
+    config.domain = domain;
+    config.scenario = LOST_DEPLOY_DIR "/scenarios/office.yaml";
+    config.robot = "ant";
+    config.time_scale = 20.0;
+    config.profiles = LOST_DEPLOY_DIR "/dds/profiles.xml";
+    node = std::make_unique<agent::AgentNode>(config);
+    agent::Endpoints e;
+    e.event_writer = e.trail_writer = e.trip_reader = e.status_reader = true;
+    tool = std::make_unique<agent::TeamParticipant>(
+        agent::ParticipantConfig{domain, "node-test", config.profiles.string(), "lost_participant", "tool"}, e);
+    thread = std::thread([this] { node->run(); });
+  }
+  ~RunningAgent() {
+    node->stop();
+    thread.join();
+  }
+  template <class T, class Pred>
+  std::optional<T> wait_for(Pred pred, std::chrono::seconds limit) {
+    const auto until = std::chrono::steady_clock::now() + limit;
+    T m;
+    while (std::chrono::steady_clock::now() < until) {
+      while (tool->take(m))
+        if (pred(m)) return m;
+      tool->wait(100ms);
+    }
+    return std::nullopt;
+  }
+};
+}  // namespace
+
+TEST(AgentNode, AnEventFromOutsideCompletesATripPublishedOnLostTrip) {
+  RunningAgent a(66);
+  std::this_thread::sleep_for(1s);   // discovery
+  // An Event addressed to another robot is not this one's: no trip.
+  msg::TaskEvent give;
+  give.robot("bug");
+  give.event("source");
+  ASSERT_TRUE(a.tool->write(give));
+  EXPECT_FALSE(a.wait_for<msg::TripEvent>([](const msg::TripEvent&) { return true; }, 2s));
+  // The operator gives ant resource: its goal (source) is experienced and a trip ends.
+  give.robot("ant");
+  std::optional<msg::TripEvent> trip;
+  for (int i = 0; i < 10 && !trip; ++i) {
+    ASSERT_TRUE(a.tool->write(give));
+    trip = a.wait_for<msg::TripEvent>([](const msg::TripEvent& t) { return t.robot().to_string() == "ant"; }, 1s);
+  }
+  ASSERT_TRUE(trip);
+  EXPECT_EQ(trip->index(), 0u);
+  EXPECT_EQ(trip->from_event().to_string(), "home");
+  EXPECT_EQ(trip->to_event().to_string(), "source");
+}
+
+TEST(AgentNode, PublishesStatusAndThrottlesAFloodingSender) {
+  RunningAgent a(67);
+  std::this_thread::sleep_for(1s);
+  // One sender at 1 kHz for 2 s of wall time (40 s of robot time), against a
+  // limit of 2 a robot second. lost/trail keeps the last sample per sender, so
+  // DDS already collapses what the reader does not take in time; what the
+  // reader does take beyond the rate is throttled and counted.
+  core::TrailPacket flood{"mallory", 0, 0.0, {{"home", {0.0, 0.0}}}, {{"home", {1.0, 0.0}, 2.0, 0.0}}};
+  for (std::uint32_t i = 0; i < 2000; ++i) {
+    flood.seq = i;
+    a.tool->write(agent::to_msg(flood));
+    std::this_thread::sleep_for(1ms);
+  }
+  auto status = a.wait_for<msg::AgentStatus>(
+      [](const msg::AgentStatus& s) {
+        for (const auto& r : s.rejected())
+          if (r.reason().to_string() == "throttled" && r.count() >= 20) return true;
+        return false;
+      },
+      15s);
+  ASSERT_TRUE(status) << "no status showing the flood throttled";
+  EXPECT_EQ(status->robot().to_string(), "ant");
+  EXPECT_EQ(status->goal().to_string(), "source");
+  EXPECT_GE(status->places().size(), 1u);
+  EXPECT_GE(status->trails_received(), 1u);
+  EXPECT_LE(status->trails_received(), 5u + 2u * 60u);   // at most a burst plus the rate reached the Agent
+}
+
+TEST(AgentNode, AMissingScenarioFailsWithTheFileName) {
+  agent::AgentFileConfig c;
+  c.name = "ant";
+  c.scenario = "/nonexistent/scenario.yaml";
+  try {
+    agent::AgentNode node(c);
+    FAIL() << "constructed without a scenario";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/scenario.yaml"), std::string::npos) << e.what();
+  }
+}

@@ -1,0 +1,102 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "lost/agent/agent_config.hpp"
+#include "lost/agent/agent_node.hpp"
+
+using namespace lost::agent;
+namespace fs = std::filesystem;
+
+namespace {
+struct ConfigFile {
+  fs::path path;
+  explicit ConfigFile(const std::string& body) {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = std::string(info->test_suite_name()) + "_" + info->name();
+    for (char& c : name)
+      if (c == '/') c = '_';
+    path = fs::temp_directory_path() / ("lost_agent_cfg_" + std::to_string(::getpid()) + "_" + name + ".yaml");
+    std::ofstream(path) << body;
+  }
+  ~ConfigFile() { fs::remove(path); }
+};
+const char* kGood =
+    "name: bug\nteam: office-demo\ndomain: 3\n"
+    "driver: {kind: sim, scenario: ../scenarios/office.yaml, robot: bug, time_scale: 20, epoch: 0}\n"
+    "lost: {crumb_period_s: 4, decay_s: 240, read_radius_m: 1.5, policy: pessimistic}\n"
+    "dds: {profiles: ../dds/profiles.xml}\nlog: {level: warn}\n";
+}  // namespace
+
+TEST(AgentConfigFile, LoadsEveryKeyResolvingPathsAgainstTheFile) {
+  ConfigFile f(kGood);
+  auto c = load_agent_config(f.path);
+  ASSERT_TRUE(c) << c.error().code.what();
+  EXPECT_EQ(c->name, "bug");
+  EXPECT_EQ(c->team, "office-demo");
+  EXPECT_EQ(c->domain, 3);
+  EXPECT_DOUBLE_EQ(c->time_scale, 20.0);
+  EXPECT_EQ(c->lost.policy, lost::core::MergePolicy::pessimistic);
+  EXPECT_EQ(c->scenario, f.path.parent_path() / "../scenarios/office.yaml");
+  EXPECT_EQ(c->profiles, f.path.parent_path() / "../dds/profiles.xml");
+  EXPECT_EQ(c->log_level, "warn");
+}
+
+TEST(AgentConfigFile, FlagsOverrideTheFile) {
+  ConfigFile f(kGood);
+  auto c = load_agent_config(f.path, Overrides{std::string("ant"), 9, std::string("debug")});
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->name, "ant");
+  EXPECT_EQ(c->robot, "bug");   // the file names the body
+  EXPECT_EQ(c->domain, 9);
+  EXPECT_EQ(c->log_level, "debug");
+}
+
+struct BadConfig {
+  const char* name;
+  std::string body;
+  const char* field;
+};
+class AgentConfigRejects : public ::testing::TestWithParam<BadConfig> {};
+
+TEST_P(AgentConfigRejects, NamingTheKey) {
+  ConfigFile f(GetParam().body);
+  auto c = load_agent_config(f.path);
+  ASSERT_FALSE(c);
+  EXPECT_EQ(c.error().code.field, GetParam().field) << c.error().code.what();
+  EXPECT_NE(c.error().code.what().find(f.path.string()), std::string::npos);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Mistakes, AgentConfigRejects,
+    ::testing::Values(BadConfig{"no_name", "driver: {scenario: s.yaml}\n", "name"},
+                      BadConfig{"unknown_key", std::string(kGood) + "colour: red\n", "colour"},
+                      BadConfig{"unknown_lost_key", "name: a\ndriver: {scenario: s.yaml}\nlost: {speed: 3}\n", "lost.speed"},
+                      BadConfig{"bad_policy", "name: a\ndriver: {scenario: s.yaml}\nlost: {policy: greedy}\n", "lost.policy"},
+                      BadConfig{"bad_domain", "name: a\ndomain: 900\ndriver: {scenario: s.yaml}\n", "domain"},
+                      BadConfig{"bad_scale", "name: a\ndriver: {scenario: s.yaml, time_scale: 0}\n", "driver.time_scale"},
+                      BadConfig{"bad_kind", "name: a\ndriver: {kind: ros, scenario: s.yaml}\n", "driver.kind"},
+                      BadConfig{"no_scenario", "name: a\n", "driver.scenario"},
+                      BadConfig{"text_decay", "name: a\ndriver: {scenario: s.yaml}\nlost: {decay_s: long}\n", "lost.decay_s"}),
+    [](const ::testing::TestParamInfo<BadConfig>& param_info) { return std::string(param_info.param.name); });
+
+TEST(SenderThrottle, AdmitsABurstThenTheRatePerSender) {
+  SenderThrottle t(2.0, 5.0, 3);
+  int admitted = 0;
+  for (int i = 0; i < 20; ++i) admitted += t.admit("mallory", 10.0);
+  EXPECT_EQ(admitted, 5);                 // the burst
+  EXPECT_TRUE(t.admit("ant", 10.0));      // others are not held back
+  EXPECT_FALSE(t.admit("mallory", 10.1)); // 0.2 tokens
+  EXPECT_TRUE(t.admit("mallory", 10.6));  // 1.2 tokens
+  EXPECT_TRUE(t.admit("bug", 10.6));
+  EXPECT_FALSE(t.admit("eve", 10.6));     // a fourth invented sender: beyond max_senders
+}
+
+TEST(BoundedQueue, DropsTheOldestWhenFullAndCounts) {
+  BoundedQueue<int> q(3);
+  for (int i = 0; i < 5; ++i) q.push(i);
+  EXPECT_EQ(q.drain(), (std::vector<int>{2, 3, 4}));
+  EXPECT_EQ(q.dropped(), 2u);
+  EXPECT_TRUE(q.drain().empty());
+}
