@@ -10,3 +10,7 @@ add_test(NAME system.agents_team
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/agents_team.sh $<TARGET_FILE:lost-agent> $<TARGET_FILE:trip_listener>
                  ${PROJECT_SOURCE_DIR}/deploy 71)
 set_tests_properties(system.agents_team PROPERTIES LABELS system TIMEOUT 1200)
+
+add_test(NAME system.agent_notify
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/agent_notify.sh $<TARGET_FILE:lost-agent> ${PROJECT_SOURCE_DIR}/deploy 73)
+set_tests_properties(system.agent_notify PROPERTIES LABELS system TIMEOUT 120)
