@@ -272,13 +272,6 @@ void World::cast_edges(const Vec2& origin, double heading, double range_max, dou
   }
 }
 
-double World::cast_ray_edges(const Vec2& origin, double angle, double max_range) {
-  const Vec2 dir{std::cos(angle), std::sin(angle)};
-  float range = static_cast<float>(max_range);
-  cast_edges(origin, angle, max_range, 0.0, 1.0, 1, &dir, &range);
-  return range;
-}
-
 double World::cast_ray(const Vec2& origin, double angle, double max_range) const {
   return trace(origin, Vec2{std::cos(angle), std::sin(angle)}, max_range);
 }

@@ -95,8 +95,6 @@ class World {
   // (no bodies), by sphere tracing on the distance field: the reference that
   // the scan's wall-edge casting is tested and benchmarked against.
   double cast_ray(const core::Vec2& origin, double angle, double max_range) const;
-  // The same, against the wall edges, as scan() casts.
-  double cast_ray_edges(const core::Vec2& origin, double angle, double max_range);
   std::size_t wall_edge_count() const { return edges_.size(); }
   // True when a disc of the body radius at p touches no wall.
   bool free_of_walls(const core::Vec2& p) const { return field_.clearance(p) >= body_.radius; }
