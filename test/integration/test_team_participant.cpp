@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -87,6 +88,23 @@ TEST(HostileTrails, AreRejectedCountedAndLeaveTheTrailAsItWas) {
   config.name = "bug";
   config.task = {"source", "home"};
   core::Agent receiver(config, 0.0);
+  {
+    // The receiver drives 5 m and experiences the source: it knows two Places,
+    // so a sender's Places can be checked for a degenerate baseline.
+    std::vector<float> open(361, 8.0f);
+    core::StepInput in;
+    in.scan = core::ScanView{-1.5707963, 0.0087266, 8.0, open};
+    in.odometry = {0.05, 0.05};
+    for (int i = 1; i <= 100; ++i) {
+      in.now = 0.1 * i;
+      receiver.step(in);
+    }
+    const std::vector<std::string> source{"source"};
+    in.events = source;
+    in.now = 10.1;
+    receiver.step(in);
+    ASSERT_EQ(receiver.trail().places().size(), 2u);
+  }
 
   const double nan = std::numeric_limits<double>::quiet_NaN();
   std::vector<std::pair<core::TrailPacket, core::Reject>> hostile;
@@ -101,8 +119,11 @@ TEST(HostileTrails, AreRejectedCountedAndLeaveTheTrailAsItWas) {
   spoil(core::Reject::bad_sender, [](core::TrailPacket& p) { p.robot.clear(); });
   spoil(core::Reject::duplicate_place, [](core::TrailPacket& p) { p.places[1].event = "home"; });
   spoil(core::Reject::out_of_range, [](core::TrailPacket& p) { p.crumbs[0].location.y() = 1e9; });
+  spoil(core::Reject::degenerate_places, [](core::TrailPacket& p) { p.places[1].location = {0.5, 0.2}; });
 
   const std::size_t crumbs_before = receiver.trail().crumb_count();
+  const auto places_before = receiver.trail().places().size();
+  const core::Vec2 source_before = receiver.trail().places()[0].location;
   for (const auto& [packet, why] : hostile) {
     std::optional<msg::TrailMsg> got;
     for (int i = 0; i < 20 && !got; ++i) {
@@ -114,10 +135,28 @@ TEST(HostileTrails, AreRejectedCountedAndLeaveTheTrailAsItWas) {
     EXPECT_GE(receiver.counters().rejected[static_cast<std::size_t>(why)], 1u) << core::to_string(why);
     while (pair.reader->take(*got)) {}   // a resend may still be in flight
   }
+  // Oversize: 40 crumbs against the type's bound of 16. Either the writer
+  // refuses to send it, or it arrives and is rejected as too_many_crumbs.
+  core::TrailPacket oversize = paper_trail("mallory");
+  oversize.crumbs.resize(40, oversize.crumbs[0]);
+  bool sent = false;
+  try {
+    sent = pair.writer->write(agent::to_msg(oversize));
+  } catch (const std::exception&) {
+    sent = false;
+  }
+  std::printf("oversize trail: %s\n", sent ? "sent by the writer" : "refused by the writer");
+  if (sent) {
+    if (auto got = pair.next_trail(2s)) {
+      std::printf("oversize trail arrived: %zu crumbs\n", got->crumbs().size());
+      receiver.receive(agent::from_msg(*got), 2.0);
+      EXPECT_GE(receiver.counters().rejected[static_cast<std::size_t>(core::Reject::too_many_crumbs)], 1u);
+    }
+  }
   EXPECT_EQ(receiver.trail().crumb_count(), crumbs_before);
   EXPECT_EQ(receiver.counters().trails_merged, 0u);
-  ASSERT_EQ(receiver.trail().places().size(), 1u);   // only its own home, where it started
-  EXPECT_EQ(receiver.trail().places()[0].location, core::Vec2(0.0, 0.0));
+  EXPECT_EQ(receiver.trail().places().size(), places_before);   // its own Places only, unmoved
+  EXPECT_EQ(receiver.trail().places()[0].location, source_before);
 }
 
 TEST(TripHistory, ALateReaderGetsEveryTripBack) {
