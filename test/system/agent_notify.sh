@@ -32,7 +32,8 @@ apid=$!
 pids+=($apid)
 fails=0
 check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails + 1)); fi; }
-for _ in $(seq 1 100); do grep -q WATCHDOG=1 "$work/notes" 2>/dev/null && break; sleep 0.1; done
+# Wait (at most 20 s) for three watchdog pets: the loop is alive, not just started.
+for _ in $(seq 1 200); do [ "$(grep -c '^WATCHDOG=1' "$work/notes" 2>/dev/null || true)" -ge 3 ] && break; sleep 0.1; done
 check "READY=1 sent" "grep -q '^READY=1' '$work/notes'"
 check "WATCHDOG=1 sent from the loop" "[ \$(grep -c '^WATCHDOG=1' '$work/notes') -ge 3 ]"
 check "READY=1 before the first WATCHDOG=1" "[ \$(grep -n -m1 READY '$work/notes' | cut -d: -f1) -lt \$(grep -n -m1 WATCHDOG '$work/notes' | cut -d: -f1) ]"
