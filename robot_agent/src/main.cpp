@@ -5,6 +5,8 @@
 #include <signal.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <exception>
 #include <thread>
 
 #include "lost/agent/agent_config.hpp"
@@ -39,6 +41,19 @@ int main(int argc, char** argv) {
     return 2;
   }
   lost::common::setup_logging("lost-agent/" + config->name, *level);
+  // An exception escaping a thread ends in std::terminate: say which before the abort.
+  std::set_terminate([] {
+    try {
+      if (auto e = std::current_exception()) std::rethrow_exception(e);
+      spdlog::critical("terminate without an exception");
+    } catch (const std::exception& e) {
+      spdlog::critical("terminate: {}", e.what());
+    } catch (...) {
+      spdlog::critical("terminate: unknown exception");
+    }
+    spdlog::shutdown();
+    std::abort();
+  });
 
   // Signals are handled here only: block them in every thread, wait for one in this.
   sigset_t stop_signals;
