@@ -1,5 +1,7 @@
 #include "lost/agent/agent_config.hpp"
 
+#include "lost/sim/yaml_keys.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -8,18 +10,8 @@
 namespace lost::agent {
 
 namespace {
-struct KeyError {
-  std::string field, message;
-};
-
-void only_keys(const YAML::Node& node, const std::string& where, std::initializer_list<const char*> keys) {
-  if (!node.IsMap()) throw KeyError{where, "expected a mapping"};
-  for (const auto& kv : node) {
-    const auto key = kv.first.as<std::string>();
-    if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; }))
-      throw KeyError{where.empty() ? key : where + "." + key, "unknown key"};
-  }
-}
+using sim::yaml::KeyError;
+using sim::yaml::only_keys;
 
 template <class T>
 T get(const YAML::Node& node, const char* key, const std::string& where, T fallback) {

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "lost/sim/distance_field.hpp"
+#include "lost/sim/yaml_keys.hpp"
 
 namespace lost::sim {
 
@@ -20,19 +21,8 @@ const Place* Scenario::place(const std::string& event) const {
 }
 
 namespace {
-// Thrown inside the loader only, caught at its boundary and returned as a FileError.
-struct KeyError {
-  std::string field, message;
-};
-
-void only_keys(const YAML::Node& node, const std::string& where, std::initializer_list<const char*> keys) {
-  if (!node.IsMap()) throw KeyError{where, "expected a mapping"};
-  for (const auto& kv : node) {
-    const auto key = kv.first.as<std::string>();
-    if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; }))
-      throw KeyError{where.empty() ? key : where + "." + key, "unknown key"};
-  }
-}
+using yaml::KeyError;
+using yaml::only_keys;
 
 double number(const YAML::Node& node, const char* key, const std::string& where, std::optional<double> fallback) {
   const std::string field = where.empty() ? key : where + "." + key;
