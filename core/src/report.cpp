@@ -39,6 +39,10 @@ double tick_step(double span, int target) {
 }
 }  // namespace
 
+TripRow trip_row(const std::string& robot, const TripRecord& trip, const EventSet& events) {
+  return TripRow{robot, trip.index, events.name(trip.from), events.name(trip.to), trip.start, trip.end, trip.distance};
+}
+
 TeamStats team_stats(const std::vector<TripRow>& trips, const std::vector<RobotLife>& robots, double duration_s) {
   TeamStats s;
   s.total_trips = trips.size();

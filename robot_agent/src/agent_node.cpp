@@ -102,42 +102,7 @@ void AgentNode::read_network() {
   }
 }
 
-void AgentNode::publish_status(double now) {
-  msg::AgentStatus s;
-  s.robot(config_.name);
-  s.stamp(now);
-  s.state(std::string(core::to_string(agent_->state())));
-  s.goal(agent_->events().name(agent_->task().goal()));
-  s.last_event(agent_->events().name(agent_->task().last_event()));
-  s.last_event_time(agent_->task().last_event_time());
-  s.x(agent_->pose().position.x());
-  s.y(agent_->pose().position.y());
-  s.theta(agent_->pose().theta);
-  for (const auto& p : agent_->trail().places()) {
-    msg::Place wp;
-    wp.event(agent_->events().name(p.event));
-    wp.x(p.location.x());
-    wp.y(p.location.y());
-    s.places().push_back(wp);
-  }
-  const auto& c = agent_->counters();
-  s.trips(agent_->task().trips());
-  s.distance(agent_->odometer());
-  s.trails_sent(static_cast<std::uint32_t>(c.trails_sent));
-  s.trails_received(static_cast<std::uint32_t>(c.trails_received));
-  s.trails_merged(static_cast<std::uint32_t>(c.trails_merged));
-  s.trail_crumbs(static_cast<std::uint32_t>(agent_->trail().crumb_count()));
-  for (std::size_t k = 0; k < c.rejected.size(); ++k) {
-    std::uint64_t n = c.rejected[k];
-    if (static_cast<core::Reject>(k) == core::Reject::throttled) n += throttled_;
-    if (n == 0) continue;
-    msg::RejectCount r;
-    r.reason(std::string(core::to_string(static_cast<core::Reject>(k))));
-    r.count(static_cast<std::uint32_t>(n));
-    s.rejected().push_back(r);
-  }
-  dds_->write(s);
-}
+void AgentNode::publish_status(double now) { dds_->write(status_msg(*agent_, now, throttled_)); }
 
 void AgentNode::run() {
   running_ = true;
@@ -165,9 +130,7 @@ void AgentNode::run() {
 
     if (out.broadcast) dds_->write(to_msg(*out.broadcast));
     for (const auto& trip : out.trips) {
-      const auto& ev = agent_->events();
-      const core::report::TripRow row{config_.name, trip.index, ev.name(trip.from), ev.name(trip.to), trip.start, trip.end,
-                                      trip.distance};
+      const core::report::TripRow row = core::report::trip_row(config_.name, trip, agent_->events());
       dds_->write(to_msg(row));
       spdlog::info("trip {}: {} -> {} in {:.1f} s, {:.1f} m", trip.index, row.from, row.to, row.duration_s(), row.distance_m);
     }

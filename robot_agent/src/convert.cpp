@@ -2,18 +2,22 @@
 
 namespace lost::agent {
 
+namespace {
+msg::Place place_msg(const std::string& event, const core::Vec2& at) {
+  msg::Place wp;
+  wp.event(event);
+  wp.x(at.x());
+  wp.y(at.y());
+  return wp;
+}
+}  // namespace
+
 msg::TrailMsg to_msg(const core::TrailPacket& packet) {
   msg::TrailMsg m;
   m.robot(packet.robot);
   m.seq(packet.seq);
   m.stamp(packet.stamp);
-  for (const auto& p : packet.places) {
-    msg::Place wp;
-    wp.event(p.event);
-    wp.x(p.location.x());
-    wp.y(p.location.y());
-    m.places().push_back(wp);
-  }
+  for (const auto& p : packet.places) m.places().push_back(place_msg(p.event, p.location));
   for (const auto& c : packet.crumbs) {
     msg::Crumb wc;
     wc.event(c.event);
@@ -53,6 +57,42 @@ msg::TripEvent to_msg(const core::report::TripRow& trip) {
 core::report::TripRow from_msg(const msg::TripEvent& m) {
   return core::report::TripRow{m.robot().to_string(), m.index(), m.from_event().to_string(), m.to_event().to_string(),
                                m.start(), m.end(), m.distance()};
+}
+
+}  // namespace lost::agent
+
+namespace lost::agent {
+
+msg::AgentStatus status_msg(const core::Agent& agent, double now, std::uint64_t throttled) {
+  msg::AgentStatus s;
+  const auto& ev = agent.events();
+  s.robot(agent.name());
+  s.stamp(now);
+  s.state(std::string(core::to_string(agent.state())));
+  s.goal(ev.name(agent.task().goal()));
+  s.last_event(ev.name(agent.task().last_event()));
+  s.last_event_time(agent.task().last_event_time());
+  s.x(agent.pose().position.x());
+  s.y(agent.pose().position.y());
+  s.theta(agent.pose().theta);
+  for (const auto& p : agent.trail().places()) s.places().push_back(place_msg(ev.name(p.event), p.location));
+  const auto& c = agent.counters();
+  s.trips(agent.task().trips());
+  s.distance(agent.odometer());
+  s.trails_sent(static_cast<std::uint32_t>(c.trails_sent));
+  s.trails_received(static_cast<std::uint32_t>(c.trails_received));
+  s.trails_merged(static_cast<std::uint32_t>(c.trails_merged));
+  s.trail_crumbs(static_cast<std::uint32_t>(agent.trail().crumb_count()));
+  for (std::size_t k = 0; k < c.rejected.size(); ++k) {
+    std::uint64_t count = c.rejected[k];
+    if (static_cast<core::Reject>(k) == core::Reject::throttled) count += throttled;
+    if (count == 0) continue;
+    msg::RejectCount r;
+    r.reason(std::string(core::to_string(static_cast<core::Reject>(k))));
+    r.count(static_cast<std::uint32_t>(count));
+    s.rejected().push_back(r);
+  }
+  return s;
 }
 
 }  // namespace lost::agent

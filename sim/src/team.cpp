@@ -81,11 +81,7 @@ void Team::step() {
     m.driver->write(out.command, m.agent->events().name(m.agent->task().goal()));
 
     const core::Pose2& truth = world_.true_pose(*m.body);
-    for (const auto& trip : out.trips) {
-      const auto& ev = m.agent->events();
-      trips_.push_back(core::report::TripRow{specs_[i].name, trip.index, ev.name(trip.from), ev.name(trip.to), trip.start,
-                                             trip.end, trip.distance});
-    }
+    for (const auto& trip : out.trips) trips_.push_back(core::report::trip_row(specs_[i].name, trip, m.agent->events()));
     if (out.broadcast) {
       for (const auto& c : out.broadcast->crumbs) crumbs_.push_back(CrumbRecord{i, now, c.event, c.d, c.location, truth.position});
       bus_.send(m.inbox, std::move(*out.broadcast), now);

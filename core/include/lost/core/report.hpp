@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "lost/core/events.hpp"
 #include "lost/core/geometry.hpp"
+#include "lost/core/task_cycle.hpp"
 
 namespace lost::core::report {
 
@@ -21,6 +23,9 @@ struct TripRow {
   double distance_m = 0.0;
   double duration_s() const { return end_s - start_s; }
 };
+
+// A robot's trip with its Events by name, as logs and messages carry it.
+TripRow trip_row(const std::string& robot, const TripRecord& trip, const EventSet& events);
 
 struct RobotLife {
   std::string name;

@@ -1,6 +1,7 @@
 #pragma once
 // The one place where wire types (lost::msg, generated) and core types meet.
 // Conversions copy; they do not validate: core::check_packet does, at the edge.
+#include "lost/core/agent.hpp"
 #include "lost/core/merge.hpp"
 #include "lost/core/report.hpp"
 #include "lost/msg/lost.h"
@@ -12,5 +13,9 @@ core::TrailPacket from_msg(const msg::TrailMsg& m);
 
 msg::TripEvent to_msg(const core::report::TripRow& trip);
 core::report::TripRow from_msg(const msg::TripEvent& m);
+
+// The agent's status at robot time `now`; `throttled` (counted outside the
+// Agent, by the reader thread) adds to the Agent's own throttled count.
+msg::AgentStatus status_msg(const core::Agent& agent, double now, std::uint64_t throttled);
 
 }  // namespace lost::agent
