@@ -2,6 +2,7 @@
 add_library(lost_core STATIC
   src/agent.cpp
   src/controller.cpp
+  src/frames.cpp
   src/laying.cpp
   src/merge.cpp
   src/odometry.cpp

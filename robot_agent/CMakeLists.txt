@@ -1,15 +1,10 @@
-# lost-agent's DDS side: the edge conversion and the team participant.
-add_library(lost_agent_dds STATIC src/convert.cpp src/team_participant.cpp)
-add_library(lost::agent_dds ALIAS lost_agent_dds)
-target_include_directories(lost_agent_dds PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(lost_agent_dds PUBLIC lost::idl lost::core PRIVATE $<BUILD_INTERFACE:lost::warnings>)
-
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 
-add_library(lost_agent_node STATIC src/agent_config.cpp src/agent_node.cpp)
+add_library(lost_agent_node STATIC src/agent_config.cpp src/agent_node.cpp src/trip_counter.cpp)
 add_library(lost::agent_node ALIAS lost_agent_node)
-target_link_libraries(lost_agent_node PUBLIC lost::agent_dds lost::sim_world lost::common
+target_include_directories(lost_agent_node PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(lost_agent_node PUBLIC lost::dds lost::sim_world lost::common
                       PRIVATE yaml-cpp PkgConfig::SYSTEMD $<BUILD_INTERFACE:lost::warnings>)
 
 add_executable(lost-agent src/main.cpp)

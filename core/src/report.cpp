@@ -14,6 +14,7 @@ const char* colour(std::size_t i) { return kColours[i % (sizeof(kColours) / size
 
 std::string fmt(double v, int decimals = 2) {
   char buf[64];
+  if (std::abs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0.0;   // no "-0" on an axis
   std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
   return buf;
 }
@@ -130,6 +131,32 @@ std::string xml_escape(const std::string& s) {
     }
   }
   return out;
+}
+
+std::vector<std::string> place_order(const std::string& start_event, const std::vector<std::string>& task) {
+  std::vector<std::string> places{start_event};
+  for (const auto& e : task)
+    if (std::find(places.begin(), places.end(), e) == places.end()) places.push_back(e);
+  return places;
+}
+
+std::vector<std::vector<Visit>> visits_from_trips(const std::vector<std::string>& robots,
+                                                  const std::vector<std::string>& places,
+                                                  const std::vector<TripRow>& trips) {
+  std::vector<std::vector<Visit>> visits(robots.size());
+  for (const auto& t : trips) {
+    const auto robot = static_cast<std::size_t>(std::find(robots.begin(), robots.end(), t.robot) - robots.begin());
+    const auto place = static_cast<std::size_t>(std::find(places.begin(), places.end(), t.to) - places.begin());
+    if (robot < robots.size() && place < places.size()) visits[robot].push_back(Visit{t.end_s, place});
+  }
+  return visits;
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
 }
 
 std::string events_svg(const std::vector<std::string>& robots, const std::vector<std::vector<Visit>>& visits,

@@ -55,11 +55,12 @@ core::Expected<AgentFileConfig, sim::FileError> load_agent_config(const std::fil
   AgentFileConfig c;
   c.file = path;
   try {
-    only_keys(doc, "", {"name", "team", "domain", "driver", "lost", "dds", "log", "max_trails_per_s"});
+    only_keys(doc, "", {"name", "team", "domain", "driver", "lost", "dds", "log", "max_trails_per_s", "state_dir"});
     c.name = get<std::string>(doc, "name", "", "");
     c.team = get<std::string>(doc, "team", "", c.team);
     c.domain = static_cast<int>(number(doc, "domain", "", 0, 0, 232));
     c.max_trails_per_s = number(doc, "max_trails_per_s", "", c.max_trails_per_s, 0.01, 1000);
+    if (doc["state_dir"]) c.state_dir = relative_to(path, get<std::string>(doc, "state_dir", "", ""));
     if (const YAML::Node d = doc["driver"]) {
       only_keys(d, "driver", {"kind", "scenario", "robot", "time_scale", "epoch"});
       c.driver_kind = get<std::string>(d, "kind", "driver", c.driver_kind);
@@ -99,7 +100,7 @@ core::Expected<AgentFileConfig, sim::FileError> load_agent_config(const std::fil
   if (overrides.name) c.name = *overrides.name;
   if (overrides.domain) c.domain = *overrides.domain;
   if (overrides.log_level) c.log_level = *overrides.log_level;
-  if (c.name.empty() || c.name.size() > 32) return fail("name", "required, 1 to 32 characters");
+  if (!core::is_plain_name(c.name)) return fail("name", "required: 1 to 32 letters, digits, '_', '-' or '.'");
   if (c.team.empty() || c.team.size() > 64) return fail("team", "must be 1 to 64 characters");
   if (c.domain < 0 || c.domain > 232) return fail("domain", "must be in [0, 232]");
   if (c.robot.empty()) c.robot = c.name;

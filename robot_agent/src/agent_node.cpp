@@ -7,7 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "lost/agent/convert.hpp"
+#include "lost/dds/convert.hpp"
 #include "lost/sim/solo_sim_driver.hpp"
 
 namespace lost::agent {
@@ -54,11 +54,18 @@ AgentNode::AgentNode(const AgentFileConfig& config)
   ac.seed = static_cast<std::uint32_t>(std::hash<std::string>{}(config_.name));
   if (auto e = core::check_config(ac)) throw std::runtime_error(config_.file.string() + ": " + e->message);
 
-  Endpoints endpoints;
+  if (!config_.state_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(config_.state_dir, ec);
+    if (ec) throw std::runtime_error(config_.file.string() + ": state_dir " + config_.state_dir.string() + ": " + ec.message());
+    trip_index_ = TripCounter(config_.state_dir / (config_.name + ".trip"));
+  }
+
+  dds::Endpoints endpoints;
   endpoints.trail_writer = endpoints.trail_reader = true;
   endpoints.trip_writer = endpoints.status_writer = endpoints.event_reader = true;
-  dds_ = std::make_unique<TeamParticipant>(
-      ParticipantConfig{config_.domain, config_.team, config_.profiles.string(), config_.participant_profile, config_.name},
+  dds_ = std::make_unique<dds::TeamParticipant>(
+      dds::ParticipantConfig{config_.domain, config_.team, config_.profiles.string(), config_.participant_profile, config_.name},
       endpoints);
 
   if (auto e = driver_->activate()) throw std::runtime_error("driver: " + e->message);
@@ -89,7 +96,7 @@ void AgentNode::read_network() {
   while (running_) {
     dds_->wait(std::chrono::milliseconds(100));
     while (dds_->take(trail)) {
-      core::TrailPacket packet = from_msg(trail);
+      core::TrailPacket packet = dds::from_msg(trail);
       if (packet.robot == config_.name) continue;   // own echo: its crumbs are already in the Trail
       if (!throttle_.admit(packet.robot, robot_time())) {
         ++throttled_;
@@ -102,7 +109,7 @@ void AgentNode::read_network() {
   }
 }
 
-void AgentNode::publish_status(double now) { dds_->write(status_msg(*agent_, now, throttled_)); }
+void AgentNode::publish_status(double now) { dds_->write(dds::status_msg(*agent_, now, throttled_)); }
 
 void AgentNode::run() {
   running_ = true;
@@ -128,11 +135,17 @@ void AgentNode::run() {
     core::StepOutput out = agent_->step(in);
     driver_->write(out.command, agent_->events().name(agent_->task().goal()));
 
-    if (out.broadcast) dds_->write(to_msg(*out.broadcast));
+    if (out.broadcast) dds_->write(dds::to_msg(*out.broadcast));
     for (const auto& trip : out.trips) {
-      const core::report::TripRow row = core::report::trip_row(config_.name, trip, agent_->events());
-      dds_->write(to_msg(row));
-      spdlog::info("trip {}: {} -> {} in {:.1f} s, {:.1f} m", trip.index, row.from, row.to, row.duration_s(), row.distance_m);
+      core::report::TripRow row = core::report::trip_row(config_.name, trip, agent_->events());
+      row.index = trip_index_.next();   // unique over restarts, not only in this life
+      try {
+        trip_index_.advance();
+      } catch (const std::exception& e) {   // the trip still goes out; only a restart could repeat its index
+        spdlog::error("{}", e.what());
+      }
+      dds_->write(dds::to_msg(row));
+      spdlog::info("trip {}: {} -> {} in {:.1f} s, {:.1f} m", row.index, row.from, row.to, row.duration_s(), row.distance_m);
     }
     if (reading.time >= next_status) {
       publish_status(reading.time);

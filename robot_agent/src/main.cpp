@@ -2,16 +2,13 @@
 //   lost-agent --config FILE [--name NAME] [--domain N] [--log-level LEVEL]
 // SIGINT and SIGTERM stop it cleanly (entities deleted, exit 0).
 #include <CLI/CLI.hpp>
-#include <signal.h>
 
 #include <cstdio>
-#include <cstdlib>
-#include <exception>
-#include <thread>
 
 #include "lost/agent/agent_config.hpp"
 #include "lost/agent/agent_node.hpp"
 #include "lost/common/log.hpp"
+#include "lost/common/process.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"lost-agent: one LOST robot, sharing trails over Fast DDS"};
@@ -41,38 +38,11 @@ int main(int argc, char** argv) {
     return 2;
   }
   lost::common::setup_logging("lost-agent/" + config->name, *level);
-  // An exception escaping a thread ends in std::terminate: say which before the abort.
-  std::set_terminate([] {
-    try {
-      if (auto e = std::current_exception()) std::rethrow_exception(e);
-      spdlog::critical("terminate without an exception");
-    } catch (const std::exception& e) {
-      spdlog::critical("terminate: {}", e.what());
-    } catch (...) {
-      spdlog::critical("terminate: unknown exception");
-    }
-    spdlog::shutdown();
-    std::abort();
-  });
-
-  // Signals are handled here only: block them in every thread, wait for one in this.
-  sigset_t stop_signals;
-  sigemptyset(&stop_signals);
-  sigaddset(&stop_signals, SIGINT);
-  sigaddset(&stop_signals, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
-
+  const sigset_t stop_signals = lost::common::block_stop_signals();
+  lost::common::log_terminate();
   try {
     lost::agent::AgentNode node(*config);
-    std::thread waiter([&] {
-      int sig = 0;
-      sigwait(&stop_signals, &sig);
-      if (sig != 0) spdlog::info("signal {}: stopping", sig);
-      node.stop();
-    });
-    node.run();
-    pthread_kill(waiter.native_handle(), SIGTERM);   // release the waiter if run() ended on its own
-    waiter.join();
+    lost::common::run_until_stop_signal(stop_signals, [&] { node.run(); }, [&] { node.stop(); });
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;

@@ -15,6 +15,7 @@
 #include "lost/common/log.hpp"
 #include "lost/core/units.hpp"
 #include "lost/sim/scenario.hpp"
+#include "lost/sim/shortest_path.hpp"
 #include "lost/team/outputs.hpp"
 #include "lost/team/team.hpp"
 
@@ -110,7 +111,8 @@ int main(int argc, char** argv) {
   info.loss = a.loss;
   info.drift = a.drift;
   info.wall_seconds = wall();
-  info.optimal_trip_s = lost::team::optimal_trip_s(*scenario, team.world(), options.controller.cruise_speed);
+  info.optimal_trip_s = lost::sim::optimal_trip_s(*scenario, team.world().field(), team.world().body_params().radius,
+                                                options.controller.cruise_speed);
   const auto stats = lost::core::report::team_stats(team.trips(), team.lives(), team.time());
   try {
     lost::team::write_outputs(a.out, team, *scenario, stats, info);

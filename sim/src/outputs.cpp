@@ -1,5 +1,7 @@
 #include "lost/team/outputs.hpp"
 
+#include "lost/common/files.hpp"
+
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -17,26 +19,9 @@ std::string num(double v, int decimals = 3) {
 }
 std::string opt(const std::optional<double>& v, int decimals = 3) { return v ? num(*v, decimals) : "null"; }
 std::string quoted(const std::string& s) { return "\"" + rep::json_escape(s) + "\""; }
-// A CSV field: robot and Event names are checked to be plain, but quote anything odd.
-std::string field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
+// Robot and Event names are checked to be plain, but quote anything odd.
+std::string field(const std::string& s) { return rep::csv_field(s); }
 
-void write_file(const std::filesystem::path& path, const std::string& content) {
-  const auto tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-    out << content;
-    if (!out.flush()) throw std::runtime_error("cannot write " + tmp);
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("cannot rename " + tmp + " to " + path.string() + ": " + ec.message());
-}
 }  // namespace
 
 std::string summary_json(const Team& team, const rep::TeamStats& stats, const RunInfo& info) {
@@ -106,18 +91,8 @@ std::vector<std::string> names(const Team& team) {
 }  // namespace
 
 std::string events_svg(const Team& team, const sim::Scenario& scenario) {
-  // Places in the task's order, the start Event first (plotted low, as in Figure 3).
-  std::vector<std::string> places{scenario.start_event};
-  for (const auto& e : scenario.task)
-    if (std::find(places.begin(), places.end(), e) == places.end()) places.push_back(e);
-  std::vector<std::vector<rep::Visit>> visits(team.robots().size());
-  for (const auto& t : team.trips()) {
-    std::size_t robot = 0;
-    while (robot < team.robots().size() && team.robots()[robot].name != t.robot) ++robot;
-    const auto place = static_cast<std::size_t>(std::find(places.begin(), places.end(), t.to) - places.begin());
-    if (robot < visits.size()) visits[robot].push_back(rep::Visit{t.end_s, place});
-  }
-  return rep::events_svg(names(team), visits, places, team.time());
+  const auto places = rep::place_order(scenario.start_event, scenario.task);
+  return rep::events_svg(names(team), rep::visits_from_trips(names(team), places, team.trips()), places, team.time());
 }
 
 std::string trails_svg(const Team& team) {
@@ -142,12 +117,12 @@ void write_outputs(const std::filesystem::path& dir, const Team& team, const sim
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create " + dir.string() + ": " + ec.message());
-  write_file(dir / "summary.json", summary_json(team, stats, info));
-  write_file(dir / "trips.csv", trips_csv(team));
-  write_file(dir / "crumbs.csv", crumbs_csv(team));
-  write_file(dir / "events.svg", events_svg(team, scenario));
-  write_file(dir / "trails.svg", trails_svg(team));
-  write_file(dir / "map.svg", map_svg(team, scenario));
+  common::write_file_atomic(dir / "summary.json", summary_json(team, stats, info));
+  common::write_file_atomic(dir / "trips.csv", trips_csv(team));
+  common::write_file_atomic(dir / "crumbs.csv", crumbs_csv(team));
+  common::write_file_atomic(dir / "events.svg", events_svg(team, scenario));
+  common::write_file_atomic(dir / "trails.svg", trails_svg(team));
+  common::write_file_atomic(dir / "map.svg", map_svg(team, scenario));
 }
 
 }  // namespace lost::team

@@ -119,17 +119,5 @@ std::uint64_t Team::contacts() const {
   return n;
 }
 
-std::optional<double> optimal_trip_s(const sim::Scenario& scenario, const sim::World& world, double cruise_speed) {
-  double sum = 0.0;
-  for (std::size_t i = 0; i < scenario.task.size(); ++i) {
-    const auto& from = scenario.task[(i + scenario.task.size() - 1) % scenario.task.size()];
-    const auto& to = scenario.task[i];
-    auto path = sim::shortest_path(world.field(), scenario.place(from)->position, scenario.place(to)->position,
-                                   world.body_params().radius);
-    if (!path) return std::nullopt;
-    sum += path->length / cruise_speed;
-  }
-  return sum / static_cast<double>(scenario.task.size());
-}
 
 }  // namespace lost::team

@@ -4,7 +4,7 @@
 #include <thread>
 
 #include "lost/agent/agent_node.hpp"
-#include "lost/agent/convert.hpp"
+#include "lost/dds/convert.hpp"
 
 using namespace lost;
 using namespace std::chrono_literals;
@@ -15,7 +15,7 @@ namespace {
 struct RunningAgent {
   agent::AgentFileConfig config;
   std::unique_ptr<agent::AgentNode> node;
-  std::unique_ptr<agent::TeamParticipant> tool;
+  std::unique_ptr<dds::TeamParticipant> tool;
   std::thread thread;
 
   explicit RunningAgent(int domain) {
@@ -27,10 +27,10 @@ struct RunningAgent {
     config.time_scale = 20.0;
     config.profiles = LOST_DEPLOY_DIR "/dds/profiles.xml";
     node = std::make_unique<agent::AgentNode>(config);
-    agent::Endpoints e;
+    dds::Endpoints e;
     e.event_writer = e.trail_writer = e.trip_reader = e.status_reader = true;
-    tool = std::make_unique<agent::TeamParticipant>(
-        agent::ParticipantConfig{domain, "node-test", config.profiles.string(), "lost_participant", "tool"}, e);
+    tool = std::make_unique<dds::TeamParticipant>(
+        dds::ParticipantConfig{domain, "node-test", config.profiles.string(), "lost_participant", "tool"}, e);
     thread = std::thread([this] { node->run(); });
   }
   ~RunningAgent() {
@@ -83,7 +83,7 @@ TEST(AgentNode, PublishesStatusAndThrottlesAFloodingSender) {
   core::TrailPacket flood{"mallory", 0, 0.0, {{"home", {0.0, 0.0}}}, {{"home", {1.0, 0.0}, 2.0, 0.0}}};
   for (std::uint32_t i = 0; i < 2000; ++i) {
     flood.seq = i;
-    a.tool->write(agent::to_msg(flood));
+    a.tool->write(dds::to_msg(flood));
     std::this_thread::sleep_for(1ms);
   }
   auto status = a.wait_for<msg::AgentStatus>(

@@ -7,8 +7,8 @@
 #include <memory>
 #include <thread>
 
-#include "lost/agent/convert.hpp"
-#include "lost/agent/team_participant.hpp"
+#include "lost/dds/convert.hpp"
+#include "lost/dds/team_participant.hpp"
 #include "lost/core/agent.hpp"
 
 using namespace lost;
@@ -17,11 +17,11 @@ using namespace std::chrono_literals;
 namespace {
 // A writer and a reader participant in this process, on a domain of the test's own.
 struct Pair {
-  std::unique_ptr<agent::TeamParticipant> writer, reader;
-  Pair(int domain, const std::string& profile, agent::Endpoints w, agent::Endpoints r) {
-    agent::ParticipantConfig c{domain, "it-team", LOST_DDS_PROFILES, profile, "test"};
-    writer = std::make_unique<agent::TeamParticipant>(c, w);
-    reader = std::make_unique<agent::TeamParticipant>(c, r);
+  std::unique_ptr<dds::TeamParticipant> writer, reader;
+  Pair(int domain, const std::string& profile, dds::Endpoints w, dds::Endpoints r) {
+    dds::ParticipantConfig c{domain, "it-team", LOST_DDS_PROFILES, profile, "test"};
+    writer = std::make_unique<dds::TeamParticipant>(c, w);
+    reader = std::make_unique<dds::TeamParticipant>(c, r);
   }
   bool matched(std::chrono::seconds limit = 10s) const {
     const auto until = std::chrono::steady_clock::now() + limit;
@@ -43,8 +43,8 @@ struct Pair {
   }
 };
 
-agent::Endpoints trail_writer() { agent::Endpoints e; e.trail_writer = true; return e; }
-agent::Endpoints trail_reader() { agent::Endpoints e; e.trail_reader = true; return e; }
+dds::Endpoints trail_writer() { dds::Endpoints e; e.trail_writer = true; return e; }
+dds::Endpoints trail_reader() { dds::Endpoints e; e.trail_reader = true; return e; }
 
 core::TrailPacket paper_trail(const std::string& robot) {
   return core::TrailPacket{robot, 7, 201.0, {{"home", {0.0, 0.0}}, {"source", {10.0, 5.0}}}, {{"home", {3.0, 4.0}, 20.0, 201.0}}};
@@ -61,11 +61,11 @@ TEST_P(TrailRoundTrip, ThroughLostTrail) {
   // Best effort: a sample may be lost, so send until one arrives.
   std::optional<msg::TrailMsg> got;
   for (int i = 0; i < 20 && !got; ++i) {
-    ASSERT_TRUE(pair.writer->write(agent::to_msg(sent)));
+    ASSERT_TRUE(pair.writer->write(dds::to_msg(sent)));
     got = pair.next_trail(1s);
   }
   ASSERT_TRUE(got);
-  const core::TrailPacket back = agent::from_msg(*got);
+  const core::TrailPacket back = dds::from_msg(*got);
   EXPECT_EQ(back.robot, "ant");
   EXPECT_EQ(back.seq, 7u);
   ASSERT_EQ(back.places.size(), 2u);
@@ -127,11 +127,11 @@ TEST(HostileTrails, AreRejectedCountedAndLeaveTheTrailAsItWas) {
   for (const auto& [packet, why] : hostile) {
     std::optional<msg::TrailMsg> got;
     for (int i = 0; i < 20 && !got; ++i) {
-      ASSERT_TRUE(pair.writer->write(agent::to_msg(packet)));
+      ASSERT_TRUE(pair.writer->write(dds::to_msg(packet)));
       got = pair.next_trail(1s);
     }
     ASSERT_TRUE(got) << core::to_string(why);
-    receiver.receive(agent::from_msg(*got), 1.0);
+    receiver.receive(dds::from_msg(*got), 1.0);
     EXPECT_GE(receiver.counters().rejected[static_cast<std::size_t>(why)], 1u) << core::to_string(why);
     while (pair.reader->take(*got)) {}   // a resend may still be in flight
   }
@@ -141,7 +141,7 @@ TEST(HostileTrails, AreRejectedCountedAndLeaveTheTrailAsItWas) {
   oversize.crumbs.resize(40, oversize.crumbs[0]);
   bool sent = false;
   try {
-    sent = pair.writer->write(agent::to_msg(oversize));
+    sent = pair.writer->write(dds::to_msg(oversize));
   } catch (const std::exception&) {
     sent = false;
   }
@@ -149,7 +149,7 @@ TEST(HostileTrails, AreRejectedCountedAndLeaveTheTrailAsItWas) {
   if (sent) {
     if (auto got = pair.next_trail(2s)) {
       std::printf("oversize trail arrived: %zu crumbs\n", got->crumbs().size());
-      receiver.receive(agent::from_msg(*got), 2.0);
+      receiver.receive(dds::from_msg(*got), 2.0);
       EXPECT_GE(receiver.counters().rejected[static_cast<std::size_t>(core::Reject::too_many_crumbs)], 1u);
     }
   }
@@ -161,15 +161,15 @@ TEST(HostileTrails, AreRejectedCountedAndLeaveTheTrailAsItWas) {
 
 TEST(TripHistory, ALateReaderGetsEveryTripBack) {
   // lost/trip is reliable and transient-local: a monitor that starts late still gets the trips.
-  agent::Endpoints w;
+  dds::Endpoints w;
   w.trip_writer = true;
-  agent::ParticipantConfig c{64, "it-team", LOST_DDS_PROFILES, "lost_participant", "agent"};
-  agent::TeamParticipant writer(c, w);
+  dds::ParticipantConfig c{64, "it-team", LOST_DDS_PROFILES, "lost_participant", "agent"};
+  dds::TeamParticipant writer(c, w);
   for (std::uint32_t i = 0; i < 5; ++i)
-    ASSERT_TRUE(writer.write(agent::to_msg(core::report::TripRow{"ant", i, "home", "source", 10.0 * i, 10.0 * i + 9, 31.0})));
-  agent::Endpoints r;
+    ASSERT_TRUE(writer.write(dds::to_msg(core::report::TripRow{"ant", i, "home", "source", 10.0 * i, 10.0 * i + 9, 31.0})));
+  dds::Endpoints r;
   r.trip_reader = true;
-  agent::TeamParticipant late(c, r);
+  dds::TeamParticipant late(c, r);
   std::vector<std::uint32_t> indices;
   const auto until = std::chrono::steady_clock::now() + 10s;
   msg::TripEvent m;
@@ -181,13 +181,13 @@ TEST(TripHistory, ALateReaderGetsEveryTripBack) {
 }
 
 TEST(TeamParticipant, BadProfilesFailWithAMessage) {
-  agent::ParticipantConfig c{65, "it-team", "/nonexistent/profiles.xml", "lost_participant", "x"};
+  dds::ParticipantConfig c{65, "it-team", "/nonexistent/profiles.xml", "lost_participant", "x"};
   try {
-    agent::TeamParticipant p(c, trail_writer());
+    dds::TeamParticipant p(c, trail_writer());
     FAIL() << "constructed with a missing profiles file";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/profiles.xml"), std::string::npos) << e.what();
   }
-  agent::ParticipantConfig bad_profile{65, "it-team", LOST_DDS_PROFILES, "no_such_profile", "x"};
-  EXPECT_THROW(agent::TeamParticipant(bad_profile, trail_writer()), std::runtime_error);
+  dds::ParticipantConfig bad_profile{65, "it-team", LOST_DDS_PROFILES, "no_such_profile", "x"};
+  EXPECT_THROW(dds::TeamParticipant(bad_profile, trail_writer()), std::runtime_error);
 }

@@ -4,7 +4,7 @@ add_test(NAME system.lost_sim_cli
 set_tests_properties(system.lost_sim_cli PROPERTIES LABELS system TIMEOUT 600)
 
 add_executable(trip_listener trip_listener.cpp)
-target_link_libraries(trip_listener PRIVATE lost::agent_dds CLI11::CLI11 lost::warnings)
+target_link_libraries(trip_listener PRIVATE lost::dds CLI11::CLI11 lost::warnings)
 
 add_test(NAME system.agents_team
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/agents_team.sh $<TARGET_FILE:lost-agent> $<TARGET_FILE:trip_listener>
@@ -14,3 +14,8 @@ set_tests_properties(system.agents_team PROPERTIES LABELS system TIMEOUT 1200)
 add_test(NAME system.agent_notify
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/agent_notify.sh $<TARGET_FILE:lost-agent> ${PROJECT_SOURCE_DIR}/deploy 73)
 set_tests_properties(system.agent_notify PROPERTIES LABELS system TIMEOUT 120)
+
+add_test(NAME system.monitor_team
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/monitor_team.sh $<TARGET_FILE:lost-agent> $<TARGET_FILE:lost-monitor>
+                 $<TARGET_FILE:lost-ctl> $<TARGET_FILE:trip_listener> ${PROJECT_SOURCE_DIR}/deploy 74)
+set_tests_properties(system.monitor_team PROPERTIES LABELS system TIMEOUT 1200)

@@ -5,7 +5,7 @@
 #include <chrono>
 #include <cstdio>
 
-#include "lost/agent/team_participant.hpp"
+#include "lost/dds/team_participant.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"trip_listener: print lost/trip"};
@@ -17,9 +17,9 @@ int main(int argc, char** argv) {
   app.add_option("--profiles", profiles);
   app.add_option("--seconds", seconds);
   CLI11_PARSE(app, argc, argv);
-  lost::agent::Endpoints e;
+  lost::dds::Endpoints e;
   e.trip_reader = true;
-  lost::agent::TeamParticipant p({domain, team, profiles, "lost_participant", "trip_listener"}, e);
+  lost::dds::TeamParticipant p({domain, team, profiles, "lost_participant", "trip_listener"}, e);
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   lost::msg::TripEvent t;
   while (std::chrono::steady_clock::now() < until) {

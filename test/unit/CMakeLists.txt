@@ -5,7 +5,8 @@ lost_unit_test(test_core
   core/test_task_cycle.cpp
   core/test_odometry.cpp
   core/test_laying.cpp
-  core/test_agent.cpp)
+  core/test_agent.cpp
+  core/test_frames.cpp)
 target_link_libraries(test_core PRIVATE lost::core)
 
 lost_unit_test(test_sim
@@ -17,5 +18,8 @@ lost_unit_test(test_sim
 target_link_libraries(test_sim PRIVATE lost::sim_world lost::team)
 target_compile_definitions(test_sim PRIVATE LOST_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy")
 
-lost_unit_test(test_agent agent/test_agent_config.cpp)
+lost_unit_test(test_agent agent/test_agent_config.cpp agent/test_trip_counter.cpp)
 target_link_libraries(test_agent PRIVATE lost::agent_node)
+
+lost_unit_test(test_monitor monitor/test_logs.cpp monitor/test_report.cpp)
+target_link_libraries(test_monitor PRIVATE lost::monitor)

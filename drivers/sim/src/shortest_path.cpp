@@ -85,4 +85,17 @@ std::optional<PathResult> shortest_path(const DistanceField& field, const Vec2& 
   return out;
 }
 
+std::optional<double> optimal_trip_s(const Scenario& scenario, const DistanceField& field, double radius,
+                                     double cruise_speed) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < scenario.task.size(); ++i) {
+    const auto& from = scenario.task[(i + scenario.task.size() - 1) % scenario.task.size()];
+    const auto& to = scenario.task[i];
+    const auto path = shortest_path(field, scenario.place(from)->position, scenario.place(to)->position, radius);
+    if (!path) return std::nullopt;
+    sum += path->length / cruise_speed;
+  }
+  return sum / static_cast<double>(scenario.task.size());
+}
+
 }  // namespace lost::sim

@@ -9,6 +9,18 @@
 
 namespace lost::core {
 
+// A robot or Event name that every log, file and table can carry unquoted:
+// 1 to 32 characters of letters, digits, '_', '-' and '.'.
+constexpr bool is_plain_name(std::string_view name) {
+  if (name.empty() || name.size() > 32) return false;
+  for (char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+                    c == '-' || c == '.';
+    if (!ok) return false;
+  }
+  return true;
+}
+
 using EventId = std::uint16_t;
 
 class EventSet {

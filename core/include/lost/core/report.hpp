@@ -11,6 +11,7 @@
 
 #include "lost/core/events.hpp"
 #include "lost/core/geometry.hpp"
+#include "lost/core/merge.hpp"
 #include "lost/core/task_cycle.hpp"
 
 namespace lost::core::report {
@@ -26,6 +27,20 @@ struct TripRow {
 
 // A robot's trip with its Events by name, as logs and messages carry it.
 TripRow trip_row(const std::string& robot, const TripRecord& trip, const EventSet& events);
+
+// An agent's status as lost/status and lost-monitor's status log carry it.
+struct StatusRow {
+  std::string robot;
+  double stamp_s = 0.0;            // robot time
+  std::string state, goal, last_event;
+  double last_event_s = 0.0;       // robot time of the last Event
+  Vec2 position{0.0, 0.0};         // estimate, in the robot's own frame
+  std::vector<NamedPlace> places;  // in the robot's own frame
+  std::uint64_t trips = 0;
+  double distance_m = 0.0;         // odometric, since the agent started
+  std::uint64_t trails_sent = 0, trails_received = 0, trails_merged = 0;
+  std::uint64_t rejected = 0;      // trails this agent rejected, all reasons
+};
 
 struct RobotLife {
   std::string name;
@@ -54,15 +69,25 @@ TeamStats team_stats(const std::vector<TripRow>& trips, const std::vector<RobotL
 // efficiency line when optimal_trip_s is known.
 std::string table_i(const TeamStats& stats, std::optional<double> optimal_trip_s);
 
-// Escapes a string for a JSON or XML text value.
+// Escapes a string for a JSON or XML text value, or a CSV field (quoted only when needed).
 std::string json_escape(const std::string& s);
 std::string xml_escape(const std::string& s);
+std::string csv_field(const std::string& s);
 
 // --- Figures ---
 struct Visit {
   double t_s;
   std::size_t place;   // index into the place names
 };
+// The Places of a task in the order the figures plot them: the start Event
+// first (low, as in Figure 3), then the rest in task order.
+std::vector<std::string> place_order(const std::string& start_event, const std::vector<std::string>& task);
+
+// Each robot's visits (trip ends) by index into `places`; trips of other robots
+// or to other Places are left out.
+std::vector<std::vector<Visit>> visits_from_trips(const std::vector<std::string>& robots,
+                                                  const std::vector<std::string>& places,
+                                                  const std::vector<TripRow>& trips);
 // Figure 3: a band per robot, a mark per visit, each Place at its own height.
 std::string events_svg(const std::vector<std::string>& robots, const std::vector<std::vector<Visit>>& visits,
                        const std::vector<std::string>& places, double duration_s);

@@ -1,7 +1,10 @@
 #pragma once
 // The agent config file (YAML). Every key, with its default:
 //
-//   name: bug                    required; the robot's name, 1-32 characters
+//   name: bug                    required; the robot's name: 1-32 letters, digits, '_', '-', '.'
+//   state_dir: ""                where the next trip index survives a restart (<state_dir>/<name>.trip),
+//                                relative to this file; empty: none, so a restarted agent numbers
+//                                its trips from 0 again and lost-monitor keeps only the first of each
 //   team: lost                   the DDS partition; teams on one network stay apart
 //   domain: 0                    DDS domain id, 0-232
 //   driver:
@@ -42,6 +45,7 @@ struct AgentFileConfig {
   std::string participant_profile = "lost_participant";
   std::string log_level = "info";
   double max_trails_per_s = 2.0;
+  std::filesystem::path state_dir;
 };
 
 // Command-line values that override the file.

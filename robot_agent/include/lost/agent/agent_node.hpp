@@ -22,7 +22,8 @@
 #include <thread>
 
 #include "lost/agent/agent_config.hpp"
-#include "lost/agent/team_participant.hpp"
+#include "lost/agent/trip_counter.hpp"
+#include "lost/dds/team_participant.hpp"
 #include "lost/core/agent.hpp"
 #include "lost/drivers/driver.hpp"
 #include "lost/sim/scenario.hpp"
@@ -94,7 +95,8 @@ class AgentNode {
   sim::Scenario scenario_;
   std::unique_ptr<drivers::Driver> driver_;
   std::unique_ptr<core::Agent> agent_;
-  std::unique_ptr<TeamParticipant> dds_;
+  std::unique_ptr<dds::TeamParticipant> dds_;
+  TripCounter trip_index_;
   BoundedQueue<core::TrailPacket> trails_{1024};
   BoundedQueue<std::string> events_{64};
   SenderThrottle throttle_;

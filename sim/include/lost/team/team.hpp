@@ -91,8 +91,4 @@ class Team {
   std::vector<std::vector<core::Vec2>> paths_;
 };
 
-// The physical best for the task: each leg's shortest path over the cruise
-// speed, averaged over the legs of the cycle. Nothing if a leg has no path.
-std::optional<double> optimal_trip_s(const sim::Scenario& scenario, const sim::World& world, double cruise_speed);
-
 }  // namespace lost::team

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "lost/sim/distance_field.hpp"
+#include "lost/sim/scenario.hpp"
 
 namespace lost::sim {
 
@@ -20,5 +21,10 @@ struct PathResult {
 // Nothing when either end is not free for the disc or no path exists.
 std::optional<PathResult> shortest_path(const DistanceField& field, const core::Vec2& start,
                                         const core::Vec2& goal, double radius);
+
+// The paper's optimum for a task: each leg's shortest path over the cruise
+// speed, averaged over the legs. Nothing when a leg has no path.
+std::optional<double> optimal_trip_s(const Scenario& scenario, const DistanceField& field, double radius,
+                                     double cruise_speed);
 
 }  // namespace lost::sim

@@ -6,7 +6,7 @@
 #include "lost/core/report.hpp"
 #include "lost/msg/lost.h"
 
-namespace lost::agent {
+namespace lost::dds {
 
 msg::TrailMsg to_msg(const core::TrailPacket& packet);
 core::TrailPacket from_msg(const msg::TrailMsg& m);
@@ -14,8 +14,10 @@ core::TrailPacket from_msg(const msg::TrailMsg& m);
 msg::TripEvent to_msg(const core::report::TripRow& trip);
 core::report::TripRow from_msg(const msg::TripEvent& m);
 
+core::report::StatusRow from_msg(const msg::AgentStatus& m);
+
 // The agent's status at robot time `now`; `throttled` (counted outside the
 // Agent, by the reader thread) adds to the Agent's own throttled count.
 msg::AgentStatus status_msg(const core::Agent& agent, double now, std::uint64_t throttled);
 
-}  // namespace lost::agent
+}  // namespace lost::dds

@@ -1,6 +1,6 @@
-#include "lost/agent/convert.hpp"
+#include "lost/dds/convert.hpp"
 
-namespace lost::agent {
+namespace lost::dds {
 
 namespace {
 msg::Place place_msg(const std::string& event, const core::Vec2& at) {
@@ -59,9 +59,25 @@ core::report::TripRow from_msg(const msg::TripEvent& m) {
                                m.start(), m.end(), m.distance()};
 }
 
-}  // namespace lost::agent
+core::report::StatusRow from_msg(const msg::AgentStatus& m) {
+  core::report::StatusRow s;
+  s.robot = m.robot().to_string();
+  s.stamp_s = m.stamp();
+  s.state = m.state().to_string();
+  s.goal = m.goal().to_string();
+  s.last_event = m.last_event().to_string();
+  s.last_event_s = m.last_event_time();
+  s.position = {m.x(), m.y()};
+  for (const auto& p : m.places()) s.places.push_back({p.event().to_string(), {p.x(), p.y()}});
+  s.trips = m.trips();
+  s.distance_m = m.distance();
+  s.trails_sent = m.trails_sent();
+  s.trails_received = m.trails_received();
+  s.trails_merged = m.trails_merged();
+  for (const auto& r : m.rejected()) s.rejected += r.count();
+  return s;
+}
 
-namespace lost::agent {
 
 msg::AgentStatus status_msg(const core::Agent& agent, double now, std::uint64_t throttled) {
   msg::AgentStatus s;
@@ -95,4 +111,4 @@ msg::AgentStatus status_msg(const core::Agent& agent, double now, std::uint64_t 
   return s;
 }
 
-}  // namespace lost::agent
+}  // namespace lost::dds

@@ -1,4 +1,4 @@
-#include "lost/agent/team_participant.hpp"
+#include "lost/dds/team_participant.hpp"
 
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -16,24 +16,24 @@
 
 #include "lost/msg/lostPubSubTypes.h"
 
-namespace lost::agent {
+namespace lost::dds {
 
-namespace dds = eprosima::fastdds::dds;
+namespace fdds = eprosima::fastdds::dds;
 using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
 
 struct TeamParticipant::Channel {
-  dds::Topic* topic = nullptr;
-  dds::DataWriter* writer = nullptr;
-  dds::DataReader* reader = nullptr;
+  fdds::Topic* topic = nullptr;
+  fdds::DataWriter* writer = nullptr;
+  fdds::DataReader* reader = nullptr;
 };
 
 namespace {
 [[noreturn]] void fail(const std::string& what) { throw std::runtime_error("DDS: " + what); }
 
 template <class T>
-bool take_one(dds::DataReader* reader, T& out) {
+bool take_one(fdds::DataReader* reader, T& out) {
   if (reader == nullptr) return false;
-  dds::SampleInfo info;
+  fdds::SampleInfo info;
   while (reader->take_next_sample(&out, &info) == ReturnCode::RETCODE_OK)
     if (info.valid_data) return true;   // skip disposal and unregistration notices
   return false;
@@ -41,19 +41,19 @@ bool take_one(dds::DataReader* reader, T& out) {
 }  // namespace
 
 TeamParticipant::TeamParticipant(const ParticipantConfig& config, const Endpoints& endpoints) {
-  auto* factory = dds::DomainParticipantFactory::get_instance();
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
   if (!config.profiles_file.empty() && factory->load_XML_profiles_file(config.profiles_file) != ReturnCode::RETCODE_OK)
     fail("cannot load QoS profiles from '" + config.profiles_file + "'");
-  dds::DomainParticipantQos pqos;
+  fdds::DomainParticipantQos pqos;
   if (factory->get_participant_qos_from_profile(config.participant_profile, pqos) != ReturnCode::RETCODE_OK)
     fail("no participant profile '" + config.participant_profile + "'");
   pqos.name(config.name);
-  participant_ = factory->create_participant(static_cast<dds::DomainId_t>(config.domain), pqos);
+  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(config.domain), pqos);
   if (participant_ == nullptr) fail("cannot create a participant on domain " + std::to_string(config.domain));
 
   try {
-    auto register_type = [&](dds::TopicDataType* t) {
-      dds::TypeSupport type(t);
+    auto register_type = [&](fdds::TopicDataType* t) {
+      fdds::TypeSupport type(t);
       if (type.register_type(participant_) != ReturnCode::RETCODE_OK) fail("cannot register type " + type.get_type_name());
       return type.get_type_name();
     };
@@ -63,19 +63,19 @@ TeamParticipant::TeamParticipant(const ParticipantConfig& config, const Endpoint
     const auto event_type = register_type(new msg::TaskEventPubSubType());
 
     // The team is the partition: teams on one network stay apart.
-    dds::PublisherQos pub_qos = dds::PUBLISHER_QOS_DEFAULT;
+    fdds::PublisherQos pub_qos = fdds::PUBLISHER_QOS_DEFAULT;
     pub_qos.partition().push_back(config.team.c_str());
-    dds::SubscriberQos sub_qos = dds::SUBSCRIBER_QOS_DEFAULT;
+    fdds::SubscriberQos sub_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
     sub_qos.partition().push_back(config.team.c_str());
     publisher_ = participant_->create_publisher(pub_qos);
     subscriber_ = participant_->create_subscriber(sub_qos);
     if (publisher_ == nullptr || subscriber_ == nullptr) fail("cannot create publisher or subscriber");
-    waitset_ = new dds::WaitSet();
+    waitset_ = new fdds::WaitSet();
 
     auto make = [&](const char* name, const std::string& type, bool want_writer, bool want_reader, const char* writer_profile,
                     const char* reader_profile) {
       auto* c = new Channel();
-      c->topic = participant_->create_topic(name, type, dds::TOPIC_QOS_DEFAULT);
+      c->topic = participant_->create_topic(name, type, fdds::TOPIC_QOS_DEFAULT);
       if (c->topic == nullptr) fail(std::string("cannot create topic ") + name);
       if (want_writer) {
         c->writer = publisher_->create_datawriter_with_profile(c->topic, writer_profile);
@@ -84,7 +84,7 @@ TeamParticipant::TeamParticipant(const ParticipantConfig& config, const Endpoint
       if (want_reader) {
         c->reader = subscriber_->create_datareader_with_profile(c->topic, reader_profile);
         if (c->reader == nullptr) fail(std::string("cannot create a reader on ") + name + " with profile " + reader_profile);
-        c->reader->get_statuscondition().set_enabled_statuses(dds::StatusMask::data_available());
+        c->reader->get_statuscondition().set_enabled_statuses(fdds::StatusMask::data_available());
         waitset_->attach_condition(c->reader->get_statuscondition());
       }
       return c;
@@ -120,7 +120,7 @@ TeamParticipant::~TeamParticipant() {
     if (subscriber_) participant_->delete_subscriber(subscriber_);
     publisher_ = nullptr;
     subscriber_ = nullptr;
-    dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
     participant_ = nullptr;
   }
 }
@@ -139,7 +139,7 @@ bool TeamParticipant::write(const msg::TaskEvent& m) {
 }
 
 bool TeamParticipant::wait(std::chrono::milliseconds timeout) {
-  dds::ConditionSeq active;
+  fdds::ConditionSeq active;
   const auto seconds = static_cast<int32_t>(timeout.count() / 1000);
   const auto nanos = static_cast<uint32_t>((timeout.count() % 1000) * 1'000'000);
   return waitset_->wait(active, eprosima::fastrtps::Duration_t(seconds, nanos)) == ReturnCode::RETCODE_OK;
@@ -152,16 +152,31 @@ bool TeamParticipant::take(msg::TaskEvent& out) { return take_one(event_->reader
 
 int TeamParticipant::matched_trail_readers() const {
   if (!trail_->writer) return 0;
-  dds::PublicationMatchedStatus s;
+  fdds::PublicationMatchedStatus s;
   trail_->writer->get_publication_matched_status(s);
   return s.current_count;
 }
 
 int TeamParticipant::matched_trail_writers() const {
   if (!trail_->reader) return 0;
-  dds::SubscriptionMatchedStatus s;
+  fdds::SubscriptionMatchedStatus s;
   trail_->reader->get_subscription_matched_status(s);
   return s.current_count;
 }
 
-}  // namespace lost::agent
+int TeamParticipant::matched_event_readers() const {
+  if (!event_->writer) return 0;
+  fdds::PublicationMatchedStatus s;
+  event_->writer->get_publication_matched_status(s);
+  return s.current_count;
+}
+
+bool TeamParticipant::wait_acknowledged(std::chrono::milliseconds timeout) {
+  if (!event_->writer) return false;
+  const auto seconds = static_cast<int32_t>(timeout.count() / 1000);
+  const auto nanos = static_cast<uint32_t>((timeout.count() % 1000) * 1'000'000);
+  return event_->writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(seconds, nanos)) ==
+         ReturnCode::RETCODE_OK;
+}
+
+}  // namespace lost::dds

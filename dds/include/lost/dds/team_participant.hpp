@@ -22,7 +22,7 @@ class DataReader;
 class WaitSet;
 }  // namespace eprosima::fastdds::dds
 
-namespace lost::agent {
+namespace lost::dds {
 
 struct ParticipantConfig {
   int domain = 0;
@@ -59,9 +59,12 @@ class TeamParticipant {
   bool take(msg::AgentStatus& out);
   bool take(msg::TaskEvent& out);
 
-  // Writers matched on lost/trail (for tests: discovery done).
+  // Endpoints matched on lost/trail and lost/event (discovery done).
   int matched_trail_readers() const;
   int matched_trail_writers() const;
+  int matched_event_readers() const;
+  // Until every matched reader acknowledged what the event writer sent.
+  bool wait_acknowledged(std::chrono::milliseconds timeout);
 
  private:
   struct Channel;
@@ -76,4 +79,4 @@ class TeamParticipant {
   Channel* event_ = nullptr;
 };
 
-}  // namespace lost::agent
+}  // namespace lost::dds

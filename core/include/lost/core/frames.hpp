@@ -1,0 +1,62 @@
+#pragma once
+// Frame divergence: how each robot's localization space sits against a
+// reference robot's, from the Places both report. The similarity that maps a
+// robot's Places onto the reference's has the rotation (and scale) between the
+// two odometric frames. lost-monitor shows it live and in its report (the
+// paper saw Tanis turn by 0.35 deg/min and Fly by 2 deg/min).
+//
+//   FrameTracker frames;            // or FrameTracker(limits, "tanis")
+//   frames.observe(robot, t, places);   // for every status, in the order received
+//   frames.current(robot); frames.series();
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lost/core/merge.hpp"
+#include "lost/core/params.hpp"
+#include "lost/core/report.hpp"
+
+namespace lost::core {
+
+struct FrameEstimate {
+  double rotation_deg = 0.0;   // unwrapped over a robot's series
+  double scale = 1.0;
+  std::size_t common_places = 0;
+};
+
+// The frame of `robot` against `reference`, from the Places both name; nothing
+// when fewer than two are common or they are degenerate.
+std::optional<FrameEstimate> frame_against(const std::vector<NamedPlace>& robot,
+                                           const std::vector<NamedPlace>& reference, const TrailLimits& limits);
+
+class FrameTracker {
+ public:
+  // An empty reference means the first robot that reports two Places.
+  explicit FrameTracker(TrailLimits limits = {}, std::string reference = {}, double sample_period_s = 10.0)
+      : limits_(limits), reference_(std::move(reference)), period_s_(sample_period_s) {}
+
+  // A robot's Places at its robot time t. Samples the robot's frame at most
+  // once per sample period of its own time.
+  void observe(const std::string& robot, double t, const std::vector<NamedPlace>& places);
+
+  const std::string& reference() const { return reference_; }
+  std::optional<FrameEstimate> current(const std::string& robot) const;
+  // Robots in name order, each with its samples in time order.
+  std::vector<std::string> robots() const;
+  std::vector<std::vector<report::DriftSample>> series() const;
+
+ private:
+  struct Track {
+    std::vector<NamedPlace> places;
+    std::optional<FrameEstimate> current;
+    std::vector<report::DriftSample> samples;
+    std::optional<double> last_sample_t;
+  };
+  TrailLimits limits_;
+  std::string reference_;
+  double period_s_;
+  std::map<std::string, Track> tracks_;
+};
+
+}  // namespace lost::core

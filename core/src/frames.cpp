@@ -1,0 +1,63 @@
+#include "lost/core/frames.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "lost/core/transform.hpp"
+
+namespace lost::core {
+
+std::optional<FrameEstimate> frame_against(const std::vector<NamedPlace>& robot,
+                                           const std::vector<NamedPlace>& reference, const TrailLimits& limits) {
+  std::vector<PlacePair> pairs;
+  for (const auto& mine : robot)
+    for (const auto& theirs : reference)
+      if (mine.event == theirs.event) pairs.push_back(PlacePair{mine.location, theirs.location});
+  if (pairs.size() < 2) return std::nullopt;
+  const auto fit = similarity_from_places(pairs, limits);
+  if (!fit) return std::nullopt;
+  return FrameEstimate{fit->rotation * 180.0 / std::numbers::pi, fit->scale, pairs.size()};
+}
+
+void FrameTracker::observe(const std::string& robot, double t, const std::vector<NamedPlace>& places) {
+  if (reference_.empty() && places.size() >= 2) reference_ = robot;
+  Track& track = tracks_[robot];
+  track.places = places;
+  const auto ref = tracks_.find(reference_);
+  if (ref == tracks_.end()) return;
+  // The reference moved: every robot's estimate changes, so refresh them all;
+  // otherwise only this robot's.
+  for (auto& [name, tr] : tracks_) {
+    if (robot != reference_ && name != robot) continue;
+    auto estimate = frame_against(tr.places, ref->second.places, limits_);
+    if (!estimate) continue;
+    if (tr.current) {   // unwrap: stay within half a turn of the previous estimate
+      const double jump = estimate->rotation_deg - tr.current->rotation_deg;
+      estimate->rotation_deg -= 360.0 * std::round(jump / 360.0);
+    }
+    tr.current = estimate;
+    if (name == robot && (!tr.last_sample_t || t - *tr.last_sample_t >= period_s_)) {
+      tr.samples.push_back(report::DriftSample{t, estimate->rotation_deg});
+      tr.last_sample_t = t;
+    }
+  }
+}
+
+std::optional<FrameEstimate> FrameTracker::current(const std::string& robot) const {
+  const auto it = tracks_.find(robot);
+  return it == tracks_.end() ? std::nullopt : it->second.current;
+}
+
+std::vector<std::string> FrameTracker::robots() const {
+  std::vector<std::string> out;
+  for (const auto& [name, track] : tracks_) out.push_back(name);
+  return out;
+}
+
+std::vector<std::vector<report::DriftSample>> FrameTracker::series() const {
+  std::vector<std::vector<report::DriftSample>> out;
+  for (const auto& [name, track] : tracks_) out.push_back(track.samples);
+  return out;
+}
+
+}  // namespace lost::core

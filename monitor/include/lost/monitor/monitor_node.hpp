@@ -1,0 +1,74 @@
+#pragma once
+// lost-monitor's one role: it takes every trail, trip and status of a team,
+// logs them (logs.hpp), folds them into a TeamView and draws the console.
+//
+//   MonitorNode node(config);   // opens the logs, then the participant; throws std::runtime_error
+//   node.run();                 // blocks: a waitset loop, until stop() or the duration
+//   node.stop();                // from another thread (main's signal wait)
+//
+// One thread: run() takes samples, validates them at the edge (rejections are
+// counted by reason and never reach a log), and redraws about once a second.
+#include <atomic>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lost/core/events.hpp"
+#include "lost/dds/team_participant.hpp"
+#include "lost/monitor/logs.hpp"
+#include "lost/monitor/team_view.hpp"
+
+namespace lost::monitor {
+
+enum class ConsoleMode { off, table, lines };
+
+struct MonitorConfig {
+  int domain = 0;
+  std::string team = "lost";
+  std::filesystem::path profiles;                    // empty: Fast DDS's own lookup
+  std::string participant_profile = "lost_participant";
+  std::filesystem::path out_dir = "lost-monitor-out";
+  std::vector<std::string> events;                   // the task's Events (--scenario); empty: any plain name
+  std::optional<double> optimal_trip_s;              // from --scenario
+  std::string reference;                             // frame reference robot; empty: the first with two Places
+  ConsoleMode console = ConsoleMode::off;
+  double duration_s = 0.0;                           // wall seconds; 0: until stopped
+};
+
+struct MonitorCounters {
+  std::uint64_t trips_written = 0, trips_duplicate = 0, trips_conflict = 0;
+  std::uint64_t statuses = 0, crumbs = 0;
+  std::map<std::string, std::uint64_t> rejected;     // by topic/reason, e.g. "trail/non_finite"
+};
+
+class MonitorNode {
+ public:
+  explicit MonitorNode(const MonitorConfig& config);
+  ~MonitorNode();
+  MonitorNode(const MonitorNode&) = delete;
+  MonitorNode& operator=(const MonitorNode&) = delete;
+
+  void run();
+  void stop();
+  const MonitorCounters& counters() const { return counters_; }   // after run() returns
+
+ private:
+  void take_all(double wall_s);
+  void reject(const std::string& robot, const std::string& what);
+  void draw(double wall_s, bool final);
+
+  MonitorConfig config_;
+  TripLog trips_;
+  AppendFile crumbs_;
+  AppendFile statuses_;
+  TeamView view_;
+  core::EventSet events_;
+  MonitorCounters counters_;
+  std::unique_ptr<dds::TeamParticipant> dds_;
+  std::atomic<bool> running_{false};   // run() sees stop() within one waitset timeout (100 ms)
+};
+
+}  // namespace lost::monitor

@@ -1,0 +1,61 @@
+#pragma once
+// What the monitor knows of the team, folded from the samples it took (or,
+// for the report, from its logs), and the console drawn from it. Pure: the
+// wall time is a parameter.
+#include <limits>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lost/core/frames.hpp"
+#include "lost/core/report.hpp"
+
+namespace lost::monitor {
+
+struct RobotView {
+  std::optional<core::report::StatusRow> status;   // the latest
+  double status_wall_s = -std::numeric_limits<double>::infinity();
+  double first_stamp_s = 0.0, last_stamp_s = 0.0;  // robot time, over every life
+  double banked_distance_m = 0.0;                  // distance of earlier lives (an agent restarts at 0)
+  std::size_t lives = 0;
+  std::size_t trips = 0;                           // in the trip log
+  std::uint64_t crumbs = 0;                        // received by the monitor
+  std::uint64_t rejected = 0;                      // samples of this robot the monitor rejected
+  double distance_m() const { return banked_distance_m + (status ? status->distance_m : 0.0); }
+};
+
+class TeamView {
+ public:
+  explicit TeamView(core::FrameTracker frames = core::FrameTracker{}) : frames_(std::move(frames)) {}
+
+  void on_status(const core::report::StatusRow& status, double wall_s);
+  void on_trip(const core::report::TripRow& trip);
+  void on_crumb(const std::string& robot);
+  void on_reject(const std::string& robot);
+
+  const std::map<std::string, RobotView>& robots() const { return robots_; }
+  const core::FrameTracker& frames() const { return frames_; }
+  const std::vector<core::report::TripRow>& trips() const { return trips_; }
+  // The latest robot time any robot reported: the team's run time so far.
+  double robot_time() const { return robot_time_; }
+  // Each robot's life for Table I: its first to last status, and its distance.
+  std::vector<core::report::RobotLife> lives() const;
+  core::report::TeamStats stats() const;
+
+ private:
+  std::map<std::string, RobotView> robots_;
+  std::vector<core::report::TripRow> trips_;
+  core::FrameTracker frames_;
+  double robot_time_ = 0.0;
+};
+
+struct ConsoleOptions {
+  bool ansi = true;                       // redraw a table in place; otherwise one line per update
+  double offline_after_s = 5.0;           // wall seconds without a status
+  std::optional<double> optimal_trip_s;   // from --scenario: enables the efficiency
+};
+
+std::string render_console(const TeamView& view, double wall_now_s, const ConsoleOptions& options);
+
+}  // namespace lost::monitor

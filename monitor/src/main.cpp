@@ -1,0 +1,132 @@
+// lost-monitor: the team's log and live console.
+//
+//   lost-monitor [--domain N] [--team NAME] [--scenario FILE] [--out DIR] [--console|--no-console]
+//                [--duration D] [--profiles FILE] [--reference ROBOT] [--log-level LEVEL]
+//   lost-monitor report DIR [--scenario FILE] [--reference ROBOT]
+//
+// SIGINT and SIGTERM stop it cleanly (exit 0). Errors: one line, exit 2.
+#include <CLI/CLI.hpp>
+#include <unistd.h>
+
+#include <cstdio>
+
+#include "lost/common/log.hpp"
+#include "lost/common/process.hpp"
+#include "lost/core/controller.hpp"
+#include "lost/core/report.hpp"
+#include "lost/core/units.hpp"
+#include "lost/monitor/monitor_node.hpp"
+#include "lost/monitor/report.hpp"
+#include "lost/sim/scenario.hpp"
+#include "lost/sim/shortest_path.hpp"
+#include "lost/sim/world.hpp"
+
+namespace {
+
+int fail(const std::string& message) {
+  std::fprintf(stderr, "lost-monitor: error: %s\n", message.c_str());
+  return 2;
+}
+
+// What a scenario tells the monitor: the task's Events, their plotting order, the optimum.
+struct TaskInfo {
+  std::vector<std::string> events, places;
+  std::optional<double> optimal_trip_s;
+};
+std::optional<TaskInfo> task_info(const std::string& file, std::string& error) {
+  if (file.empty()) return TaskInfo{};
+  auto scenario = lost::sim::load_scenario(file);
+  if (!scenario) {
+    error = scenario.error().code.what();
+    return std::nullopt;
+  }
+  TaskInfo info;
+  info.places = lost::core::report::place_order(scenario->start_event, scenario->task);
+  info.events = info.places;
+  const lost::sim::DistanceField field(scenario->map);
+  info.optimal_trip_s = lost::sim::optimal_trip_s(*scenario, field, lost::sim::BodyParams{}.radius,
+                                                  lost::core::ControllerParams{}.cruise_speed);
+  return info;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"lost-monitor: logs a LOST team's trips, crumbs and status, and draws its console"};
+  lost::monitor::MonitorConfig config;
+  std::optional<std::string> duration;
+  std::string scenario, log_level = "info", out = config.out_dir.string(), profiles;
+  bool console_on = false, console_off = false;
+  app.add_option("--domain", config.domain, "DDS domain id")->check(CLI::Range(0, 232))->capture_default_str();
+  app.add_option("--team", config.team, "the team (DDS partition)")->capture_default_str();
+  app.add_option("--scenario", scenario, "scenario YAML: the task's Events and the map, for the efficiency");
+  app.add_option("--out", out, "log folder")->capture_default_str();
+  auto* on = app.add_flag("--console", console_on, "draw the console even when stdout is not a terminal (one line per update)");
+  auto* off = app.add_flag("--no-console", console_off, "no console");
+  on->excludes(off);
+  app.add_option("--duration", duration, "stop after this wall time (90s, 20min, 3h); default: run until a signal");
+  app.add_option("--profiles", profiles, "Fast DDS XML profiles (default: FASTRTPS_DEFAULT_PROFILES_FILE)");
+  app.add_option("--reference", config.reference, "frame reference robot (default: the first with two Places)");
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error")->capture_default_str();
+
+  std::string report_dir, report_scenario, report_reference;
+  auto* report = app.add_subcommand("report", "rebuild Table I and the figures from a log folder");
+  report->add_option("DIR", report_dir, "the monitor's --out folder")->required()->check(CLI::ExistingDirectory);
+  report->add_option("--scenario", report_scenario, "scenario YAML: Place order and the efficiency");
+  report->add_option("--reference", report_reference, "frame reference robot (default: the first with two Places)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return fail(e.what());
+  }
+
+  const auto level = lost::common::parse_log_level(log_level);
+  if (!level) return fail("--log-level: '" + log_level + "' is not a log level");
+  lost::common::setup_logging("lost-monitor", *level);
+
+  if (*report) {
+    std::string error;
+    const auto info = task_info(report_scenario, error);
+    if (!info) return fail(error);
+    try {
+      const auto result = lost::monitor::build_report(report_dir, {info->optimal_trip_s, info->places, report_reference});
+      if (result.bad_lines > 0) spdlog::warn("{}: {} log lines did not parse and were skipped", report_dir, result.bad_lines);
+      std::printf("%s", result.table.c_str());
+      for (const auto& f : result.written) std::printf("wrote %s\n", f.c_str());
+    } catch (const std::exception& e) {
+      return fail(e.what());
+    }
+    return 0;
+  }
+
+  if (duration) {
+    const auto seconds = lost::core::parse_duration(*duration);
+    if (!seconds) return fail("--duration: " + seconds.error().message);
+    config.duration_s = *seconds;
+  }
+  std::string error;
+  const auto info = task_info(scenario, error);
+  if (!info) return fail(error);
+  config.events = info->events;
+  config.optimal_trip_s = info->optimal_trip_s;
+  config.out_dir = out;
+  config.profiles = profiles;
+  const bool tty = ::isatty(STDOUT_FILENO) != 0;
+  config.console = console_off                 ? lost::monitor::ConsoleMode::off
+                   : tty                       ? lost::monitor::ConsoleMode::table
+                   : console_on                ? lost::monitor::ConsoleMode::lines
+                                               : lost::monitor::ConsoleMode::off;
+
+  const sigset_t stop_signals = lost::common::block_stop_signals();
+  lost::common::log_terminate();
+  try {
+    lost::monitor::MonitorNode node(config);
+    lost::common::run_until_stop_signal(stop_signals, [&] { node.run(); }, [&] { node.stop(); });
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+  return 0;
+}

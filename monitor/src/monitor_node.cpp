@@ -1,0 +1,152 @@
+#include "lost/monitor/monitor_node.hpp"
+
+#include <spdlog/spdlog.h>
+#include <systemd/sd-daemon.h>
+
+#include <chrono>
+#include <cstdio>
+
+#include "lost/core/merge.hpp"
+#include "lost/dds/convert.hpp"
+#include "lost/monitor/validate.hpp"
+
+namespace lost::monitor {
+
+namespace {
+double wall_now() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+std::filesystem::path prepared(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("cannot create " + dir.string() + ": " + ec.message());
+  return dir;
+}
+}  // namespace
+
+MonitorNode::MonitorNode(const MonitorConfig& config)
+    : config_(config),
+      trips_(prepared(config.out_dir) / "trips.csv"),
+      crumbs_(config.out_dir / "crumbs.csv", kCrumbsHeader),
+      statuses_(config.out_dir / "status.csv", kStatusHeader),
+      view_(core::FrameTracker(core::TrailLimits{}, config.reference)),
+      events_(config.events) {
+  // The history the logs hold comes back first, so the console and the
+  // figures start where the last monitor stopped.
+  for (const auto& record : statuses_.existing().records)
+    if (auto s = parse_status(record.fields)) view_.on_status(*s, 0.0);
+  for (const auto& t : trips_.trips()) view_.on_trip(t);
+  if (trips_.reloaded() > 0) spdlog::info("{}: {} trips already logged", trips_.path().string(), trips_.reloaded());
+
+  dds::Endpoints endpoints;
+  endpoints.trail_reader = endpoints.trip_reader = endpoints.status_reader = true;
+  dds_ = std::make_unique<dds::TeamParticipant>(
+      dds::ParticipantConfig{config_.domain, config_.team, config_.profiles.string(), config_.participant_profile,
+                             "lost-monitor"},
+      endpoints);
+  spdlog::info("monitor on team {} domain {}: logging to {}", config_.team, config_.domain, config_.out_dir.string());
+}
+
+MonitorNode::~MonitorNode() { stop(); }
+
+void MonitorNode::stop() { running_ = false; }
+
+void MonitorNode::reject(const std::string& robot, const std::string& what) {
+  ++counters_.rejected[what];
+  if (core::is_plain_name(robot)) view_.on_reject(robot);
+  spdlog::debug("rejected a sample from '{}': {}", robot, what);
+}
+
+void MonitorNode::take_all(double wall_s) {
+  msg::TripEvent trip_msg;
+  while (dds_->take(trip_msg)) {
+    const auto trip = dds::from_msg(trip_msg);
+    if (const auto bad = check_trip(trip)) {
+      reject(trip.robot, "trip/" + std::string(to_string(*bad)));
+      continue;
+    }
+    switch (trips_.append(trip)) {
+      case TripLog::Outcome::written:
+        ++counters_.trips_written;
+        view_.on_trip(trip);
+        spdlog::info("trip {} #{}: {} -> {} in {:.1f} s, {:.1f} m", trip.robot, trip.index, trip.from, trip.to,
+                     trip.duration_s(), trip.distance_m);
+        break;
+      case TripLog::Outcome::duplicate: ++counters_.trips_duplicate; break;
+      case TripLog::Outcome::conflict:
+        ++counters_.trips_conflict;
+        spdlog::warn("trip {} #{} arrived again with other times; kept the first (does the agent keep a state_dir?)",
+                     trip.robot, trip.index);
+        break;
+    }
+  }
+  msg::AgentStatus status_msg;
+  while (dds_->take(status_msg)) {
+    const auto status = dds::from_msg(status_msg);
+    if (const auto bad = check_status(status, core::TrailLimits{})) {
+      reject(status.robot, "status/" + std::string(to_string(*bad)));
+      continue;
+    }
+    ++counters_.statuses;
+    statuses_.append(status_line(status, wall_s));
+    view_.on_status(status, wall_s);
+  }
+  msg::TrailMsg trail_msg;
+  while (dds_->take(trail_msg)) {
+    const auto packet = dds::from_msg(trail_msg);
+    if (config_.events.empty())   // no task given: learn the team's Events, plain names only
+      for (const auto& p : packet.places)
+        if (core::is_plain_name(p.event) && events_.size() < core::TrailLimits{}.max_places) events_.intern(p.event);
+    const auto checked = core::check_packet(packet, events_, core::TrailLimits{});
+    if (!checked || !core::is_plain_name(packet.robot)) {
+      reject(packet.robot, "trail/" + std::string(checked ? "bad_sender" : core::to_string(checked.error().code)));
+      continue;
+    }
+    for (const auto& c : packet.crumbs) {
+      crumbs_.append(crumb_line(CrumbRow{packet.robot, wall_s, packet.stamp, c.event, c.d, c.location}));
+      ++counters_.crumbs;
+      view_.on_crumb(packet.robot);
+    }
+  }
+}
+
+void MonitorNode::draw(double wall_s, bool final) {
+  if (config_.console == ConsoleMode::off) return;
+  ConsoleOptions options;
+  options.ansi = config_.console == ConsoleMode::table;
+  options.optimal_trip_s = config_.optimal_trip_s;
+  const std::string text = render_console(view_, wall_s, options);
+  std::fwrite(text.data(), 1, text.size(), stdout);
+  if (final && options.ansi) std::fputs("\n", stdout);
+  std::fflush(stdout);
+}
+
+void MonitorNode::run() {
+  running_ = true;
+  sd_notify(0, "READY=1");
+  const double start = wall_now();
+  double next_draw = start;
+  while (running_) {
+    dds_->wait(std::chrono::milliseconds(100));
+    const double now = wall_now();
+    take_all(now);
+    if (now >= next_draw) {
+      crumbs_.flush(false);
+      statuses_.flush(false);
+      draw(now, false);
+      sd_notify(0, "WATCHDOG=1");
+      next_draw = now + 1.0;
+    }
+    if (config_.duration_s > 0.0 && now - start >= config_.duration_s) break;
+  }
+  crumbs_.flush(true);
+  statuses_.flush(true);
+  draw(wall_now(), true);
+  std::uint64_t rejected = 0;
+  for (const auto& [what, n] : counters_.rejected) rejected += n;
+  spdlog::info("monitor stopped: {} trips logged ({} repeats dropped, {} conflicts), {} statuses, {} crumbs, {} rejected",
+               counters_.trips_written, counters_.trips_duplicate, counters_.trips_conflict, counters_.statuses,
+               counters_.crumbs, rejected);
+}
+
+}  // namespace lost::monitor

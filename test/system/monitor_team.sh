@@ -1,0 +1,113 @@
+#!/usr/bin/env bash
+# System test: three lost-agent processes (time scale 20) and lost-monitor on
+# this test's own DDS domain. Trips appear in the monitor's trips.csv. kill -9
+# the monitor and start it again: no trip is lost or doubled (the agents'
+# reliable, transient-local lost/trip history fills the gap). An agent killed
+# and restarted with a state_dir numbers on. `lost-monitor report` rebuilds
+# Table I and valid SVG (xmllint). lost-ctl prints every agent's status and
+# delivers an Event; bad arguments exit 2. Every wait is bounded; every
+# process started is stopped, whatever happens.
+# Usage: monitor_team.sh LOST_AGENT LOST_MONITOR LOST_CTL TRIP_LISTENER DEPLOY_DIR DOMAIN
+set -euo pipefail
+agent=$1 monitor=$2 ctl=$3 listener=$4 deploy=$(cd "$5" && pwd) domain=$6
+team=monitor-test-$domain
+profiles=$deploy/dds/profiles.xml
+work=$(mktemp -d)
+out=$work/out
+pids=()
+fails=0
+cleanup() {
+  if [ "$fails" -ne 0 ]; then
+    for f in "$work"/*.log; do echo "--- $f"; tail -20 "$f"; done
+  fi
+  for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null || true; done
+  sleep 1
+  for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null || true; done
+  rm -rf "$work"
+}
+trap cleanup EXIT
+check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails + 1)); fi; }
+wait_for() {   # wait_for SECONDS CONDITION...
+  local limit=$1; shift
+  for _ in $(seq 1 "$limit"); do eval "$*" && return 0; sleep 1; done
+  return 1
+}
+logged() { [ -f "$out/trips.csv" ] && echo $(($(wc -l < "$out/trips.csv") - 1)) || echo 0; }
+keys() { tail -n +2 "$out/trips.csv" | cut -d, -f1,2 | sort; }
+heard() { cut -d' ' -f1,2 "$work/heard" | tr ' ' , | sort -u; }
+
+epoch=$(date +%s)
+for r in tanis bug fly; do
+  cat > "$work/$r.yaml" <<YAML
+name: $r
+team: $team
+domain: $domain
+state_dir: state
+driver: {kind: sim, scenario: $deploy/scenarios/office.yaml, time_scale: 20, epoch: $epoch}
+dds: {profiles: $profiles}
+log: {level: warn}
+YAML
+done
+run_monitor() {
+  "$monitor" --domain "$domain" --team "$team" --profiles "$profiles" --scenario "$deploy/scenarios/office.yaml" \
+             --out "$out" --console >> "$work/console.txt" 2>> "$work/monitor.log" &
+  monitor_pid=$!
+  pids+=($!)
+}
+"$listener" --domain "$domain" --team "$team" --profiles "$profiles" --seconds 900 > "$work/heard" &
+pids+=($!)
+declare -A agent_pid
+for r in tanis bug fly; do
+  "$agent" --config "$work/$r.yaml" 2> "$work/$r.log" &
+  agent_pid[$r]=$!
+  pids+=($!)
+done
+run_monitor
+
+check "trips appear in trips.csv (3 within 240 s)" "wait_for ${FIRST_WAIT:-240} '[ \$(logged) -ge 3 ]'"
+[ "$fails" -eq 0 ] || exit 1
+{ kill -KILL "$monitor_pid" && wait "$monitor_pid"; } 2>/dev/null || true
+at_kill=$(logged)
+check "while the monitor is down the team makes 2 more trips" \
+      "wait_for 240 '[ \$(wc -l < \"$work/heard\") -ge \$((at_kill + 2)) ]'"
+run_monitor
+check "the restarted monitor logs every trip the team made (within 60 s)" \
+      "wait_for 60 '[ -z \"\$(comm -23 <(heard) <(keys))\" ]'"
+check "no trip is doubled" "[ -z \"\$(keys | uniq -d)\" ]"
+check "the monitor said it reloaded its log" "grep -q 'trips already logged' '$work/monitor.log'"
+
+# An agent restarted with a state_dir numbers its trips on: no conflicting key.
+fly_max=$(grep '^fly ' "$work/heard" | cut -d' ' -f2 | sort -n | tail -1 || true)
+{ kill -KILL "${agent_pid[fly]}" && wait "${agent_pid[fly]}"; } 2>/dev/null || true
+"$agent" --config "$work/fly.yaml" 2> "$work/fly2.log" &
+agent_pid[fly]=$!
+pids+=($!)
+check "the state file holds fly's next trip index" "[ \$(cat '$work/state/fly.trip' 2>/dev/null || echo 0) -eq \$(( ${fly_max:--1} + 1 )) ]"
+
+ctl_status() { "$ctl" --domain "$domain" --team "$team" --profiles "$profiles" status > "$work/status.txt" 2>&1; }
+check "lost-ctl status lists the three agents (the restarted fly within 30 s)" \
+      "wait_for 30 'ctl_status && [ \$(grep -cE \"^(tanis|bug|fly) \" \"$work/status.txt\") -eq 3 ]'"
+cat "$work/status.txt"
+check "lost-ctl event reaches the agents" \
+      "'$ctl' --domain $domain --team $team --profiles '$profiles' event tanis source | grep -q 'sent source to tanis'"
+rc=0; "$ctl" --domain "$domain" event 'bad name' home 2> "$work/ctl.err" || rc=$?
+check "lost-ctl rejects a bad robot name with exit 2 and one line" "[ $rc -eq 2 ] && [ \$(wc -l < '$work/ctl.err') -eq 1 ]"
+rc=0; "$ctl" --domain 999 status 2> /dev/null || rc=$?
+check "lost-ctl rejects a bad domain with exit 2" "[ $rc -eq 2 ]"
+
+kill -TERM "$monitor_pid"
+rc=0; wait "$monitor_pid" || rc=$?
+check "the monitor stops on SIGTERM with exit 0 (got $rc)" "[ $rc -eq 0 ]"
+check "the console drew one line per update" "grep -q 'robots 3/3 online' '$work/console.txt'"
+
+"$monitor" report "$out" --scenario "$deploy/scenarios/office.yaml" > "$work/report.txt" 2> "$work/report.log"
+check "the report prints Table I with every trip" \
+      "grep -q 'TABLE I' '$work/report.txt' && grep -qE '^total +'\$(logged)' ' '$work/report.txt'"
+for f in events trails drift; do
+  check "$f.svg is valid SVG" "xmllint --noout '$out/$f.svg' && grep -q '<svg' '$out/$f.svg'"
+done
+rc=0; "$monitor" report "$work/nowhere" 2> "$work/report.err" || rc=$?
+check "report of a missing folder exits 2 with one line" "[ $rc -eq 2 ] && [ \$(wc -l < '$work/report.err') -eq 1 ]"
+echo "trips logged: $(logged); heard: $(wc -l < "$work/heard")"
+echo "monitor_team: $fails failed"
+[ "$fails" -eq 0 ]

@@ -1,0 +1,132 @@
+#include <gtest/gtest.h>
+
+#include "../temp_dir.hpp"
+#include "lost/monitor/csv.hpp"
+#include "lost/monitor/report.hpp"
+#include "lost/monitor/team_view.hpp"
+#include "lost/monitor/validate.hpp"
+
+using namespace lost::monitor;
+using lost::test::TempDir;
+
+namespace {
+// A hand-made log of two robots: ant makes three trips of 100 s, bug one of
+// 200 s; bug's frame is ant's turned by 90 degrees.
+struct HandMadeLog {
+  TempDir dir;
+  HandMadeLog() {
+    dir.write("trips.csv", std::string(kTripsHeader) +
+                               "\n"
+                               "ant,0,home,source,0.0,100.0,100.0,30.00\n"
+                               "ant,1,source,home,100.0,200.0,100.0,30.00\n"
+                               "bug,0,home,source,50.0,250.0,200.0,45.00\n"
+                               "ant,2,home,source,200.0,300.0,100.0,30.00\n");
+    dir.write("status.csv", std::string(kStatusHeader) +
+                                "\n"
+                                "ant,1.0,0.00,navigate,source,home,0.00,0,0.00,0,home 0 0;source 10 0\n"
+                                "bug,1.0,0.00,navigate,source,home,0.00,0,0.00,0,home 0 0;source 0 10\n"
+                                "ant,2.0,600.00,navigate,home,source,300.00,3,120.00,0,home 0 0;source 10 0\n"
+                                "bug,2.0,600.00,navigate,home,source,250.00,1,60.00,2,home 0 0;source 0 10\n");
+    dir.write("crumbs.csv", std::string(kCrumbsHeader) +
+                                "\n"
+                                "ant,1.0,4.0,home,4.0,1.000,0.000\n"
+                                "ant,1.0,8.0,home,8.0,2.000,0.000\n"
+                                "bug,1.0,4.0,home,4.0,0.000,1.000\n"
+                                "bug,1.0,4.0,home,oops,0.000,1.000\n");
+  }
+};
+}  // namespace
+
+TEST(Report, TableIAndFiguresFromTheLogsAlone) {
+  HandMadeLog log;
+  const Report r = build_report(log.dir.path, ReportOptions{125.0, {"home", "source"}, ""});
+  EXPECT_EQ(r.bad_lines, 1u);   // the crumb with d = oops
+  // ant: 3 trips, 120 m over 10 min; bug: 1 trip, 60 m; mean trip (3*100+200)/4 = 125 s: 100% efficient.
+  EXPECT_NE(r.table.find("ant             3            120             10.0"), std::string::npos) << r.table;
+  EXPECT_NE(r.table.find("bug             1             60             10.0"), std::string::npos) << r.table;
+  EXPECT_NE(r.table.find("total           4"), std::string::npos) << r.table;
+  EXPECT_NE(r.table.find("efficiency: 100.0%"), std::string::npos) << r.table;
+  ASSERT_EQ(r.written.size(), 3u);
+  const std::string events = log.dir.read("events.svg"), trails = log.dir.read("trails.svg"),
+                    drift = log.dir.read("drift.svg");
+  for (const auto* svg : {&events, &trails, &drift}) {
+    EXPECT_EQ(svg->rfind("<svg", 0) == 0 || svg->find("<svg") != std::string::npos, true);
+    EXPECT_NE(svg->find("</svg>"), std::string::npos);
+  }
+  EXPECT_NE(events.find(">ant<"), std::string::npos);
+  EXPECT_NE(drift.find("against ant"), std::string::npos);
+  EXPECT_NE(drift.find("<polyline"), std::string::npos);
+}
+
+TEST(Report, MissingTripLogIsAnErrorNamingTheFile) {
+  TempDir dir;
+  try {
+    build_report(dir.path, {});
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("trips.csv"), std::string::npos);
+  }
+}
+
+TEST(TeamView, FramesAndLivesFromStatuses) {
+  HandMadeLog log;
+  TeamView view;
+  const auto statuses = read_csv(log.dir.path / "status.csv", kStatusHeader);
+  for (const auto& rec : statuses.records) view.on_status(*parse_status(rec.fields), 0.0);
+  ASSERT_TRUE(view.frames().current("bug"));
+  EXPECT_NEAR(view.frames().current("bug")->rotation_deg, -90.0, 1e-9);   // bug's frame onto ant's
+  EXPECT_NEAR(view.frames().current("bug")->scale, 1.0, 1e-12);
+  // An agent restarted from zero starts a new life; its distance adds up.
+  lost::core::report::StatusRow again = *parse_status(statuses.records.back().fields);
+  again.stamp_s = 700.0;
+  again.distance_m = 5.0;
+  again.trips = 0;
+  view.on_status(again, 10.0);
+  EXPECT_EQ(view.robots().at("bug").lives, 2u);
+  EXPECT_DOUBLE_EQ(view.robots().at("bug").distance_m(), 65.0);
+}
+
+TEST(Console, TableAndLinesShowTheTeam) {
+  HandMadeLog log;
+  TeamView view;
+  for (const auto& rec : read_csv(log.dir.path / "status.csv", kStatusHeader).records)
+    view.on_status(*parse_status(rec.fields), 100.0);
+  for (const auto& rec : read_csv(log.dir.path / "trips.csv", kTripsHeader).records) view.on_trip(*parse_trip(rec.fields));
+  ConsoleOptions options;
+  options.optimal_trip_s = 125.0;
+  const auto table = render_console(view, 102.0, options);
+  EXPECT_EQ(table.rfind("\x1b[H\x1b[2J", 0), 0u);
+  EXPECT_NE(table.find("ant              online"), std::string::npos) << table;
+  EXPECT_NE(table.find("-90.0 deg"), std::string::npos) << table;
+  EXPECT_NE(table.find("efficiency 100.0%"), std::string::npos) << table;
+  const auto later = render_console(view, 200.0, options);   // no status for 98 s
+  EXPECT_NE(later.find("OFFLINE"), std::string::npos);
+  options.ansi = false;
+  const auto line = render_console(view, 102.0, options);
+  EXPECT_EQ(std::count(line.begin(), line.end(), '\n'), 1);
+  EXPECT_NE(line.find("robots 2/2 online  trips 4"), std::string::npos) << line;
+}
+
+TEST(Validate, HostileTripsAndStatusesAreRejectedWithAReason) {
+  lost::core::report::TripRow t{"ant", 0, "home", "source", 0.0, 10.0, 3.0};
+  EXPECT_FALSE(check_trip(t));
+  auto bad = t;
+  bad.robot = "ant,x";
+  EXPECT_EQ(check_trip(bad), Invalid::bad_name);
+  bad = t;
+  bad.end_s = std::nan("");
+  EXPECT_EQ(check_trip(bad), Invalid::non_finite);
+  bad = t;
+  bad.end_s = -1.0;
+  EXPECT_EQ(check_trip(bad), Invalid::out_of_range);
+  lost::core::report::StatusRow s;
+  s.robot = "ant";
+  s.places = {{"home", {0, 0}}, {"home", {1, 1}}};
+  EXPECT_EQ(check_status(s, {}), Invalid::duplicate_place);
+  s.places = {{"home", {1e300, 0}}};
+  EXPECT_EQ(check_status(s, {}), Invalid::out_of_range);
+  s.places = {{"home\n", {0, 0}}};
+  EXPECT_EQ(check_status(s, {}), Invalid::bad_name);
+  s.places.assign(17, {"x", {0, 0}});
+  EXPECT_EQ(check_status(s, {}), Invalid::too_many_places);
+}
