@@ -31,6 +31,8 @@ add_subdirectory(dds)
 add_subdirectory(robot_agent)
 add_subdirectory(monitor)
 
+include(cmake/Install.cmake)
+
 if(LOST_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -1,5 +1,8 @@
 #include "lost/dds/team_participant.hpp"
 
+#include <fastdds/rtps/attributes/ServerAttributes.h>
+#include <fastrtps/utils/IPLocator.h>
+
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -19,6 +22,8 @@
 namespace lost::dds {
 
 namespace fdds = eprosima::fastdds::dds;
+namespace fastdds = eprosima::fastdds;
+namespace rtps = eprosima::fastrtps::rtps;
 using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
 
 struct TeamParticipant::Channel {
@@ -38,6 +43,29 @@ bool take_one(fdds::DataReader* reader, T& out) {
     if (info.valid_data) return true;   // skip disposal and unregistration notices
   return false;
 }
+// Client of server 0 (the GUID prefix `fastdds discovery -i 0` takes) at "IPV4:PORT".
+void use_discovery_server(fdds::DomainParticipantQos& pqos, const std::string& address) {
+  const auto colon = address.rfind(':');
+  const std::string host = colon == std::string::npos ? "" : address.substr(0, colon);
+  int port = 0;
+  try {
+    port = colon == std::string::npos ? 0 : std::stoi(address.substr(colon + 1));
+  } catch (const std::exception&) {
+    port = 0;
+  }
+  if (host.empty() || !rtps::IPLocator::isIPv4(host) || port <= 0 || port > 65535)
+    fail("discovery server '" + address + "': expected IPV4:PORT");
+  rtps::RemoteServerAttributes server;
+  server.ReadguidPrefix(fastdds::rtps::DEFAULT_ROS2_SERVER_GUIDPREFIX);
+  rtps::Locator_t locator;
+  rtps::IPLocator::setIPv4(locator, host);
+  locator.port = static_cast<uint32_t>(port);
+  server.metatrafficUnicastLocatorList.push_back(locator);
+  auto& discovery = pqos.wire_protocol().builtin.discovery_config;
+  discovery.discoveryProtocol = rtps::DiscoveryProtocol_t::CLIENT;
+  discovery.m_DiscoveryServers.clear();
+  discovery.m_DiscoveryServers.push_back(server);
+}
 }  // namespace
 
 TeamParticipant::TeamParticipant(const ParticipantConfig& config, const Endpoints& endpoints) {
@@ -48,6 +76,7 @@ TeamParticipant::TeamParticipant(const ParticipantConfig& config, const Endpoint
   if (factory->get_participant_qos_from_profile(config.participant_profile, pqos) != ReturnCode::RETCODE_OK)
     fail("no participant profile '" + config.participant_profile + "'");
   pqos.name(config.name);
+  if (!config.discovery_server.empty()) use_discovery_server(pqos, config.discovery_server);
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(config.domain), pqos);
   if (participant_ == nullptr) fail("cannot create a participant on domain " + std::to_string(config.domain));
 

@@ -30,6 +30,34 @@
       </rtps>
     </participant>
 
+    <!-- Discovery through a Fast DDS discovery server (`fastdds discovery -i 0
+         -l 127.0.0.1 -p 11811`), for networks without multicast and for large
+         fleets: each participant is a client of server 0. An agent's
+         dds.discovery_server (or the discovery-server option of lost-monitor and lost-ctl)
+         puts any profile on a server at another address. -->
+    <participant profile_name="lost_participant_client">
+      <rtps>
+        <name>lost</name>
+        <builtin>
+          <discovery_config>
+            <discoveryProtocol>CLIENT</discoveryProtocol>
+            <discoveryServersList>
+              <RemoteServer prefix="44.53.00.5f.45.50.52.4f.53.49.4d.41">
+                <metatrafficUnicastLocatorList>
+                  <locator>
+                    <udpv4>
+                      <address>127.0.0.1</address>
+                      <port>11811</port>
+                    </udpv4>
+                  </locator>
+                </metatrafficUnicastLocatorList>
+              </RemoteServer>
+            </discoveryServersList>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+
     <!-- lost/trail: best-effort, volatile, keep-last 1 (per robot: the topic is keyed). -->
     <data_writer profile_name="lost_trail_writer">
       <topic>

@@ -1,8 +1,10 @@
 // lost-ctl: the operator's tool.
 //
-//   lost-ctl [--domain N] [--team NAME] [--profiles FILE] event ROBOT EVENT
+// Common options: --domain N, --team NAME, --profiles FILE, --participant-profile NAME,
+// --discovery-server IPV4:PORT, --wait D.
+//   lost-ctl [OPTIONS] event ROBOT EVENT
 //       gives ROBOT the Event (for bodies whose Events come from outside)
-//   lost-ctl [--domain N] [--team NAME] [--profiles FILE] status [--wait D]
+//   lost-ctl [OPTIONS] status
 //       prints every agent's last status once
 //
 // Exit 0 on success; 1 when nobody answered; 2 on bad arguments (one line).
@@ -92,6 +94,8 @@ int main(int argc, char** argv) {
   app.add_option("--domain", pc.domain, "DDS domain id")->check(CLI::Range(0, 232))->capture_default_str();
   app.add_option("--team", pc.team, "the team (DDS partition)")->capture_default_str();
   app.add_option("--profiles", pc.profiles_file, "Fast DDS XML profiles (default: FASTRTPS_DEFAULT_PROFILES_FILE)");
+  app.add_option("--discovery-server", pc.discovery_server, "IPV4:PORT of a Fast DDS discovery server");
+  app.add_option("--participant-profile", pc.participant_profile, "participant profile")->capture_default_str();
   app.add_option("--wait", wait, "how long to wait for agents (discovery and answers)")->capture_default_str();
   std::string robot, event;
   auto* ev = app.add_subcommand("event", "give a robot an Event from outside");

@@ -1,7 +1,8 @@
 // lost-monitor: the team's log and live console.
 //
 //   lost-monitor [--domain N] [--team NAME] [--scenario FILE] [--out DIR] [--console|--no-console]
-//                [--duration D] [--profiles FILE] [--reference ROBOT] [--log-level LEVEL]
+//                [--duration D] [--profiles FILE] [--participant-profile NAME]
+//                [--discovery-server IPV4:PORT] [--reference ROBOT] [--log-level LEVEL]
 //   lost-monitor report DIR [--scenario FILE] [--reference ROBOT]
 //
 // SIGINT and SIGTERM stop it cleanly (exit 0). Errors: one line, exit 2.
@@ -67,6 +68,8 @@ int main(int argc, char** argv) {
   app.add_option("--duration", duration, "stop after this wall time (90s, 20min, 3h); default: run until a signal");
   app.add_option("--profiles", profiles, "Fast DDS XML profiles (default: FASTRTPS_DEFAULT_PROFILES_FILE)");
   app.add_option("--reference", config.reference, "frame reference robot (default: the first with two Places)");
+  app.add_option("--discovery-server", config.discovery_server, "IPV4:PORT of a Fast DDS discovery server");
+  app.add_option("--participant-profile", config.participant_profile, "participant profile")->capture_default_str();
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error")->capture_default_str();
 
   std::string report_dir, report_scenario, report_reference;

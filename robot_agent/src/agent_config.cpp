@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace lost::agent {
 
@@ -36,6 +37,12 @@ double number(const YAML::Node& node, const char* key, const std::string& where,
 std::filesystem::path relative_to(const std::filesystem::path& file, const std::string& p) {
   std::filesystem::path path(p);
   return path.is_relative() ? file.parent_path() / path : path;
+}
+bool valid_server_address(const std::string& s) {
+  unsigned a, b, c, d, port;
+  char end;
+  return std::sscanf(s.c_str(), "%u.%u.%u.%u:%u%c", &a, &b, &c, &d, &port, &end) == 5 && a < 256 && b < 256 &&
+         c < 256 && d < 256 && port > 0 && port < 65536;
 }
 }  // namespace
 
@@ -84,9 +91,12 @@ core::Expected<AgentFileConfig, sim::FileError> load_agent_config(const std::fil
       c.lost.calibrate_drift = get<bool>(l, "calibrate_drift", "lost", c.lost.calibrate_drift);
     }
     if (const YAML::Node d = doc["dds"]) {
-      only_keys(d, "dds", {"profiles", "participant_profile"});
+      only_keys(d, "dds", {"profiles", "participant_profile", "discovery_server"});
       if (d["profiles"]) c.profiles = relative_to(path, get<std::string>(d, "profiles", "dds", ""));
       c.participant_profile = get<std::string>(d, "participant_profile", "dds", c.participant_profile);
+      c.discovery_server = get<std::string>(d, "discovery_server", "dds", "");
+      if (!c.discovery_server.empty() && !valid_server_address(c.discovery_server))
+        throw KeyError{"dds.discovery_server", "'" + c.discovery_server + "' is not IPV4:PORT"};
     }
     if (const YAML::Node l = doc["log"]) {
       only_keys(l, "log", {"level"});

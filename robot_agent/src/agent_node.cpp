@@ -65,7 +65,8 @@ AgentNode::AgentNode(const AgentFileConfig& config)
   endpoints.trail_writer = endpoints.trail_reader = true;
   endpoints.trip_writer = endpoints.status_writer = endpoints.event_reader = true;
   dds_ = std::make_unique<dds::TeamParticipant>(
-      dds::ParticipantConfig{config_.domain, config_.team, config_.profiles.string(), config_.participant_profile, config_.name},
+      dds::ParticipantConfig{config_.domain, config_.team, config_.profiles.string(), config_.participant_profile, config_.name,
+                             config_.discovery_server},
       endpoints);
 
   if (auto e = driver_->activate()) throw std::runtime_error("driver: " + e->message);

@@ -30,7 +30,7 @@ struct RunningAgent {
     dds::Endpoints e;
     e.event_writer = e.trail_writer = e.trip_reader = e.status_reader = true;
     tool = std::make_unique<dds::TeamParticipant>(
-        dds::ParticipantConfig{domain, "node-test", config.profiles.string(), "lost_participant", "tool"}, e);
+        dds::ParticipantConfig{domain, "node-test", config.profiles.string(), "lost_participant", "tool", {}}, e);
     thread = std::thread([this] { node->run(); });
   }
   ~RunningAgent() {

@@ -19,3 +19,12 @@ add_test(NAME system.monitor_team
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/monitor_team.sh $<TARGET_FILE:lost-agent> $<TARGET_FILE:lost-monitor>
                  $<TARGET_FILE:lost-ctl> $<TARGET_FILE:trip_listener> ${PROJECT_SOURCE_DIR}/deploy 74)
 set_tests_properties(system.monitor_team PROPERTIES LABELS system TIMEOUT 1200)
+
+# The package of a sanitizer build would hold sanitizer binaries: only the default preset runs it.
+if(NOT LOST_SANITIZE)
+  add_test(NAME system.package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(system.package PROPERTIES LABELS system TIMEOUT 300)
+endif()
+
+add_test(NAME system.lost_team COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lost_team.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(system.lost_team PROPERTIES LABELS system TIMEOUT 300)

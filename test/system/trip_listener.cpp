@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   lost::dds::Endpoints e;
   e.trip_reader = true;
-  lost::dds::TeamParticipant p({domain, team, profiles, "lost_participant", "trip_listener"}, e);
+  lost::dds::TeamParticipant p({domain, team, profiles, "lost_participant", "trip_listener", {}}, e);
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   lost::msg::TripEvent t;
   while (std::chrono::steady_clock::now() < until) {

@@ -30,6 +30,10 @@ struct ParticipantConfig {
   std::string profiles_file;                        // empty: FASTRTPS_DEFAULT_PROFILES_FILE or defaults
   std::string participant_profile = "lost_participant";
   std::string name = "lost";                        // participant name, for tools
+  // "IPV4:PORT" of a Fast DDS discovery server (fastdds discovery -i 0): the
+  // participant becomes its client, for networks without multicast. Empty:
+  // the profile's discovery.
+  std::string discovery_server;
 };
 
 // Which endpoints to create.

@@ -18,6 +18,8 @@
 //   dds:
 //     profiles: ../dds/profiles.xml   QoS profiles, relative to this file (default: Fast DDS's own lookup)
 //     participant_profile: lost_participant
+//     discovery_server: ""       IPV4:PORT of a Fast DDS discovery server (fastdds discovery -i 0);
+//                                empty: the profile's discovery (multicast by default)
 //   log: {level: info}           trace, debug, info, warn, error, critical, off
 //   max_trails_per_s: 2          per sender, in robot time: beyond this a sender is throttled
 #include <filesystem>
@@ -43,6 +45,7 @@ struct AgentFileConfig {
   core::LostParams lost{};
   std::filesystem::path profiles;
   std::string participant_profile = "lost_participant";
+  std::string discovery_server;
   std::string log_level = "info";
   double max_trails_per_s = 2.0;
   std::filesystem::path state_dir;

@@ -1,0 +1,44 @@
+# `cmake --install` in FHS places (with --prefix /usr, as the package does):
+#   /usr/bin                      lost-agent, lost-monitor, lost-ctl, lost-sim, lost-team
+#   /usr/lib/systemd/system       lost-agent@.service, lost-monitor.service
+#   /usr/share/lost/dds           profiles.xml (the units point FASTRTPS_DEFAULT_PROFILES_FILE here)
+#   /usr/share/lost/{maps,scenarios}
+#   /usr/share/doc/lost           README.md, examples/ (an agent config, /etc/default/lost-monitor)
+#   /etc/lost/agents              one NAME.yaml per robot of this host (empty: enable nothing)
+if(CMAKE_INSTALL_PREFIX_INITIALIZED_TO_DEFAULT)
+  set(CMAKE_INSTALL_PREFIX /usr CACHE PATH "Install prefix: a system runtime goes in /usr" FORCE)
+endif()
+include(GNUInstallDirs)   # with /usr, SYSCONFDIR is /etc
+
+install(TARGETS lost-agent lost-monitor lost-ctl lost-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(PROGRAMS deploy/lost-team DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES deploy/systemd/lost-agent@.service deploy/systemd/lost-monitor.service
+        DESTINATION lib/systemd/system)
+install(FILES deploy/dds/profiles.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/lost/dds)
+install(FILES deploy/maps/office.yaml deploy/maps/office.pgm deploy/maps/campus.yaml deploy/maps/campus.pgm
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/lost/maps)
+install(FILES deploy/scenarios/office.yaml deploy/scenarios/campus.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/lost/scenarios)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES deploy/examples/agent.yaml deploy/examples/lost-monitor.default DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
+install(DIRECTORY DESTINATION ${CMAKE_INSTALL_FULL_SYSCONFDIR}/lost/agents)
+
+# CPack: a .deb that depends on Debian's runtime packages (dpkg-shlibdeps
+# finds libfastrtps2.9 and the rest); its maintainer scripts make the `lost`
+# user and enable no unit.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME lost)
+set(CPACK_PACKAGE_VENDOR "LOST runtime")
+set(CPACK_PACKAGE_CONTACT "LOST maintainers <lost@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "LOST: robot teams that share routes without a global map, on Fast DDS")
+set(CPACK_PACKAGE_INSTALL_DIRECTORY /usr)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION misc)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "adduser, python3, python3-yaml")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "fastdds-tools")
+set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA
+    ${PROJECT_SOURCE_DIR}/deploy/debian/postinst ${PROJECT_SOURCE_DIR}/deploy/debian/postrm)
+set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
+include(CPack)

@@ -1,0 +1,19 @@
+# An agent config for a robot under systemd: copy it to
+# /etc/lost/agents/NAME.yaml, set the name, then
+#   systemctl enable --now lost-agent@NAME
+# Every key, with its default, is in the README ("lost-agent").
+name: bug
+team: office-demo
+domain: 0
+state_dir: /var/lib/lost
+driver:
+  kind: sim
+  scenario: /usr/share/lost/scenarios/office.yaml
+  robot: bug
+  time_scale: 1.0
+lost: {crumb_period_s: 4, decay_s: 240, read_radius_m: 1.5, policy: optimistic}
+dds:
+  profiles: /usr/share/lost/dds/profiles.xml
+  participant_profile: lost_participant
+  # discovery_server: 192.168.1.10:11811   # networks without multicast
+log: {level: info}

@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# System test of deploy/lost-team: the README's command (4 agents, time scale
+# 20, 10 min of robot time = 30 s of wall time) runs a team and the monitor on
+# a free domain, ends by itself and prints Table I with the trips the monitor
+# logged; SIGINT (Ctrl-C) stops every process it started; bad arguments exit
+# 2 with one line. No process it started outlives it.
+# Usage: lost_team.sh SOURCE_DIR BIN_DIR
+set -euo pipefail
+src=$(cd "$1" && pwd) bin=$(cd "$2" && pwd)
+work=$(mktemp -d)
+fails=0
+cleanup() {
+  pkill -KILL -f "$work/" 2>/dev/null || true
+  rm -rf "$work"
+}
+trap cleanup EXIT
+check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails + 1)); fi; }
+left() { pgrep -f "$work/$1/" | wc -l; }
+
+rc=0
+timeout 120 "$src/deploy/lost-team" --scenario "$src/deploy/scenarios/office.yaml" --robots 4 --time-scale 20 \
+  --duration 10min --bin-dir "$bin" --out "$work/run" --no-console > "$work/out.txt" 2> "$work/err.txt" || rc=$?
+cat "$work/out.txt"
+check "lost-team ends by itself with exit 0 (got $rc)" "[ $rc -eq 0 ]"
+check "it ran on a domain it chose and says so" "grep -qE 'on domain [0-9]+' '$work/err.txt'"
+check "it wrote each agent's config" "[ \$(ls '$work/run/agents' | wc -l) -eq 4 ]"
+logged=$(($(wc -l < "$work/run/monitor/trips.csv") - 1))
+check "Table I counts the $logged trips the monitor logged (at least 1)" \
+      "[ $logged -ge 1 ] && grep -qE '^total +$logged ' '$work/out.txt'"
+check "no process outlives it" "[ \$(left run) -eq 0 ]"
+
+timeout 120 "$src/deploy/lost-team" --scenario "$src/deploy/scenarios/office.yaml" --robots 2 --time-scale 20 \
+  --bin-dir "$bin" --out "$work/int" --no-console > "$work/int.txt" 2>&1 &
+team=$!
+for _ in $(seq 1 30); do [ "$(left int)" -ge 3 ] && break; sleep 0.5; done
+sleep 3
+kill -INT "$team"
+rc=0; wait "$team" || rc=$?
+check "Ctrl-C stops the team (exit $rc) and prints Table I" "[ $rc -eq 0 ] && grep -q 'TABLE I' '$work/int.txt'"
+check "no process outlives Ctrl-C" "[ \$(left int) -eq 0 ]"
+
+rc=0; "$src/deploy/lost-team" --scenario "$work/none.yaml" --bin-dir "$bin" 2> "$work/bad.txt" || rc=$?
+check "a missing scenario exits 2 with one line naming it" \
+      "[ $rc -eq 2 ] && [ \$(wc -l < '$work/bad.txt') -eq 1 ] && grep -q none.yaml '$work/bad.txt'"
+rc=0; "$src/deploy/lost-team" --scenario "$src/deploy/scenarios/office.yaml" --time-scale 0 2> "$work/bad.txt" || rc=$?
+check "a bad time scale exits 2 with one line" "[ $rc -eq 2 ] && [ \$(wc -l < '$work/bad.txt') -eq 1 ]"
+echo "lost_team: $fails failed"
+[ "$fails" -eq 0 ]

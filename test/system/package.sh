@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# The Debian package and the systemd units: CPack builds the .deb; its control
+# fields name Debian's runtime packages; it holds the binaries, units,
+# profiles, scenarios and examples in FHS places; its postinst makes the
+# static `lost` user and enables nothing; the extracted binaries run; both
+# units pass systemd-analyze verify, and their offline exposure is "OK".
+# Usage: package.sh BUILD_DIR SOURCE_DIR
+set -euo pipefail
+build=$(cd "$1" && pwd) src=$(cd "$2" && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fails=0
+check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails + 1)); fi; }
+
+(cd "$build" && cpack -G DEB -B "$work/pkg" > "$work/cpack.log" 2>&1) || { cat "$work/cpack.log"; exit 1; }
+deb=$(ls "$work"/pkg/lost_*.deb)
+dpkg-deb -f "$deb" > "$work/control"
+dpkg-deb -c "$deb" | awk '{print $6}' | sed 's#^\./#/#' > "$work/contents"
+cat "$work/control"
+
+check "Package: lost" "grep -qx 'Package: lost' '$work/control'"
+for dep in libfastrtps2.9 libfastcdr1 libyaml-cpp0.7 libspdlog1.10 libsystemd0 adduser python3-yaml; do
+  check "Depends names $dep" "grep '^Depends:' '$work/control' | grep -q '$dep'"
+done
+for f in /usr/bin/lost-agent /usr/bin/lost-monitor /usr/bin/lost-ctl /usr/bin/lost-sim /usr/bin/lost-team \
+         /usr/lib/systemd/system/lost-agent@.service /usr/lib/systemd/system/lost-monitor.service \
+         /usr/share/lost/dds/profiles.xml /usr/share/lost/scenarios/office.yaml /usr/share/lost/maps/office.pgm \
+         /usr/share/doc/lost/examples/agent.yaml /etc/lost/agents/; do
+  check "holds $f" "grep -qx '$f' '$work/contents'"
+done
+check "holds nothing under /usr/local" "! grep -q '^/usr/local' '$work/contents'"
+
+dpkg-deb -e "$deb" "$work/control.d"
+check "postinst makes the static lost user" "grep -q 'adduser --system --group' '$work/control.d/postinst'"
+check "no maintainer script enables or starts a unit" \
+      "! grep -hE 'systemctl +(enable|start)|deb-systemd-helper +enable' '$work'/control.d/post* '$work'/control.d/pre* 2>/dev/null"
+
+dpkg-deb -x "$deb" "$work/root"
+check "the packaged lost-sim runs" "'$work/root/usr/bin/lost-sim' --help | grep -q scenario"
+check "the packaged lost-agent reports a missing config with exit 2" \
+      "rc=0; '$work/root/usr/bin/lost-agent' --config /nonexistent.yaml 2>/dev/null || rc=\$?; [ \$rc -eq 2 ]"
+check "the packaged example agent config names the packaged scenario" \
+      "grep -q '/usr/share/lost/scenarios/office.yaml' '$work/root/usr/share/doc/lost/examples/agent.yaml'"
+
+# systemd-analyze verify needs the unit's executables: point a copy at the extracted ones.
+for unit in lost-agent@.service lost-monitor.service; do
+  sed "s#/usr/bin/#$work/root/usr/bin/#g" "$work/root/usr/lib/systemd/system/$unit" > "$work/${unit/@/@bug}"
+done
+check "systemd-analyze verify passes for both units" \
+      "systemd-analyze verify '$work/lost-agent@bug.service' '$work/lost-monitor.service'"
+for unit in lost-agent@bug.service lost-monitor.service; do
+  score=$(systemd-analyze security --offline=true "$work/$unit" 2>/dev/null | sed -n 's/.*Overall exposure level for .*: \([0-9.]*\) .*/\1/p')
+  echo "exposure of $unit: $score"
+  check "$unit is hardened (exposure $score <= 2.0)" "awk 'BEGIN{exit !($score <= 2.0)}'"
+done
+echo "package: $fails failed"
+[ "$fails" -eq 0 ]
