@@ -5,7 +5,7 @@
 JOBS ?= 2
 DEMO_OUT ?= lost-out
 
-.PHONY: deps build build-asan demo test test-quick bench clean
+.PHONY: deps build build-asan demo test test-quick bench package clean
 
 deps:
 	@bash deploy/install-deps.sh
@@ -30,6 +30,9 @@ test-quick: build
 
 bench: build
 	./build/bin/bench_trail
+
+package: build
+	cd build && cpack -G DEB
 
 clean:
 	rm -rf build build-asan

@@ -10,7 +10,7 @@ agent=${LOST_AGENT:-$here/build/bin/lost-agent}
 n=${1:-4} scale=${2:-1} seconds=${3:-30} domain=${4:-80}
 work=$(mktemp -d)
 pids=()
-trap 'for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null || true; done; sleep 1; rm -rf "$work"' EXIT
+trap 'for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null || true; done; sleep 1; [ -n "${KEEP:-}" ] && echo "logs kept in $work" || rm -rf "$work"' EXIT
 epoch=$(date +%s)
 names=(tanis bug fly ant)
 for i in $(seq 0 $((n - 1))); do

@@ -114,17 +114,18 @@ std::string status_line(const rep::StatusRow& s, double recv_s) {
     places += (places.empty() ? "" : ";") + p.event + ' ' + num(p.location.x(), 3) + ' ' + num(p.location.y(), 3);
   return rep::csv_field(s.robot) + ',' + num(recv_s, 3) + ',' + num(s.stamp_s, 2) + ',' + rep::csv_field(s.state) + ',' +
          rep::csv_field(s.goal) + ',' + rep::csv_field(s.last_event) + ',' + num(s.last_event_s, 2) + ',' +
-         std::to_string(s.trips) + ',' + num(s.distance_m, 2) + ',' + std::to_string(s.rejected) + ',' +
+         std::to_string(s.trips) + ',' + num(s.distance_m, 2) + ',' + std::to_string(s.trails_sent) + ',' +
+         std::to_string(s.rejected) + ',' +
          rep::csv_field(places) + '\n';
 }
 
 std::optional<rep::StatusRow> parse_status(const std::vector<std::string>& f) {
-  if (f.size() != 11) return std::nullopt;
+  if (f.size() != 12) return std::nullopt;
   rep::StatusRow s;
   s.robot = f[0];
   const auto stamp = number(f[2]), last_event_s = number(f[6]), distance = number(f[8]);
-  const auto trips = count(f[7]), rejected = count(f[9]);
-  if (!stamp || !last_event_s || !distance || !trips || !rejected) return std::nullopt;
+  const auto trips = count(f[7]), sent = count(f[9]), rejected = count(f[10]);
+  if (!stamp || !last_event_s || !distance || !trips || !sent || !rejected) return std::nullopt;
   s.stamp_s = *stamp;
   s.state = f[3];
   s.goal = f[4];
@@ -132,9 +133,10 @@ std::optional<rep::StatusRow> parse_status(const std::vector<std::string>& f) {
   s.last_event_s = *last_event_s;
   s.trips = *trips;
   s.distance_m = *distance;
+  s.trails_sent = *sent;
   s.rejected = *rejected;
   std::size_t pos = 0;
-  const std::string& places = f[10];
+  const std::string& places = f[11];
   while (pos < places.size()) {
     auto end = places.find(';', pos);
     if (end == std::string::npos) end = places.size();

@@ -28,3 +28,13 @@ endif()
 
 add_test(NAME system.lost_team COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lost_team.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(system.lost_team PROPERTIES LABELS system TIMEOUT 300)
+
+# Multi-host: network namespaces as hosts (root with CAP_NET_ADMIN; skipped, exit 77, elsewhere).
+add_test(NAME system.netns_team
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/netns_team.sh $<TARGET_FILE:lost-agent> $<TARGET_FILE:lost-monitor>
+                 ${PROJECT_SOURCE_DIR}/deploy 76)
+add_test(NAME system.netns_discovery
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/netns_discovery.sh $<TARGET_FILE:lost-agent> $<TARGET_FILE:lost-monitor>
+                 $<TARGET_FILE:lost-ctl> ${PROJECT_SOURCE_DIR}/deploy 77)
+set_tests_properties(system.netns_team system.netns_discovery PROPERTIES LABELS "system;netns" TIMEOUT 900
+                     SKIP_RETURN_CODE 77)

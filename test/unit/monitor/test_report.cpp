@@ -23,10 +23,10 @@ struct HandMadeLog {
                                "ant,2,home,source,200.0,300.0,100.0,30.00\n");
     dir.write("status.csv", std::string(kStatusHeader) +
                                 "\n"
-                                "ant,1.0,0.00,navigate,source,home,0.00,0,0.00,0,home 0 0;source 10 0\n"
-                                "bug,1.0,0.00,navigate,source,home,0.00,0,0.00,0,home 0 0;source 0 10\n"
-                                "ant,2.0,600.00,navigate,home,source,300.00,3,120.00,0,home 0 0;source 10 0\n"
-                                "bug,2.0,600.00,navigate,home,source,250.00,1,60.00,2,home 0 0;source 0 10\n");
+                                "ant,1.0,0.00,navigate,source,home,0.00,0,0.00,0,0,home 0 0;source 10 0\n"
+                                "bug,1.0,0.00,navigate,source,home,0.00,0,0.00,0,0,home 0 0;source 0 10\n"
+                                "ant,2.0,600.00,navigate,home,source,300.00,3,120.00,150,0,home 0 0;source 10 0\n"
+                                "bug,2.0,600.00,navigate,home,source,250.00,1,60.00,150,2,home 0 0;source 0 10\n");
     dir.write("crumbs.csv", std::string(kCrumbsHeader) +
                                 "\n"
                                 "ant,1.0,4.0,home,4.0,1.000,0.000\n"

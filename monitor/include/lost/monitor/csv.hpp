@@ -35,7 +35,7 @@ CsvFile read_csv(const std::filesystem::path& path, const std::string& expected_
 inline constexpr const char* kTripsHeader = "robot,index,from,to,start_s,end_s,duration_s,distance_m";
 inline constexpr const char* kCrumbsHeader = "robot,recv_s,stamp_s,event,d,x,y";
 inline constexpr const char* kStatusHeader =
-    "robot,recv_s,stamp_s,state,goal,last_event,last_event_s,trips,distance_m,rejected,places";
+    "robot,recv_s,stamp_s,state,goal,last_event,last_event_s,trips,distance_m,trails_sent,rejected,places";
 
 std::string trip_line(const core::report::TripRow& t);
 std::optional<core::report::TripRow> parse_trip(const std::vector<std::string>& fields);

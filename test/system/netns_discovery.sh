@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# Discovery server without multicast: three agent hosts and a host with the
+# monitor and a Fast DDS discovery server (`fastdds discovery`), network
+# namespaces on one bridge, UDP only, and every host drops all multicast
+# (nftables). lost-ctl without the server finds no agent (multicast discovery
+# is really gone); through the server it finds all three, and the team makes
+# trips that the monitor, also a client of the server, logs.
+# Cleanup removes every namespace and link, whatever happens.
+# Usage: netns_discovery.sh LOST_AGENT LOST_MONITOR LOST_CTL DEPLOY_DIR DOMAIN
+set -euo pipefail
+agent=$1 monitor=$2 ctl=$3 deploy=$(cd "$4" && pwd) domain=$5
+here=$(cd "$(dirname "$0")" && pwd)
+source "$here/netns_lib.sh"
+netns_can
+command -v fastdds > /dev/null || { echo "FAIL - fastdds (fastdds-tools) is not installed"; exit 1; }
+work=$(mktemp -d)
+fails=0
+cleanup() {
+  if [ "$fails" -ne 0 ]; then for f in "$work"/*.log; do echo "--- $f"; tail -15 "$f"; done; fi
+  netns_cleanup
+  rm -rf "$work"
+}
+trap cleanup EXIT
+check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails + 1)); fi; }
+wait_for() { local limit=$1; shift; for _ in $(seq 1 "$limit"); do eval "$*" && return 0; sleep 1; done; return 1; }
+
+team=ds-$domain
+profiles=$deploy/dds/profiles.xml
+netns_hosts "lost-$domain-$$" 4
+for h in 1 2 3 4; do
+  nft_table "$h"
+  on "$h" nft add rule inet lost out ip daddr 224.0.0.0/4 counter drop
+  on "$h" nft add rule inet lost in ip daddr 224.0.0.0/4 counter drop
+done
+server=$(host_ip 4):11811
+on 4 fastdds discovery -i 0 -l "$(host_ip 4)" -p 11811 > "$work/server.log" 2>&1 &
+wait_for 10 "grep -q 'Server is running' '$work/server.log'" || { echo "FAIL - the discovery server did not start"; exit 1; }
+
+robots=(tanis bug fly)
+epoch=$(date +%s)
+for i in 1 2 3; do
+  r=${robots[$((i - 1))]}
+  cat > "$work/$r.yaml" <<YAML
+name: $r
+team: $team
+domain: $domain
+driver: {kind: sim, scenario: $deploy/scenarios/office.yaml, time_scale: 20, epoch: $epoch}
+dds: {profiles: $profiles, participant_profile: lost_participant_udp, discovery_server: "$server"}
+log: {level: warn}
+YAML
+  on "$i" "$agent" --config "$work/$r.yaml" 2> "$work/$r.log" &
+done
+on 4 "$monitor" --domain "$domain" --team "$team" --profiles "$profiles" --participant-profile lost_participant_udp \
+  --discovery-server "$server" --out "$work/out" --no-console 2> "$work/monitor.log" &
+
+ctl() { on 4 "$ctl" --domain "$domain" --team "$team" --profiles "$profiles" --participant-profile lost_participant_udp "$@"; }
+rc=0; ctl --wait 10s status > "$work/simple.txt" 2>&1 || rc=$?
+check "without the server (multicast dropped) lost-ctl finds no agent (exit $rc)" "[ $rc -eq 1 ]"
+check "through the server lost-ctl finds all three agents (within 60 s)" \
+      "wait_for 60 'ctl --discovery-server $server --wait 3s status > \"$work/ds.txt\" 2>&1 && [ \$(grep -cE \"^(tanis|bug|fly) \" \"$work/ds.txt\") -eq 3 ]'"
+trips() { [ -f "$work/out/trips.csv" ] && echo $(($(wc -l < "$work/out/trips.csv") - 1)) || echo 0; }
+check "the team makes trips through the server, logged by the monitor (3 within 240 s)" \
+      "wait_for ${FIRST_WAIT:-240} '[ \$(trips) -ge 3 ]'"
+dropped=$(on 1 nft list table inet lost | sed -n 's/.*counter packets \([0-9]*\).*/\1/p' | awk '{s += $1} END {print s + 0}')
+echo "host 1 dropped $dropped multicast datagrams"
+check "the hosts did try multicast and it was dropped" "[ $dropped -gt 0 ]"
+echo "trips: $(trips)"
+echo "netns_discovery: $fails failed"
+[ "$fails" -eq 0 ]
