@@ -15,6 +15,7 @@
 #include <map>
 #include <thread>
 
+#include "lost/common/cli.hpp"
 #include "lost/common/log.hpp"
 #include "lost/core/events.hpp"
 #include "lost/core/units.hpp"
@@ -23,10 +24,7 @@
 
 namespace {
 
-int fail(const std::string& message) {
-  std::fprintf(stderr, "lost-ctl: error: %s\n", message.c_str());
-  return 2;
-}
+int fail(const std::string& message) { return lost::common::usage_error("lost-ctl", message); }
 
 using Clock = std::chrono::steady_clock;
 
@@ -102,13 +100,7 @@ int main(int argc, char** argv) {
   ev->add_option("ROBOT", robot, "the robot's name")->required();
   ev->add_option("EVENT", event, "the Event, e.g. home or source")->required();
   auto* st = app.add_subcommand("status", "print every agent's last status once");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    return fail(e.what());
-  }
+  if (const auto exit_code = lost::common::parse_command_line(app, argc, argv, "lost-ctl")) return *exit_code;
   const auto wait_s = lost::core::parse_duration(wait);
   if (!wait_s) return fail("--wait: " + wait_s.error().message);
   if (*ev) {

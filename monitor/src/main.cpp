@@ -11,6 +11,7 @@
 
 #include <cstdio>
 
+#include "lost/common/cli.hpp"
 #include "lost/common/log.hpp"
 #include "lost/common/process.hpp"
 #include "lost/core/controller.hpp"
@@ -24,10 +25,7 @@
 
 namespace {
 
-int fail(const std::string& message) {
-  std::fprintf(stderr, "lost-monitor: error: %s\n", message.c_str());
-  return 2;
-}
+int fail(const std::string& message) { return lost::common::usage_error("lost-monitor", message); }
 
 // What a scenario tells the monitor: the task's Events, their plotting order, the optimum.
 struct TaskInfo {
@@ -77,13 +75,7 @@ int main(int argc, char** argv) {
   report->add_option("DIR", report_dir, "the monitor's --out folder")->required()->check(CLI::ExistingDirectory);
   report->add_option("--scenario", report_scenario, "scenario YAML: Place order and the efficiency");
   report->add_option("--reference", report_reference, "frame reference robot (default: the first with two Places)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    return fail(e.what());
-  }
+  if (const auto exit_code = lost::common::parse_command_line(app, argc, argv, "lost-monitor")) return *exit_code;
 
   const auto level = lost::common::parse_log_level(log_level);
   if (!level) return fail("--log-level: '" + log_level + "' is not a log level");

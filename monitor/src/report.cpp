@@ -12,47 +12,33 @@ namespace lost::monitor {
 
 namespace rep = core::report;
 
+namespace {
+// Each record of one log, parsed, to `use`; what does not parse is counted in `bad`.
+template <class Parse, class Use>
+void replay(const std::filesystem::path& path, const char* header, Parse parse, Use use, std::size_t& bad) {
+  const CsvFile file = read_csv(path, header);
+  bad += file.bad_lines;
+  for (const auto& record : file.records) {
+    const auto row = parse(record.fields);
+    if (row)
+      use(*row);
+    else
+      ++bad;
+  }
+}
+}  // namespace
+
 Report build_report(const std::filesystem::path& dir, const ReportOptions& options) {
   Report report;
   TeamView view(core::FrameTracker(core::TrailLimits{}, options.reference));
-
-  const auto status_path = dir / "status.csv";
-  if (std::filesystem::exists(status_path)) {
-    const CsvFile statuses = read_csv(status_path, kStatusHeader);
-    report.bad_lines += statuses.bad_lines;
-    for (const auto& record : statuses.records) {
-      const auto s = parse_status(record.fields);
-      if (!s) {
-        ++report.bad_lines;
-        continue;
-      }
-      view.on_status(*s, 0.0);
-    }
-  }
-  const CsvFile trips = read_csv(dir / "trips.csv", kTripsHeader);
-  report.bad_lines += trips.bad_lines;
-  for (const auto& record : trips.records) {
-    const auto t = parse_trip(record.fields);
-    if (!t) {
-      ++report.bad_lines;
-      continue;
-    }
-    view.on_trip(*t);
-  }
+  if (std::filesystem::exists(dir / "status.csv"))
+    replay(dir / "status.csv", kStatusHeader, parse_status, [&](const rep::StatusRow& s) { view.on_status(s, 0.0); },
+           report.bad_lines);
+  replay(dir / "trips.csv", kTripsHeader, parse_trip, [&](const rep::TripRow& t) { view.on_trip(t); }, report.bad_lines);
   std::map<std::string, std::vector<core::Vec2>> crumbs_by_robot;
-  const auto crumbs_path = dir / "crumbs.csv";
-  if (std::filesystem::exists(crumbs_path)) {
-    const CsvFile crumbs = read_csv(crumbs_path, kCrumbsHeader);
-    report.bad_lines += crumbs.bad_lines;
-    for (const auto& record : crumbs.records) {
-      const auto c = parse_crumb(record.fields);
-      if (!c) {
-        ++report.bad_lines;
-        continue;
-      }
-      crumbs_by_robot[c->robot].push_back(c->position);
-    }
-  }
+  if (std::filesystem::exists(dir / "crumbs.csv"))
+    replay(dir / "crumbs.csv", kCrumbsHeader, parse_crumb,
+           [&](const CrumbRow& c) { crumbs_by_robot[c.robot].push_back(c.position); }, report.bad_lines);
 
   std::vector<std::string> robots;
   for (const auto& [name, r] : view.robots()) robots.push_back(name);

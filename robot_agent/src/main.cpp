@@ -7,6 +7,7 @@
 
 #include "lost/agent/agent_config.hpp"
 #include "lost/agent/agent_node.hpp"
+#include "lost/common/cli.hpp"
 #include "lost/common/log.hpp"
 #include "lost/common/process.hpp"
 
@@ -18,18 +19,10 @@ int main(int argc, char** argv) {
   app.add_option("--name", overrides.name, "robot name (overrides the file)");
   app.add_option("--domain", overrides.domain, "DDS domain id (overrides the file)")->check(CLI::Range(0, 232));
   app.add_option("--log-level", overrides.log_level, "trace, debug, info, warn, error");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "lost-agent: error: %s\n", e.what());
-    return 2;
-  }
+  if (const auto exit_code = lost::common::parse_command_line(app, argc, argv, "lost-agent")) return *exit_code;
   auto config = lost::agent::load_agent_config(config_file, overrides);
   if (!config) {
-    std::fprintf(stderr, "lost-agent: error: %s\n", config.error().code.what().c_str());
-    return 2;
+    return lost::common::usage_error("lost-agent", config.error().code.what());
   }
   const auto level = lost::common::parse_log_level(config->log_level);
   if (!level) {

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "lost/common/cli.hpp"
 #include "lost/common/log.hpp"
 #include "lost/core/units.hpp"
 #include "lost/sim/scenario.hpp"
@@ -33,10 +34,7 @@ struct Args {
   std::optional<bool> progress;
 };
 
-int fail(const std::string& message) {
-  std::fprintf(stderr, "lost-sim: error: %s\n", message.c_str());
-  return 2;
-}
+int fail(const std::string& message) { return lost::common::usage_error("lost-sim", message); }
 
 void show_progress(const lost::team::Team& team, double wall_s, bool final_line) {
   const double t = team.time();
@@ -67,13 +65,7 @@ int main(int argc, char** argv) {
   auto* on = app.add_flag("--progress", progress_on, "progress line on stderr even when not a terminal");
   auto* off = app.add_flag("--no-progress", progress_off, "no progress line");
   on->excludes(off);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    return fail(e.what());
-  }
+  if (const auto exit_code = lost::common::parse_command_line(app, argc, argv, "lost-sim")) return *exit_code;
   if (progress_on) a.progress = true;
   if (progress_off) a.progress = false;
   const bool progress = a.progress.value_or(::isatty(STDERR_FILENO) != 0);

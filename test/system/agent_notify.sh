@@ -4,6 +4,7 @@
 # systemd's NOTIFY_SOCKET and records what arrives.
 # Usage: agent_notify.sh LOST_AGENT DEPLOY_DIR DOMAIN
 set -euo pipefail
+source "$(dirname "$0")/testlib.sh"
 agent=$1 deploy=$(cd "$2" && pwd) domain=$3
 work=$(mktemp -d)
 pids=()
@@ -30,8 +31,6 @@ printf 'name: ant\nteam: notify-%s\ndomain: %s\ndriver: {kind: sim, scenario: %s
 NOTIFY_SOCKET="$work/notify.sock" JOURNAL_STREAM=1:1 "$agent" --config "$work/ant.yaml" 2> "$work/agent.log" &
 apid=$!
 pids+=($apid)
-fails=0
-check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails + 1)); fi; }
 # Wait (at most 20 s) for three watchdog pets: the loop is alive, not just started.
 for _ in $(seq 1 200); do [ "$(grep -c '^WATCHDOG=1' "$work/notes" 2>/dev/null || true)" -ge 3 ] && break; sleep 0.1; done
 check "READY=1 sent" "grep -q '^READY=1' '$work/notes'"

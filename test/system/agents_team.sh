@@ -6,16 +6,13 @@
 # process started is stopped, whatever happens.
 # Usage: agents_team.sh LOST_AGENT TRIP_LISTENER DEPLOY_DIR DOMAIN
 set -euo pipefail
+source "$(dirname "$0")/testlib.sh"
 agent=$1 listener=$2 deploy=$(cd "$3" && pwd) domain=$4
 work=$(mktemp -d)
 pids=()
 cleanup() {
-  if [ "${fails:-0}" -ne 0 ]; then
-    for f in "$work"/*.log; do echo "--- $f"; tail -20 "$f"; done
-  fi
-  for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null || true; done
-  sleep 1
-  for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null || true; done
+  show_logs "$work"
+  stop_pids "${pids[@]}"
   rm -rf "$work"
 }
 trap cleanup EXIT
@@ -41,13 +38,6 @@ done
 
 trips() { wc -l < "$work/trips"; }
 trips_of() { grep -c "^$1 " "$work/trips" || true; }
-wait_for() {   # wait_for SECONDS CONDITION...
-  local limit=$1; shift
-  for _ in $(seq 1 "$limit"); do eval "$*" && return 0; sleep 1; done
-  return 1
-}
-fails=0
-check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails + 1)); fi; }
 
 check "the team makes trips (3 within 240 s)" "wait_for ${FIRST_WAIT:-240} '[ \$(trips) -ge 3 ]'"
 [ "$fails" -eq 0 ] || exit 1

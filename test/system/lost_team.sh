@@ -6,15 +6,14 @@
 # 2 with one line. No process it started outlives it.
 # Usage: lost_team.sh SOURCE_DIR BIN_DIR
 set -euo pipefail
+source "$(dirname "$0")/testlib.sh"
 src=$(cd "$1" && pwd) bin=$(cd "$2" && pwd)
 work=$(mktemp -d)
-fails=0
 cleanup() {
   pkill -KILL -f "$work/" 2>/dev/null || true
   rm -rf "$work"
 }
 trap cleanup EXIT
-check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails + 1)); fi; }
 left() { pgrep -f "$work/$1/" | wc -l; }
 
 rc=0

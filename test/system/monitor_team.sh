@@ -9,29 +9,19 @@
 # process started is stopped, whatever happens.
 # Usage: monitor_team.sh LOST_AGENT LOST_MONITOR LOST_CTL TRIP_LISTENER DEPLOY_DIR DOMAIN
 set -euo pipefail
+source "$(dirname "$0")/testlib.sh"
 agent=$1 monitor=$2 ctl=$3 listener=$4 deploy=$(cd "$5" && pwd) domain=$6
 team=monitor-test-$domain
 profiles=$deploy/dds/profiles.xml
 work=$(mktemp -d)
 out=$work/out
 pids=()
-fails=0
 cleanup() {
-  if [ "$fails" -ne 0 ]; then
-    for f in "$work"/*.log; do echo "--- $f"; tail -20 "$f"; done
-  fi
-  for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null || true; done
-  sleep 1
-  for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null || true; done
+  show_logs "$work"
+  stop_pids "${pids[@]}"
   rm -rf "$work"
 }
 trap cleanup EXIT
-check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails + 1)); fi; }
-wait_for() {   # wait_for SECONDS CONDITION...
-  local limit=$1; shift
-  for _ in $(seq 1 "$limit"); do eval "$*" && return 0; sleep 1; done
-  return 1
-}
 logged() { [ -f "$out/trips.csv" ] && echo $(($(wc -l < "$out/trips.csv") - 1)) || echo 0; }
 keys() { tail -n +2 "$out/trips.csv" | cut -d, -f1,2 | sort; }
 heard() { cut -d' ' -f1,2 "$work/heard" | tr ' ' , | sort -u; }

@@ -8,21 +8,19 @@
 # Cleanup removes every namespace and link, whatever happens.
 # Usage: netns_discovery.sh LOST_AGENT LOST_MONITOR LOST_CTL DEPLOY_DIR DOMAIN
 set -euo pipefail
+source "$(dirname "$0")/testlib.sh"
 agent=$1 monitor=$2 ctl=$3 deploy=$(cd "$4" && pwd) domain=$5
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/netns_lib.sh"
 netns_can
 command -v fastdds > /dev/null || { echo "FAIL - fastdds (fastdds-tools) is not installed"; exit 1; }
 work=$(mktemp -d)
-fails=0
 cleanup() {
-  if [ "$fails" -ne 0 ]; then for f in "$work"/*.log; do echo "--- $f"; tail -15 "$f"; done; fi
+  show_logs "$work"
   netns_cleanup
   rm -rf "$work"
 }
 trap cleanup EXIT
-check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails + 1)); fi; }
-wait_for() { local limit=$1; shift; for _ in $(seq 1 "$limit"); do eval "$*" && return 0; sleep 1; done; return 1; }
 
 team=ds-$domain
 profiles=$deploy/dds/profiles.xml

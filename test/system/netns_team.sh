@@ -9,20 +9,18 @@
 # Cleanup removes every namespace and link, whatever happens.
 # Usage: netns_team.sh LOST_AGENT LOST_MONITOR DEPLOY_DIR DOMAIN
 set -euo pipefail
+source "$(dirname "$0")/testlib.sh"
 agent=$1 monitor=$2 deploy=$(cd "$3" && pwd) domain=$4
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/netns_lib.sh"
 netns_can
 work=$(mktemp -d)
-fails=0
 cleanup() {
-  if [ "$fails" -ne 0 ]; then for f in "$work"/*.log; do echo "--- $f"; tail -15 "$f"; done; fi
+  show_logs "$work"
   netns_cleanup
   rm -rf "$work"
 }
 trap cleanup EXIT
-check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails + 1)); fi; }
-wait_for() { local limit=$1; shift; for _ in $(seq 1 "$limit"); do eval "$*" && return 0; sleep 1; done; return 1; }
 
 team=netns-$domain
 ports="$((7400 + 250 * domain))-$((7400 + 250 * domain + 249))"

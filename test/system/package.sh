@@ -6,11 +6,10 @@
 # units pass systemd-analyze verify, and their offline exposure is "OK".
 # Usage: package.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
+source "$(dirname "$0")/testlib.sh"
 build=$(cd "$1" && pwd) src=$(cd "$2" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-fails=0
-check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails + 1)); fi; }
 
 (cd "$build" && cpack -G DEB -B "$work/pkg" > "$work/cpack.log" 2>&1) || { cat "$work/cpack.log"; exit 1; }
 deb=$(ls "$work"/pkg/lost_*.deb)

@@ -1,0 +1,23 @@
+# Shared by the system test scripts (sourced): counted checks, bounded waits,
+# and stopping what a test started.
+fails=0
+# check DESCRIPTION CONDITION: prints ok/FAIL and counts the failures.
+check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails + 1)); fi; }
+# wait_for SECONDS CONDITION...: true as soon as CONDITION holds, false after SECONDS.
+wait_for() {
+  local limit=$1; shift
+  for _ in $(seq 1 "$limit"); do eval "$*" && return 0; sleep 1; done
+  return 1
+}
+# show_logs DIR: the tail of every log in DIR, when a check failed.
+show_logs() {
+  [ "$fails" -eq 0 ] && return 0
+  for f in "$1"/*.log; do [ -f "$f" ] && { echo "--- $f"; tail -20 "$f"; }; done
+  return 0
+}
+# stop_pids PID...: SIGTERM, a second's grace, then SIGKILL.
+stop_pids() {
+  for p in "$@"; do kill -TERM "$p" 2>/dev/null || true; done
+  sleep 1
+  for p in "$@"; do kill -KILL "$p" 2>/dev/null || true; done
+}
