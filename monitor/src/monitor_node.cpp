@@ -4,6 +4,7 @@
 #include <systemd/sd-daemon.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include "lost/core/merge.hpp"
@@ -15,6 +16,12 @@ namespace lost::monitor {
 namespace {
 double wall_now() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+bool same_places(const std::vector<core::NamedPlace>& a, const std::vector<core::NamedPlace>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].event != b[i].event || (a[i].location - b[i].location).norm() > 1e-3) return false;
+  return true;
 }
 std::filesystem::path prepared(const std::filesystem::path& dir) {
   std::error_code ec;
@@ -88,7 +95,15 @@ void MonitorNode::take_all(double wall_s) {
       continue;
     }
     ++counters_.statuses;
-    statuses_.append(status_line(status, wall_s));
+    // The log keeps a robot's status once per period of its time, and whenever
+    // its trips, goal or Places change: the live view takes every one.
+    auto& logged = last_logged_[status.robot];
+    if (!logged || logged->trips != status.trips || logged->goal != status.goal ||
+        !same_places(logged->places, status.places) ||
+        std::abs(status.stamp_s - logged->stamp_s) >= config_.status_log_period_s) {
+      statuses_.append(status_line(status, wall_s));
+      logged = status;
+    }
     view_.on_status(status, wall_s);
   }
   msg::TrailMsg trail_msg;

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -50,8 +51,9 @@ TEST(MonitorNode, LogsTheTeamAndRejectsHostileSamples) {
   nan_trip.end_s = std::nan("");
   ASSERT_TRUE(s.team->write(dds::to_msg(nan_trip)));
 
-  std::thread traffic([&] {   // trails and statuses while the monitor runs
-    for (int k = 0; k < 30; ++k) {
+  std::atomic<bool> monitor_done{false};
+  std::thread traffic([&] {   // trails and statuses for as long as the monitor runs
+    for (int k = 0; !monitor_done; ++k) {
       core::TrailPacket p{"ant", static_cast<std::uint32_t>(k), 1.0 * k, {{"home", {0, 0}}},
                           {{"home", {0.5 * k, 0}, 4.0, 1.0 * k}}};
       s.team->write(dds::to_msg(p));
@@ -65,7 +67,8 @@ TEST(MonitorNode, LogsTheTeamAndRejectsHostileSamples) {
       std::this_thread::sleep_for(100ms);
     }
   });
-  const auto counters = s.run_monitor(4.0);
+  const auto counters = s.run_monitor(8.0);   // long enough for discovery on a loaded machine
+  monitor_done = true;
   traffic.join();
   EXPECT_EQ(counters.trips_written, 3u);
   EXPECT_EQ(counters.rejected.at("trip/non_finite"), 1u);
@@ -79,7 +82,7 @@ TEST(MonitorNode, LogsTheTeamAndRejectsHostileSamples) {
   EXPECT_EQ(lines, 1u + 3u);
 
   // A second monitor on the same folder is sent the history again and writes nothing twice.
-  const auto again = s.run_monitor(2.0);
+  const auto again = s.run_monitor(8.0);
   EXPECT_EQ(again.trips_written, 0u);
   EXPECT_EQ(again.trips_duplicate, 3u);
 }
@@ -104,7 +107,7 @@ TEST(MonitorNode, TakesTheTripsOfMoreRobotsThanTheDefaultInstanceLimit) {
     t.robot = "r" + std::to_string(r) + ",bad";   // a second instance from one writer: refused at the writer
     EXPECT_FALSE(robots.back()->write(dds::to_msg(t)));
   }
-  const auto counters = s.run_monitor(4.0);
+  const auto counters = s.run_monitor(8.0);
   EXPECT_EQ(counters.trips_written, 14u);
   EXPECT_EQ(counters.statuses, 14u);
 }

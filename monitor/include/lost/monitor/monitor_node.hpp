@@ -37,6 +37,7 @@ struct MonitorConfig {
   std::string reference;                             // frame reference robot; empty: the first with two Places
   ConsoleMode console = ConsoleMode::off;
   double duration_s = 0.0;                           // wall seconds; 0: until stopped
+  double status_log_period_s = 10.0;                 // robot time between a robot's logged statuses
 };
 
 struct MonitorCounters {
@@ -67,6 +68,7 @@ class MonitorNode {
   AppendFile statuses_;
   TeamView view_;
   core::EventSet events_;
+  std::map<std::string, std::optional<core::report::StatusRow>> last_logged_;
   MonitorCounters counters_;
   std::unique_ptr<dds::TeamParticipant> dds_;
   std::atomic<bool> running_{false};   // run() sees stop() within one waitset timeout (100 ms)
