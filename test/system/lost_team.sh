@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # System test of deploy/lost-team: the README's command (4 agents, time scale
-# 20, 10 min of robot time = 30 s of wall time) runs a team and the monitor on
+# 20), for 20 min of robot time (60 s of wall time: the README's 10 min leaves
+# too little room for a first trip under asan), runs a team and the monitor on
 # a free domain, ends by itself and prints Table I with the trips the monitor
 # logged; SIGINT (Ctrl-C) stops every process it started; bad arguments exit
 # 2 with one line. No process it started outlives it.
@@ -18,7 +19,7 @@ left() { pgrep -f "$work/$1/" | wc -l; }
 
 rc=0
 timeout 120 "$src/deploy/lost-team" --scenario "$src/deploy/scenarios/office.yaml" --robots 4 --time-scale 20 \
-  --duration 10min --bin-dir "$bin" --out "$work/run" --no-console > "$work/out.txt" 2> "$work/err.txt" || rc=$?
+  --duration 20min --bin-dir "$bin" --out "$work/run" --no-console > "$work/out.txt" 2> "$work/err.txt" || rc=$?
 cat "$work/out.txt"
 check "lost-team ends by itself with exit 0 (got $rc)" "[ $rc -eq 0 ]"
 check "it ran on a domain it chose and says so" "grep -qE 'on domain [0-9]+' '$work/err.txt'"
