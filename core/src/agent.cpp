@@ -109,15 +109,24 @@ std::optional<Hint> Agent::read_trail(const Vec2& at, double now) {
     progress_.reset();
   if (now < search_until_) return std::nullopt;
   auto hint = trail_.best_crumb_near(task_.goal(), at, config_.lost.read_radius_m);
-  if (!hint) return std::nullopt;
-  if (progress_ && hint->d >= progress_->d) return std::nullopt;   // nothing better in reach: no information
+  const auto search = [&] {
+    search_until_ = now + p.search_s;
+    progress_.reset();
+    chasing_.reset();
+    return std::nullopt;
+  };
+  if (!hint || (progress_ && hint->d >= progress_->d)) {   // nothing (better) in reach: no information
+    chasing_.reset();
+    return std::nullopt;
+  }
   if (hint->distance <= p.reach_radius_m) {
     progress_ = Progress{hint->d, at, now};
-    if (hint->d < p.goal_d_s) {   // the trail says "here", yet no Event: search
-      search_until_ = now + p.search_s;
-      progress_.reset();
-      return std::nullopt;
-    }
+    if (hint->d < p.goal_d_s) return search();   // the trail says "here", yet no Event
+  }
+  if (!chasing_ || hint->d < chasing_->d) {
+    chasing_ = Progress{hint->d, at, now};
+  } else if (now - chasing_->time > p.stuck_after_s) {
+    return search();   // the hints' d stopped falling: they lie where it cannot go
   }
   return hint;
 }
@@ -141,6 +150,7 @@ StepOutput Agent::step(const StepInput& in) {
     experience(*id, pose.position, now);   // II-C.1
     if (auto trip = task_.experience(*id, now, odometry_.odometer())) out.trips.push_back(*trip);
     progress_.reset();   // a new goal
+    chasing_.reset();
     search_until_ = -1e300;
   }
 

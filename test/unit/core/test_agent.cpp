@@ -120,3 +120,31 @@ TEST(Agent, FollowsTheHintTowardTheGoal) {
   EXPECT_GT(out.command.omega, 0.3);
   EXPECT_GT(out.command.v, 0.0);
 }
+
+TEST(Agent, SetsTheTrailAsideWhenTheHintsStopGettingCloserToTheGoal) {
+  // A crumb it steers for but never reaches (the wheels do not move): after
+  // stuck_after_s with no lower d, the Agent explores for search_s, then reads again.
+  OpenWorld w;
+  Agent agent(w.config, 0.0);
+  TrailPacket other{"bug", 1, 5.0, {{"home", {0.0, 0.0}}}, {{"source", {1.2, 0.0}, 40.0, 5.0}}};
+  const std::vector<const TrailPacket*> received{&other};
+  auto in = w.input(0.1, 0.0);
+  in.received = received;
+  agent.step(in);
+  ASSERT_TRUE(agent.last_hint());
+  const ReadingParams p = w.config.reading;
+  double t = 0.1;
+  auto run_until = [&](double until) {
+    while (t < until) {
+      t += 0.1;
+      agent.step(w.input(t, 0.0));
+    }
+  };
+  run_until(p.stuck_after_s - 1.0);
+  EXPECT_TRUE(agent.last_hint()) << "still within stuck_after_s";
+  run_until(p.stuck_after_s + 1.0);
+  EXPECT_FALSE(agent.last_hint()) << "stuck: the trail is set aside";
+  EXPECT_EQ(agent.state(), ControlState::explore);
+  run_until(p.stuck_after_s + p.search_s + 2.0);
+  EXPECT_TRUE(agent.last_hint()) << "the search is over: it reads the trail again";
+}

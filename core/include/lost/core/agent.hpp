@@ -36,7 +36,11 @@
 // last made progress, or after forget_after_s without progress, so that
 // another trail can take over. And when the robot reaches a crumb that
 // says the goal is here (d below goal_d_s) but no Event comes, its picture
-// is off: it sets the trail aside for search_s and explores on.
+// is off: it sets the trail aside for search_s and explores on. It does the
+// same when the d of the hints it steers for has not fallen for stuck_after_s:
+// with its frame off by a metre or two, a team-mate's crumb in the corridor
+// can land beyond the wall of the room it is in, and it circled such a room
+// for nine minutes (lost-sim, office, seed 5) before this rule.
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -60,6 +64,7 @@ struct ReadingParams {
   double forget_after_s = 60.0;     // s without progress: forget it
   double goal_d_s = 4.0;            // a reached crumb this near the goal (s) means "the goal is here"
   double search_s = 30.0;           // s of exploring when the goal is not where the trail says
+  double stuck_after_s = 60.0;      // s of steering for hints whose d does not fall: search
 };
 
 struct AgentConfig {
@@ -155,6 +160,7 @@ class Agent {
   };
   std::optional<Progress> progress_;   // lowest d reached toward the current goal
   double search_until_ = -1e300;       // exploring without the trail until then
+  std::optional<Progress> chasing_;    // the lowest d of the hints steered for, and since when
   double drift_rate_ = 0.0;            // rad/s, taken out of the odometric heading
   TrailMemory memory_{*this};
   std::uint32_t seq_ = 0;
