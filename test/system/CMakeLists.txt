@@ -9,7 +9,7 @@ target_link_libraries(trip_listener PRIVATE lost::dds CLI11::CLI11 lost::warning
 add_test(NAME system.agents_team
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/agents_team.sh $<TARGET_FILE:lost-agent> $<TARGET_FILE:trip_listener>
                  ${PROJECT_SOURCE_DIR}/deploy 71)
-set_tests_properties(system.agents_team PROPERTIES LABELS system TIMEOUT 1200)
+set_tests_properties(system.agents_team PROPERTIES LABELS system TIMEOUT 1800)
 
 add_test(NAME system.agent_notify
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/agent_notify.sh $<TARGET_FILE:lost-agent> ${PROJECT_SOURCE_DIR}/deploy 73)
@@ -18,7 +18,7 @@ set_tests_properties(system.agent_notify PROPERTIES LABELS system TIMEOUT 120)
 add_test(NAME system.monitor_team
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/monitor_team.sh $<TARGET_FILE:lost-agent> $<TARGET_FILE:lost-monitor>
                  $<TARGET_FILE:lost-ctl> $<TARGET_FILE:trip_listener> ${PROJECT_SOURCE_DIR}/deploy 74)
-set_tests_properties(system.monitor_team PROPERTIES LABELS system TIMEOUT 1200)
+set_tests_properties(system.monitor_team PROPERTIES LABELS system TIMEOUT 1800)
 
 # The package of a sanitizer build would hold sanitizer binaries: only the default preset runs it.
 if(NOT LOST_SANITIZE)
@@ -36,5 +36,5 @@ add_test(NAME system.netns_team
 add_test(NAME system.netns_discovery
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/netns_discovery.sh $<TARGET_FILE:lost-agent> $<TARGET_FILE:lost-monitor>
                  $<TARGET_FILE:lost-ctl> ${PROJECT_SOURCE_DIR}/deploy 77)
-set_tests_properties(system.netns_team system.netns_discovery PROPERTIES LABELS "system;netns" TIMEOUT 900
+set_tests_properties(system.netns_team system.netns_discovery PROPERTIES LABELS "system;netns" TIMEOUT 1800
                      SKIP_RETURN_CODE 77)

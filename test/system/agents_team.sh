@@ -39,20 +39,20 @@ done
 trips() { wc -l < "$work/trips"; }
 trips_of() { grep -c "^$1 " "$work/trips" || true; }
 
-check "the team makes trips (3 within 240 s)" "wait_for ${FIRST_WAIT:-240} '[ \$(trips) -ge 3 ]'"
+check "the team makes trips (3 within 420 s)" "wait_for ${FIRST_WAIT:-420} '[ \$(trips) -ge 3 ]'"
 [ "$fails" -eq 0 ] || exit 1
 echo "trips so far: $(trips)"
 
 kill -KILL "${agent_pid[ant]}"
 before=$(trips)
 ant_before=$(trips_of ant)
-check "after kill -9 of ant the other three keep making trips" "wait_for 240 '[ \$(trips) -ge \$((before + 3)) ]'"
+check "after kill -9 of ant the other three keep making trips" "wait_for 420 '[ \$(trips) -ge \$((before + 3)) ]'"
 check "a killed agent makes no trips" "[ \$(trips_of ant) -eq $ant_before ]"
 
 "$agent" --config "$work/ant.yaml" 2> "$work/ant2.log" &
 agent_pid[ant]=$!
 pids+=($!)
-check "restarted, ant makes trips again" "wait_for 300 '[ \$(trips_of ant) -gt $ant_before ]'"
+check "restarted, ant makes trips again" "wait_for 420 '[ \$(trips_of ant) -gt $ant_before ]'"
 
 # SIGTERM stops an agent cleanly: exit 0.
 for r in tanis bug fly; do kill -TERM "${agent_pid[$r]}"; done

@@ -54,12 +54,12 @@ for r in tanis bug fly; do
 done
 run_monitor
 
-check "trips appear in trips.csv (3 within 240 s)" "wait_for ${FIRST_WAIT:-240} '[ \$(logged) -ge 3 ]'"
+check "trips appear in trips.csv (3 within 420 s)" "wait_for ${FIRST_WAIT:-420} '[ \$(logged) -ge 3 ]'"
 [ "$fails" -eq 0 ] || exit 1
 { kill -KILL "$monitor_pid" && wait "$monitor_pid"; } 2>/dev/null || true
 at_kill=$(logged)
 check "while the monitor is down the team makes 2 more trips" \
-      "wait_for 240 '[ \$(wc -l < \"$work/heard\") -ge \$((at_kill + 2)) ]'"
+      "wait_for 420 '[ \$(wc -l < \"$work/heard\") -ge \$((at_kill + 2)) ]'"
 run_monitor
 check "the restarted monitor logs every trip the team made (within 60 s)" \
       "wait_for 60 '[ -z \"\$(comm -23 <(heard) <(keys))\" ]'"

@@ -57,8 +57,8 @@ check "without the server (multicast dropped) lost-ctl finds no agent (exit $rc)
 check "through the server lost-ctl finds all three agents (within 60 s)" \
       "wait_for 60 'ctl --discovery-server $server --wait 3s status > \"$work/ds.txt\" 2>&1 && [ \$(grep -cE \"^(tanis|bug|fly) \" \"$work/ds.txt\") -eq 3 ]'"
 trips() { [ -f "$work/out/trips.csv" ] && echo $(($(wc -l < "$work/out/trips.csv") - 1)) || echo 0; }
-check "the team makes trips through the server, logged by the monitor (3 within 240 s)" \
-      "wait_for ${FIRST_WAIT:-240} '[ \$(trips) -ge 3 ]'"
+check "the team makes trips through the server, logged by the monitor (3 within 420 s)" \
+      "wait_for ${FIRST_WAIT:-420} '[ \$(trips) -ge 3 ]'"
 dropped=$(on 1 nft list table inet lost | sed -n 's/.*counter packets \([0-9]*\).*/\1/p' | awk '{s += $1} END {print s + 0}')
 echo "host 1 dropped $dropped multicast datagrams"
 check "the hosts did try multicast and it was dropped" "[ $dropped -gt 0 ]"

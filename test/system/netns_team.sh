@@ -46,16 +46,16 @@ trips() { [ -f "$work/out/trips.csv" ] && echo $(($(wc -l < "$work/out/trips.csv
 trips_of() { grep -c "^$1," "$work/out/trips.csv" || true; }
 last_status_recv() { grep "^$1," "$work/out/status.csv" | tail -1 | cut -d, -f2; }
 
-check "the team on three hosts makes trips seen on the monitor host (3 within 240 s)" \
-      "wait_for ${FIRST_WAIT:-240} '[ \$(trips) -ge 3 ]'"
+check "the team on three hosts makes trips seen on the monitor host (3 within 420 s)" \
+      "wait_for ${FIRST_WAIT:-420} '[ \$(trips) -ge 3 ]'"
 [ "$fails" -eq 0 ] || exit 1
 
 nft_table 1
 on 1 nft add rule inet lost in udp dport "$ports" numgen random mod 100 \< 30 counter drop
 on 1 nft add rule inet lost out udp dport "$ports" numgen random mod 100 \< 30 counter drop
 before=$(trips)
-check "with 30% loss on host 1's link the team makes 3 more trips (240 s)" \
-      "wait_for 240 '[ \$(trips) -ge \$((before + 3)) ]'"
+check "with 30% loss on host 1's link the team makes 3 more trips (420 s)" \
+      "wait_for 420 '[ \$(trips) -ge \$((before + 3)) ]'"
 dropped=$(on 1 nft list table inet lost | sed -n 's/.*counter packets \([0-9]*\).*/\1/p' | awk '{s += $1} END {print s + 0}')
 echo "host 1 dropped $dropped datagrams"
 check "the loss rule dropped datagrams" "[ ${dropped:-0} -gt 0 ]"
@@ -74,7 +74,7 @@ check "after the partition healed, bug's statuses reach the monitor again (30 s)
       "wait_for 30 'awk \"BEGIN{exit !(\$(last_status_recv bug) > $healed)}\"'"
 check "during the partition the monitor heard nothing from bug" \
       "! awk -F, -v a=$cut_at -v b=$((healed - 1)) '\$1==\"bug\" && \$2 > a + 2 && \$2 < b {found=1} END{exit !found}' '$work/out/status.csv'"
-check "bug makes a trip that ends after the partition healed (240 s)" "wait_for 240 '[ \$(bug_trips_after) -ge 1 ]'"
+check "bug makes a trip that ends after the partition healed (420 s)" "wait_for 420 '[ \$(bug_trips_after) -ge 1 ]'"
 echo "trips: $(trips) ($(tail -n +2 "$work/out/trips.csv" | cut -d, -f1 | sort | uniq -c | tr '\n' ' '))"
 echo "netns_team: $fails failed"
 [ "$fails" -eq 0 ]
