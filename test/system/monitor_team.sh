@@ -22,7 +22,7 @@ cleanup() {
   rm -rf "$work"
 }
 trap cleanup EXIT
-logged() { [ -f "$out/trips.csv" ] && echo $(($(wc -l < "$out/trips.csv") - 1)) || echo 0; }
+logged() { logged_trips "$out/trips.csv"; }
 keys() { tail -n +2 "$out/trips.csv" | cut -d, -f1,2 | sort; }
 heard() { cut -d' ' -f1,2 "$work/heard" | tr ' ' , | sort -u; }
 

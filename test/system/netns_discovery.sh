@@ -34,20 +34,7 @@ server=$(host_ip 4):11811
 on 4 fastdds discovery -i 0 -l "$(host_ip 4)" -p 11811 > "$work/server.log" 2>&1 &
 wait_for 10 "grep -q 'Server is running' '$work/server.log'" || { echo "FAIL - the discovery server did not start"; exit 1; }
 
-robots=(tanis bug fly)
-epoch=$(date +%s)
-for i in 1 2 3; do
-  r=${robots[$((i - 1))]}
-  cat > "$work/$r.yaml" <<YAML
-name: $r
-team: $team
-domain: $domain
-driver: {kind: sim, scenario: $deploy/scenarios/office.yaml, time_scale: 20, epoch: $epoch}
-dds: {profiles: $profiles, participant_profile: lost_participant_udp, discovery_server: "$server"}
-log: {level: warn}
-YAML
-  on "$i" "$agent" --config "$work/$r.yaml" 2> "$work/$r.log" &
-done
+netns_agents "$agent" "$work" "$team" "$domain" "$deploy" ", discovery_server: \"$server\""
 on 4 "$monitor" --domain "$domain" --team "$team" --profiles "$profiles" --participant-profile lost_participant_udp \
   --discovery-server "$server" --out "$work/out" --no-console 2> "$work/monitor.log" &
 
@@ -56,7 +43,7 @@ rc=0; ctl --wait 10s status > "$work/simple.txt" 2>&1 || rc=$?
 check "without the server (multicast dropped) lost-ctl finds no agent (exit $rc)" "[ $rc -eq 1 ]"
 check "through the server lost-ctl finds all three agents (within 60 s)" \
       "wait_for 60 'ctl --discovery-server $server --wait 3s status > \"$work/ds.txt\" 2>&1 && [ \$(grep -cE \"^(tanis|bug|fly) \" \"$work/ds.txt\") -eq 3 ]'"
-trips() { [ -f "$work/out/trips.csv" ] && echo $(($(wc -l < "$work/out/trips.csv") - 1)) || echo 0; }
+trips() { logged_trips "$work/out/trips.csv"; }
 check "the team makes trips through the server, logged by the monitor (3 within 420 s)" \
       "wait_for ${FIRST_WAIT:-420} '[ \$(trips) -ge 3 ]'"
 dropped=$(on 1 nft list table inet lost | sed -n 's/.*counter packets \([0-9]*\).*/\1/p' | awk '{s += $1} END {print s + 0}')

@@ -59,3 +59,23 @@ table inet lost {
 }
 NFT
 }
+
+# netns_agents AGENT WORK TEAM DOMAIN DEPLOY [DDS_EXTRA]: tanis, bug and fly on
+# hosts 1 to 3 at time scale 20, UDP only; DDS_EXTRA adds keys to the dds map.
+netns_agents() {
+  local agent=$1 work=$2 team=$3 domain=$4 deploy=$5 extra=${6:-} robots=(tanis bug fly) epoch i r
+  epoch=$(date +%s)
+  for i in 1 2 3; do
+    r=${robots[$((i - 1))]}
+    cat > "$work/$r.yaml" <<YAML
+name: $r
+team: $team
+domain: $domain
+driver: {kind: sim, scenario: $deploy/scenarios/office.yaml, time_scale: 20, epoch: $epoch}
+dds: {profiles: $deploy/dds/profiles.xml, participant_profile: lost_participant_udp$extra}
+log: {level: warn}
+YAML
+    on "$i" "$agent" --config "$work/$r.yaml" 2> "$work/$r.log" &
+  done
+  NETNS_EPOCH=$epoch
+}

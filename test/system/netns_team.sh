@@ -25,24 +25,12 @@ trap cleanup EXIT
 team=netns-$domain
 ports="$((7400 + 250 * domain))-$((7400 + 250 * domain + 249))"
 netns_hosts "lost-$domain-$$" 4
-robots=(tanis bug fly)
-epoch=$(date +%s)
-for i in 1 2 3; do
-  r=${robots[$((i - 1))]}
-  cat > "$work/$r.yaml" <<YAML
-name: $r
-team: $team
-domain: $domain
-driver: {kind: sim, scenario: $deploy/scenarios/office.yaml, time_scale: 20, epoch: $epoch}
-dds: {profiles: $deploy/dds/profiles.xml, participant_profile: lost_participant_udp}
-log: {level: warn}
-YAML
-  on "$i" "$agent" --config "$work/$r.yaml" 2> "$work/$r.log" &
-done
+netns_agents "$agent" "$work" "$team" "$domain" "$deploy"
+epoch=$NETNS_EPOCH
 on 4 "$monitor" --domain "$domain" --team "$team" --profiles "$deploy/dds/profiles.xml" \
   --participant-profile lost_participant_udp --out "$work/out" --no-console 2> "$work/monitor.log" &
 
-trips() { [ -f "$work/out/trips.csv" ] && echo $(($(wc -l < "$work/out/trips.csv") - 1)) || echo 0; }
+trips() { logged_trips "$work/out/trips.csv"; }
 trips_of() { grep -c "^$1," "$work/out/trips.csv" || true; }
 last_status_recv() { grep "^$1," "$work/out/status.csv" | tail -1 | cut -d, -f2; }
 

@@ -21,3 +21,5 @@ stop_pids() {
   sleep 1
   for p in "$@"; do kill -KILL "$p" 2>/dev/null || true; done
 }
+# logged_trips FILE: the trips in a monitor's trips.csv (0 before it exists).
+logged_trips() { [ -f "$1" ] && echo $(($(wc -l < "$1") - 1)) || echo 0; }
