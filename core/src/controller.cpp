@@ -123,6 +123,22 @@ double Controller::steer_within(const Opening& o, double bearing) const {
   return std::clamp(bearing, o.lo + margin, o.hi - margin);
 }
 
+std::optional<double> Controller::detour(double bearing) const {
+  // The free direction nearest the wanted one; on a near-tie the right-hand
+  // one, so that two robots that meet head on both step to their right.
+  std::optional<double> best;
+  double best_cost = 0.0;
+  for (std::size_t k = 0; k < candidate_.size(); ++k) {
+    if (free_[k] < p_.detour_free) continue;
+    const double cost = std::abs(candidate_[k] - bearing) + (candidate_[k] > bearing ? deg_to_rad(10.0) : 0.0);
+    if (!best || cost < best_cost) {
+      best = candidate_[k];
+      best_cost = cost;
+    }
+  }
+  return best;
+}
+
 VelocityCommand Controller::turn_toward(double bearing) {
   if (turn_dir_ == 0.0) turn_dir_ = bearing >= 0.0 ? 1.0 : -1.0;   // commit: no dithering at 180 degrees
   return {0.0, turn_dir_ * p_.max_turn_rate};
@@ -194,6 +210,11 @@ VelocityCommand Controller::step(const ControlInput& in) {
     if (turning_) {
       state_ = ControlState::turn;
       cmd = turn_toward(bearing);
+    } else if (const auto way = openings_.empty() ? detour(bearing) : std::nullopt;
+               way && free_along(bearing) < in.hint_distance + 0.3) {
+      // No opening, but room beside what is in the way (a robot coming the other way): go round it.
+      explore_heading_ = wrap_angle(in.heading + *way);
+      cmd = drive_toward(*way);
     } else if (std::abs(bearing) < p_.turn_done_angle && free_along(bearing) + 0.3 < in.hint_distance &&
                !nearest_opening(bearing).has_value()) {
       // Facing the crumb, and something solid lies between: set the hint

@@ -107,3 +107,59 @@ TEST(ControllerWorlds, PanicsAndRecoversWhenBoxedIn) {
   EXPECT_LT(drive.world.true_pose(drive.body).position.x(), 5.0);
   EXPECT_EQ(drive.world.contacts(drive.body), 0u);
 }
+
+namespace {
+// Two bodies that follow trails toward each other's start along one corridor.
+struct Meeting {
+  sim::World world;
+  std::vector<sim::BodyId> bodies;
+  std::vector<core::Controller> controllers;
+  std::vector<core::Trail> trails;
+  std::vector<float> ranges;
+  double now = 0.0;
+
+  Meeting(sim::OccupancyMap map, const core::ControllerParams& params) : world(std::move(map), {}) {
+    const core::Pose2 starts[] = {{{2.0, 2.0}, 0.0}, {{15.0, 2.0}, std::numbers::pi}};
+    for (int i = 0; i < 2; ++i) {
+      bodies.push_back(*world.add_body(starts[i], sim::OdometryError{0.0, 0.0, 0.0}));
+      controllers.emplace_back(params, 5 + i);
+      trails.emplace_back(1.5, 1e9, 10'000);
+      // Crumbs every metre along the corridor's middle, d falling toward the far end.
+      for (int k = 0; k <= 16; ++k) {
+        const double x = i == 0 ? 16.0 - k : 1.0 + k;
+        trails.back().add_crumb(core::Crumb{0, {x, 2.0}, 4.0 * k, 0.0, 0.0});
+      }
+    }
+  }
+  double x(int i) const { return world.true_pose(bodies[i]).position.x(); }
+  void run(double seconds) {
+    for (int step = 0; step < static_cast<int>(seconds * 10); ++step) {
+      for (int i = 0; i < 2; ++i) {
+        world.scan(bodies[i], ranges);
+        const core::Pose2& pose = world.true_pose(bodies[i]);
+        core::ControlInput in;
+        in.now = now;
+        in.heading = pose.theta;
+        in.speed = world.true_speed(bodies[i]);
+        in.scan = core::ScanView{world.laser_angle_min(), world.laser_increment(), 8.0, ranges};
+        if (auto hint = trails[i].best_crumb_near(0, pose.position, 1.5)) {
+          in.hint_heading = hint->heading;
+          in.hint_distance = hint->distance;
+        }
+        const auto cmd = controllers[i].step(in);
+        world.command(bodies[i], cmd.v, cmd.omega);
+      }
+      world.step(0.1);
+      now += 0.1;
+    }
+  }
+};
+}  // namespace
+
+TEST(ControllerWorlds, RobotsThatMeetInACorridorPassEachOther) {
+  // 13 m apart in a 2 m corridor, each bound for the other's end: 52 s at cruise speed.
+  Meeting meeting(sim::test::carve(17.0, 4.0, {{0.5, 1.0, 16.5, 3.0}}), core::ControllerParams{});
+  meeting.run(75.0);
+  EXPECT_GT(meeting.x(0), 14.0) << "the east-bound robot did not get past";
+  EXPECT_LT(meeting.x(1), 3.0) << "the west-bound robot did not get past";
+}

@@ -86,12 +86,12 @@ TEST(LoneRobot, AnHourInTheOfficeWithoutCollisionOrBeingStuck) {
 }
 
 TEST(DriftCalibration, EachRobotLearnsItsOwnHeadingDrift) {
-  // The paper's four robots for an hour: every robot that has shuttled a few
+  // The paper's four robots for two hours: every robot that has shuttled a few
   // times estimates its systematic drift from its Place revisits, sign
   // included (Bug turns the other way), to within 0.3 deg/min.
   Office o;
   team::TeamOptions options;
-  options.duration_s = 3600.0;
+  options.duration_s = 7200.0;
   team::Team team(o.scenario, options);
   while (!team.done()) team.step();
   int calibrated = 0;

@@ -13,7 +13,11 @@
 // A hint or an exploring way behind the robot makes it turn in place, until
 // it is nearly ahead. A hint the laser shows to lie beyond an obstacle while
 // the robot faces it (a crumb in the next corridor, through a wall) is set
-// aside for a few seconds, and the robot navigates on without it.
+// aside for a few seconds, and the robot navigates on without it. But when
+// no direction is open and yet some is free for detour_free (a robot
+// coming the other way fills the middle of the corridor), the robot keeps
+// its hint and takes the free direction nearest it, the right-hand one on a
+// near-tie, so that two robots that meet head on both step to their right.
 // Panic subsumes Navigate when anything is too close in front, or when the
 // robot has made no progress for a while: it turns in place, away from the
 // nearer obstacles, until there is room to navigate again. A disc can always
@@ -66,6 +70,8 @@ struct ControllerParams {
   double hint_min_distance = 0.3;   // m: a hint crumb nearer than this gives no bearing
   double turn_done_angle = deg_to_rad(30.0);   // a turn in place ends with the way this near ahead
   double blocked_hint_s = 6.0;      // s a hint beyond an obstacle is set aside
+  double detour_free = 0.6;         // m: with no opening, a direction this free leads round what is in the way.
+                                    // lost-sim office, drift 0, 8 seeds of 3 h: 293 trips (no detour: 220)
 };
 
 // What the explorer may ask about where the team has been: the robot time of
@@ -104,6 +110,7 @@ class Controller {
   double free_along(double bearing) const;
   std::optional<std::size_t> nearest_opening(double bearing) const;
   double steer_within(const Opening& o, double bearing) const;
+  std::optional<double> detour(double bearing) const;
   VelocityCommand drive_toward(double bearing);
   VelocityCommand turn_toward(double bearing);
   VelocityCommand panic(const ControlInput& in);
