@@ -6,6 +6,7 @@ add_library(lost_core STATIC
   src/laying.cpp
   src/merge.cpp
   src/odometry.cpp
+  src/path_history.cpp
   src/params.cpp
   src/report.cpp
   src/task_cycle.cpp

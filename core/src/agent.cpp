@@ -45,6 +45,7 @@ Agent::Agent(const AgentConfig& config, double start_time)
       task_(cycle_of(config, events_), *events_.find(start_event_of(config)), start_time, 0.0),
       controller_(config.controller, config.seed),
       crumb_clock_(config.lost.crumb_period_s, config.lost.min_move_m, start_time, 0.0),
+      start_time_(start_time),
       last_now_(start_time) {
   // III-E: "On start-up each robot is told it is at Home/A, so it creates a Place with name A at the origin."
   trail_.experience(task_.last_event(), odometry_.pose().position, start_time);
@@ -99,8 +100,34 @@ void Agent::experience(EventId e, const Vec2& at, double now) {
     if (std::abs(measured) <= deg_to_rad(lp.max_drift_deg_per_min) / 60.0) {
       drift_rate_ += lp.drift_gain * (measured - drift_rate_);
       ++counters_.drift_updates;
+      if (lp.recalibrate_path) recalibrate_path(now);
     }
   }
+}
+
+void Agent::recalibrate_path(double now) {
+  const Pose2 pose = odometry_.pose();
+  const double target = drift_rate_ * (now - start_time_);
+  const Vec2 moved_to = path_.recalibrate(drift_rate_, start_time_, now, pose.position);
+  odometry_.set_pose(Pose2{moved_to, wrap_angle(pose.theta + drift_applied_ - target)});
+  drift_applied_ = target;
+  // The Places and this robot's own crumbs move with the path; team-mates'
+  // crumbs follow the Places through the old-to-new similarity, as in re-anchoring.
+  std::vector<PlacePair> moved;
+  std::vector<Place> places(trail_.places().begin(), trail_.places().end());
+  for (Place& p : places) {
+    const Vec2 to = p.location + path_.shift_at(p.stamp).value_or(Vec2{0.0, 0.0});
+    moved.push_back(PlacePair{p.location, to});
+    p.location = to;
+  }
+  const auto fit = moved.size() >= 2 ? similarity_from_places(moved, config_.lost.limits)
+                                     : Expected<Similarity2, TransformError>{Error<TransformError>{TransformError::no_pairs, ""}};
+  trail_.move_all([&](const Crumb& c) {
+    if (c.own)
+      if (auto shift = path_.shift_at(c.t_created)) return Vec2{c.location + *shift};
+    return fit ? fit.value().apply(c.location) : c.location;
+  });
+  for (const Place& p : places) trail_.experience(p.event, p.location, p.stamp);
 }
 
 std::optional<Hint> Agent::read_trail(const Vec2& at, double now) {
@@ -125,7 +152,10 @@ std::optional<Hint> Agent::read_trail(const Vec2& at, double now) {
   }
   if (!chasing_ || hint->d < chasing_->d) {
     chasing_ = Progress{hint->d, at, now};
-  } else if (now - chasing_->time > p.stuck_after_s) {
+    chase_roam_ = 0.0;
+  }
+  chase_roam_ = std::max(chase_roam_, (at - chasing_->at).norm());
+  if (now - chasing_->time > p.stuck_after_s || (now - chasing_->time > p.still_after_s && chase_roam_ < p.still_radius_m)) {
     return search();   // the hints' d stopped falling: they lie where it cannot go
   }
   return hint;
@@ -138,7 +168,11 @@ StepOutput Agent::step(const StepInput& in) {
   last_now_ = now;
 
   odometry_.integrate(in.odometry);
-  if (config_.lost.calibrate_drift) odometry_.correct_heading(-drift_rate_ * dt);
+  if (config_.lost.calibrate_drift) {
+    odometry_.correct_heading(-drift_rate_ * dt);
+    drift_applied_ += drift_rate_ * dt;
+  }
+  path_.record(now, odometry_.pose().position, drift_applied_);
   const Pose2& pose = odometry_.pose();
 
   for (const auto& name : in.events) {
@@ -173,7 +207,10 @@ StepOutput Agent::step(const StepInput& in) {
   if (crumb_clock_.due(now, odometry_.odometer())) {   // II-C: every S seconds while moving
     auto crumbs = crumbs_to_drop(task_, trail_, pose.position, now, config_.lost.crumb_per_event);
     out.broadcast = temporary_trail(config_.name, seq_++, now, trail_, crumbs, events_);
-    for (const Crumb& c : crumbs) trail_.add_crumb(c);   // already in this frame
+    for (Crumb c : crumbs) {
+      c.own = true;
+      trail_.add_crumb(c);   // already in this frame
+    }
     ++counters_.trails_sent;
   }
   return out;

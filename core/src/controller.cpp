@@ -117,6 +117,11 @@ std::optional<std::size_t> Controller::nearest_opening(double bearing) const {
   return best;
 }
 
+bool Controller::opening_toward(double bearing) const {
+  const auto o = nearest_opening(bearing);
+  return o && openings_[*o].gap(bearing) <= p_.blocked_gap;
+}
+
 double Controller::steer_within(const Opening& o, double bearing) const {
   // Keep off the edges of the opening: they graze an obstacle.
   const double margin = std::min(deg_to_rad(10.0), 0.5 * (o.hi - o.lo));
@@ -211,19 +216,23 @@ VelocityCommand Controller::step(const ControlInput& in) {
       state_ = ControlState::turn;
       cmd = turn_toward(bearing);
     } else if (const auto way = openings_.empty() ? detour(bearing) : std::nullopt;
-               way && free_along(bearing) < in.hint_distance + 0.3) {
+               way && free_along(bearing) < in.hint_distance + 0.3 &&
+               (detour_since_ < 0.0 || in.now - detour_since_ <= p_.detour_max_s)) {
       // No opening, but room beside what is in the way (a robot coming the other way): go round it.
+      if (detour_since_ < 0.0) detour_since_ = in.now;
       explore_heading_ = wrap_angle(in.heading + *way);
       cmd = drive_toward(*way);
     } else if (std::abs(bearing) < p_.turn_done_angle && free_along(bearing) + 0.3 < in.hint_distance &&
-               !nearest_opening(bearing).has_value()) {
+               !opening_toward(bearing)) {
       // Facing the crumb, and something solid lies between: set the hint
       // aside and go on the way the robot was driving before it turned.
       ignore_hint_until_ = in.now + p_.blocked_hint_s;
+      detour_since_ = -1.0;
       cmd = turn_toward(wrap_angle(explore_heading_ - in.heading));
     } else {
       // Exploring resumes along the way actually driven, never a turn's heading.
       const auto o = nearest_opening(bearing);
+      if (o) detour_since_ = -1.0;
       const double steer = o ? steer_within(openings_[*o], bearing) : bearing;
       explore_heading_ = wrap_angle(in.heading + steer);
       cmd = drive_toward(steer);

@@ -140,16 +140,7 @@ std::optional<double> Trail::newest_near(const Vec2& at, double radius, std::siz
 }
 
 void Trail::transform_all(const Similarity2& t) {
-  std::vector<Crumb> all;
-  all.reserve(fifo_.size());
-  for_each_crumb([&](const Crumb& c) { all.push_back(c); });
-  cells_.clear();
-  fifo_.clear();
-  last_received_ = -1e300;   // re-added in the same receipt order
-  for (Crumb& c : all) {
-    c.location = t.apply(c.location);
-    add_crumb(c);
-  }
+  move_all([&](const Crumb& c) { return t.apply(c.location); });
 }
 
 std::optional<Hint> Trail::best_crumb_near_linear(EventId goal, const Vec2& at, double radius) const {

@@ -6,7 +6,8 @@ lost_unit_test(test_core
   core/test_odometry.cpp
   core/test_laying.cpp
   core/test_agent.cpp
-  core/test_frames.cpp)
+  core/test_frames.cpp
+  core/test_path_history.cpp)
 target_link_libraries(test_core PRIVATE lost::core)
 
 lost_unit_test(test_sim

@@ -121,30 +121,60 @@ TEST(Agent, FollowsTheHintTowardTheGoal) {
   EXPECT_GT(out.command.v, 0.0);
 }
 
-TEST(Agent, SetsTheTrailAsideWhenTheHintsStopGettingCloserToTheGoal) {
-  // A crumb it steers for but never reaches (the wheels do not move): after
-  // stuck_after_s with no lower d, the Agent explores for search_s, then reads again.
+namespace {
+// A team-mate's crumb that the Agent steers for but never reaches: its wheels
+// take it `span` metres forward along x and back, over and over (0: they do
+// not turn at all), while the crumb stays within the read radius and out of reach.
+struct ChaseWithoutProgress {
   OpenWorld w;
-  Agent agent(w.config, 0.0);
-  TrailPacket other{"bug", 1, 5.0, {{"home", {0.0, 0.0}}}, {{"source", {1.2, 0.0}, 40.0, 5.0}}};
-  const std::vector<const TrailPacket*> received{&other};
-  auto in = w.input(0.1, 0.0);
-  in.received = received;
-  agent.step(in);
-  ASSERT_TRUE(agent.last_hint());
-  const ReadingParams p = w.config.reading;
+  Agent agent{w.config, 0.0};
   double t = 0.1;
-  auto run_until = [&](double until) {
+  double x = 0.0, dir = 1.0;
+  explicit ChaseWithoutProgress(double span) : span_(span) {
+    TrailPacket other{"bug", 1, 5.0, {{"home", {0.0, 0.0}}}, {{"source", {0.5 * span, 0.6}, 40.0, 5.0}}};
+    const std::vector<const TrailPacket*> received{&other};
+    auto in = w.input(t, 0.0);
+    in.received = received;
+    agent.step(in);
+  }
+  void run_until(double until) {
     while (t < until) {
       t += 0.1;
-      agent.step(w.input(t, 0.0));
+      double ds = 0.0;
+      if (span_ > 0.0) {
+        if (x + dir * 0.02 > span_ || x + dir * 0.02 < 0.0) dir = -dir;
+        ds = dir * 0.02;
+        x += ds;
+      }
+      agent.step(w.input(t, ds));
     }
-  };
-  run_until(p.stuck_after_s - 1.0);
-  EXPECT_TRUE(agent.last_hint()) << "still within stuck_after_s";
-  run_until(p.stuck_after_s + 1.0);
-  EXPECT_FALSE(agent.last_hint()) << "stuck: the trail is set aside";
-  EXPECT_EQ(agent.state(), ControlState::explore);
-  run_until(p.stuck_after_s + p.search_s + 2.0);
-  EXPECT_TRUE(agent.last_hint()) << "the search is over: it reads the trail again";
+  }
+  double span_;
+};
+}  // namespace
+
+TEST(Agent, SetsTheTrailAsideWhenTheHintsStopGettingCloserToTheGoal) {
+  // Moving to and fro over 2.6 m: after stuck_after_s with no lower d, the
+  // Agent explores for search_s, then reads again.
+  ChaseWithoutProgress chase(2.6);
+  ASSERT_TRUE(chase.agent.last_hint());
+  const ReadingParams p = chase.w.config.reading;
+  chase.run_until(p.stuck_after_s - 1.0);
+  EXPECT_TRUE(chase.agent.last_hint()) << "still within stuck_after_s";
+  chase.run_until(p.stuck_after_s + 1.0);
+  EXPECT_FALSE(chase.agent.last_hint()) << "stuck: the trail is set aside";
+  EXPECT_EQ(chase.agent.state(), ControlState::explore);
+  chase.run_until(p.stuck_after_s + p.search_s + 2.0);
+  EXPECT_TRUE(chase.agent.last_hint()) << "the search is over: it reads the trail again";
+}
+
+TEST(Agent, SetsTheTrailAsideSoonerWhenItChasesHintsOnTheSpot) {
+  // The wheels do not turn: after still_after_s, not stuck_after_s.
+  ChaseWithoutProgress chase(0.0);
+  const ReadingParams p = chase.w.config.reading;
+  ASSERT_LT(p.still_after_s + 2.0, p.stuck_after_s);
+  chase.run_until(p.still_after_s - 1.0);
+  EXPECT_TRUE(chase.agent.last_hint());
+  chase.run_until(p.still_after_s + 1.0);
+  EXPECT_FALSE(chase.agent.last_hint()) << "on the spot: the trail is set aside";
 }

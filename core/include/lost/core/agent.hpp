@@ -26,6 +26,12 @@
 // share of each new measurement, and takes it out of its odometric heading
 // every step. Its frame then stays put, and what is left between robots is a
 // constant difference of frames: exactly what the Place transform removes.
+// Each new estimate also applies to the past (LostParams::recalibrate_path):
+// the Agent sums its recorded path again without the drift (PathHistory),
+// moves its Places and its pose to where that path puts them, and carries its
+// Trail through the old-to-new Place similarity. Without it, a robot whose
+// first trips took long kept Places measured in frames tens of degrees apart,
+// and its pose disagreed with them by metres.
 //
 // Reading with progress: II-D's lowest-d crumb within r can be one the robot
 // has already passed, where the trail ends (decayed) or turns away; steering
@@ -40,7 +46,10 @@
 // same when the d of the hints it steers for has not fallen for stuck_after_s:
 // with its frame off by a metre or two, a team-mate's crumb in the corridor
 // can land beyond the wall of the room it is in, and it circled such a room
-// for nine minutes (lost-sim, office, seed 5) before this rule.
+// for nine minutes (lost-sim, office, seed 5) before this rule. It does so
+// sooner (still_after_s) when it has not even got still_radius_m from where
+// it began to chase them: a crumb beyond a corridor's side wall made a robot
+// turn to face it and back along the corridor, on the spot.
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -53,6 +62,7 @@
 #include "lost/core/merge.hpp"
 #include "lost/core/odometry.hpp"
 #include "lost/core/params.hpp"
+#include "lost/core/path_history.hpp"
 #include "lost/core/task_cycle.hpp"
 #include "lost/core/trail.hpp"
 
@@ -65,6 +75,8 @@ struct ReadingParams {
   double goal_d_s = 4.0;            // a reached crumb this near the goal (s) means "the goal is here"
   double search_s = 30.0;           // s of exploring when the goal is not where the trail says
   double stuck_after_s = 60.0;      // s of steering for hints whose d does not fall: search
+  double still_after_s = 20.0;      // ... or this long without getting still_radius_m away
+  double still_radius_m = 1.5;
 };
 
 struct AgentConfig {
@@ -134,6 +146,7 @@ class Agent {
  private:
   std::optional<Hint> read_trail(const Vec2& at, double now);
   void experience(EventId e, const Vec2& at, double now);
+  void recalibrate_path(double now);
 
   // The explorer's memory: the Trail's newest crumb ahead of the robot.
   class TrailMemory final : public VisitMemory {
@@ -161,7 +174,11 @@ class Agent {
   std::optional<Progress> progress_;   // lowest d reached toward the current goal
   double search_until_ = -1e300;       // exploring without the trail until then
   std::optional<Progress> chasing_;    // the lowest d of the hints steered for, and since when
+  double chase_roam_ = 0.0;            // how far the robot has got from where that chase began
   double drift_rate_ = 0.0;            // rad/s, taken out of the odometric heading
+  double drift_applied_ = 0.0;         // rad taken out since the start
+  double start_time_;
+  PathHistory path_{4.0, 3600};        // 4 h of the path, a keyframe per crumb period
   TrailMemory memory_{*this};
   std::uint32_t seq_ = 0;
   double last_now_;

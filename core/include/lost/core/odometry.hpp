@@ -19,6 +19,8 @@ class Odometry {
   void integrate(const WheelIncrement& inc);
   // Adds `dtheta` to the heading: a correction for a known systematic drift.
   void correct_heading(double dtheta) { pose_.theta = wrap_angle(pose_.theta + dtheta); }
+  // Moves the estimate: the path behind it was summed again with a better drift.
+  void set_pose(const Pose2& pose) { pose_ = pose; }
 
   const Pose2& pose() const { return pose_; }
   double odometer() const { return odometer_; }   // total |distance| travelled (m)

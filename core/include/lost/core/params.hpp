@@ -38,6 +38,7 @@ struct LostParams {
                                     // through the old-to-new Place similarity (II-C's "transform the local Trail")
   bool calibrate_drift = true;      // estimate this robot's systematic heading drift from Place revisits
                                     // and take it out of its odometry (see agent.hpp)
+  bool recalibrate_path = true;     // apply each new drift estimate to the recorded path as well (agent.hpp)
   double drift_gain = 0.6;          // share of each new drift measurement taken into the estimate
   double max_drift_deg_per_min = 20.0;  // estimates beyond this are implausible and ignored
   std::size_t max_trail_crumbs = 4'000'000;  // hard bound on one robot's Trail; the oldest go first

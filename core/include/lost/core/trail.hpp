@@ -27,6 +27,7 @@ struct Crumb {
   double d = 0.0;
   double t_created = 0.0;     // the creator's clock: kept for logs only
   double t_received = 0.0;    // this robot's clock: decay counts from here
+  bool own = false;           // dropped by this robot (its path says where; see Agent)
 };
 
 // II-D: the reading's answer. d_T is `d`; theta_T is `heading` (frame angle from
@@ -72,6 +73,9 @@ class Trail {
   // Moves every crumb through `t` (the Places stay: they are the anchors).
   // Receipt order, and so decay, is kept.
   void transform_all(const class Similarity2& t);
+  // Moves every crumb to `where(crumb)`, keeping receipt order.
+  template <class F>
+  void move_all(F&& where);
 
   // Visits every live crumb, oldest first.
   template <class F>
@@ -110,5 +114,19 @@ class Trail {
   std::unordered_map<CellKey, Cell, CellKeyHash> cells_;
   std::deque<FifoEntry> fifo_;
 };
+
+template <class F>
+void Trail::move_all(F&& where) {
+  std::vector<Crumb> all;
+  all.reserve(fifo_.size());
+  for_each_crumb([&](const Crumb& c) { all.push_back(c); });
+  cells_.clear();
+  fifo_.clear();
+  last_received_ = -1e300;   // re-added in the same receipt order
+  for (Crumb& c : all) {
+    c.location = where(c);
+    add_crumb(c);
+  }
+}
 
 }  // namespace lost::core
