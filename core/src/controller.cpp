@@ -117,11 +117,6 @@ std::optional<std::size_t> Controller::nearest_opening(double bearing) const {
   return best;
 }
 
-bool Controller::opening_toward(double bearing) const {
-  const auto o = nearest_opening(bearing);
-  return o && openings_[*o].gap(bearing) <= p_.blocked_gap;
-}
-
 double Controller::steer_within(const Opening& o, double bearing) const {
   // Keep off the edges of the opening: they graze an obstacle.
   const double margin = std::min(deg_to_rad(10.0), 0.5 * (o.hi - o.lo));
@@ -223,7 +218,7 @@ VelocityCommand Controller::step(const ControlInput& in) {
       explore_heading_ = wrap_angle(in.heading + *way);
       cmd = drive_toward(*way);
     } else if (std::abs(bearing) < p_.turn_done_angle && free_along(bearing) + 0.3 < in.hint_distance &&
-               !opening_toward(bearing)) {
+               !nearest_opening(bearing).has_value()) {
       // Facing the crumb, and something solid lies between: set the hint
       // aside and go on the way the robot was driving before it turned.
       ignore_hint_until_ = in.now + p_.blocked_hint_s;

@@ -70,8 +70,6 @@ struct ControllerParams {
   double hint_min_distance = 0.3;   // m: a hint crumb nearer than this gives no bearing
   double turn_done_angle = deg_to_rad(30.0);   // a turn in place ends with the way this near ahead
   double blocked_hint_s = 6.0;      // s a hint beyond an obstacle is set aside
-  double blocked_gap = 3.15;        // rad: an opening further than this from the hint's bearing
-                                    // does not lead to it
   double detour_free = 0.6;         // m: with no opening, a direction this free leads round what is in the way.
                                     // lost-sim office, drift 0, 8 seeds of 3 h: 293 trips (no detour: 220)
   double detour_max_s = 8.0;        // s: a way round that finds no opening for this long meets a wall,
@@ -115,7 +113,6 @@ class Controller {
   std::optional<std::size_t> nearest_opening(double bearing) const;
   double steer_within(const Opening& o, double bearing) const;
   std::optional<double> detour(double bearing) const;
-  bool opening_toward(double bearing) const;
   VelocityCommand drive_toward(double bearing);
   VelocityCommand turn_toward(double bearing);
   VelocityCommand panic(const ControlInput& in);
