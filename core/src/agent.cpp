@@ -120,8 +120,7 @@ void Agent::recalibrate_path(double now) {
     moved.push_back(PlacePair{p.location, to});
     p.location = to;
   }
-  const auto fit = moved.size() >= 2 ? similarity_from_places(moved, config_.lost.limits)
-                                     : Expected<Similarity2, TransformError>{Error<TransformError>{TransformError::no_pairs, ""}};
+  const auto fit = similarity_from_places(moved, config_.lost.limits);   // 2+ Places: a drift update needs them
   trail_.move_all([&](const Crumb& c) {
     if (c.own)
       if (auto shift = path_.shift_at(c.t_created)) return Vec2{c.location + *shift};

@@ -1,15 +1,13 @@
 #include "lost/core/path_history.hpp"
 
 #include <algorithm>
-#include <cmath>
+
+#include "lost/core/transform.hpp"
 
 namespace lost::core {
 
 namespace {
-Vec2 rotated(const Vec2& v, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
-}
+Vec2 rotated(const Vec2& v, double angle) { return Similarity2{1.0, angle, {0.0, 0.0}}.apply(v); }
 }  // namespace
 
 PathHistory::PathHistory(double spacing_s, std::size_t max_keyframes)

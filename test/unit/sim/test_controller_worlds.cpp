@@ -11,6 +11,24 @@ using namespace lost;
 using core::Vec2;
 
 namespace {
+// What the controller of `body` sees now: its scan (into `ranges`), its true
+// heading and speed, and the hint of event 0 from `trail` at its true position.
+core::ControlInput control_input(sim::World& world, sim::BodyId body, const core::Trail& trail, double now,
+                                 std::vector<float>& ranges) {
+  world.scan(body, ranges);
+  const core::Pose2& pose = world.true_pose(body);
+  core::ControlInput in;
+  in.now = now;
+  in.heading = pose.theta;
+  in.speed = world.true_speed(body);
+  in.scan = core::ScanView{world.laser_angle_min(), world.laser_increment(), 8.0, ranges};
+  if (auto hint = trail.best_crumb_near(0, pose.position, 1.5)) {
+    in.hint_heading = hint->heading;
+    in.hint_distance = hint->distance;
+  }
+  return in;
+}
+
 // One body in a hand-made world, driven by the core controller. Heading and
 // position come from ground truth: these tests are about behaviour, not drift.
 struct Drive {
@@ -27,18 +45,8 @@ struct Drive {
 
   void run(double seconds) {
     for (int i = 0; i < static_cast<int>(seconds * 10); ++i) {
-      world.scan(body, ranges);
       const core::Pose2& pose = world.true_pose(body);
-      core::ControlInput in;
-      in.now = now;
-      in.heading = pose.theta;
-      in.speed = world.true_speed(body);
-      in.scan = core::ScanView{world.laser_angle_min(), world.laser_increment(), 8.0, ranges};
-      if (auto hint = trail.best_crumb_near(0, pose.position, 1.5)) {
-        in.hint_heading = hint->heading;
-        in.hint_distance = hint->distance;
-      }
-      const auto cmd = controller.step(in);
+      const auto cmd = controller.step(control_input(world, body, trail, now, ranges));
       world.command(body, cmd.v, cmd.omega);
       world.step(0.1);
       now += 0.1;
@@ -135,18 +143,7 @@ struct Meeting {
   void run(double seconds) {
     for (int step = 0; step < static_cast<int>(seconds * 10); ++step) {
       for (int i = 0; i < 2; ++i) {
-        world.scan(bodies[i], ranges);
-        const core::Pose2& pose = world.true_pose(bodies[i]);
-        core::ControlInput in;
-        in.now = now;
-        in.heading = pose.theta;
-        in.speed = world.true_speed(bodies[i]);
-        in.scan = core::ScanView{world.laser_angle_min(), world.laser_increment(), 8.0, ranges};
-        if (auto hint = trails[i].best_crumb_near(0, pose.position, 1.5)) {
-          in.hint_heading = hint->heading;
-          in.hint_distance = hint->distance;
-        }
-        const auto cmd = controllers[i].step(in);
+        const auto cmd = controllers[i].step(control_input(world, bodies[i], trails[i], now, ranges));
         world.command(bodies[i], cmd.v, cmd.omega);
       }
       world.step(0.1);
