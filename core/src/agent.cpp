@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace lost::core {
 
 namespace {
+constexpr double kClosureBlurM = 2.0;    // m: how far apart two triggers of one Event's 1 m radius can be
+constexpr std::size_t kMaxVisits = 512;  // bounds the loop-closure fit's work
+
 EventSet events_of(const AgentConfig& c) {
   EventSet set;
   for (const auto& e : c.task) set.intern(e);
@@ -49,6 +53,8 @@ Agent::Agent(const AgentConfig& config, double start_time)
       last_now_(start_time) {
   // III-E: "On start-up each robot is told it is at Home/A, so it creates a Place with name A at the origin."
   trail_.experience(task_.last_event(), odometry_.pose().position, start_time);
+  visits_.push_back(Visit{task_.last_event(), start_time});
+  path_.record(start_time, odometry_.pose().position, 0.0);   // the path, and its first loop, begin here
 }
 
 void Agent::receive(const TrailPacket& packet, double now) {
@@ -61,6 +67,14 @@ void Agent::receive(const TrailPacket& packet, double now) {
   if (!checked) {
     count_rejection(checked.error().code);
     return;
+  }
+  if (checked.value().places.size() >= 2 && counters_.drift_updates == 0 && config_.lost.drift_from_team &&
+      config_.lost.calibrate_drift && config_.lost.policy == MergePolicy::optimistic) {
+    constexpr std::size_t kMaxTeam = 256;   // a hostile network must not grow this without bound
+    if (auto it = team_places_.find(packet.robot); it != team_places_.end())
+      it->second = checked.value().places;
+    else if (team_places_.size() < kMaxTeam)
+      team_places_.emplace(packet.robot, checked.value().places);
   }
   auto merged = merge_trail(trail_, checked.value(), config_.lost.policy, config_.lost.limits, now);
   if (!merged) {
@@ -78,31 +92,168 @@ std::optional<double> Agent::TrailMemory::last_visit(double bearing, double ahea
 
 void Agent::experience(EventId e, const Vec2& at, double now) {
   const LostParams& lp = config_.lost;
-  std::vector<PlacePair> moved;   // this robot's Places: before -> after
-  std::optional<double> previous_visit;
-  for (const Place& p : trail_.places()) {
-    moved.push_back(PlacePair{p.location, p.event == e ? at : p.location});
-    if (p.event == e) previous_visit = p.stamp;
+  const bool revisit = trail_.place(e) != nullptr;
+  visits_.push_back(Visit{e, now});
+  while (visits_.size() > 1 && (visits_.front().t < path_.oldest() || visits_.size() > kMaxVisits))
+    visits_.erase(visits_.begin());
+  const bool corrects_frame = lp.policy != MergePolicy::none;   // see MergePolicy::none
+  Vec2 here = at;
+  if (corrects_frame && lp.calibrate_drift && revisit && fit_drift() && lp.recalibrate_path) {
+    recalibrate_path(now);
+    here = mean_visit(e);   // the robot stands at odometry_.pose(), its Place is the mean of its visits
   }
-  trail_.experience(e, at, now);
-  if (moved.size() < 2 || !previous_visit) return;   // one anchor says nothing about rotation
+  std::vector<PlacePair> moved;   // this robot's Places: before -> after
+  for (const Place& p : trail_.places()) moved.push_back(PlacePair{p.location, p.event == e ? here : p.location});
+  trail_.experience(e, here, now);
+  if (!revisit && moved.size() == 1 && !team_places_.empty()) calibrate_from_team(e, now);
+  if (moved.size() < 2 || !revisit) return;   // one anchor says nothing about rotation
   auto t = similarity_from_places(moved, lp.limits);
   if (!t) return;                 // an ill-conditioned or implausible change: keep the Trail as it is
-  if (lp.reanchor) {
+  if (corrects_frame && lp.reanchor) {
     trail_.transform_all(t.value());
     ++counters_.reanchors;
   }
-  const double half_cycle = 0.5 * (now - *previous_visit);
-  if (lp.calibrate_drift && half_cycle > 2.0 * lp.crumb_period_s) {
-    // A heading that gains w per second lays each leg rotated by w t, so the
-    // way back is measured turned by (w - estimate) x half_cycle from the way out.
-    const double measured = drift_rate_ + t->rotation / half_cycle;
-    if (std::abs(measured) <= deg_to_rad(lp.max_drift_deg_per_min) / 60.0) {
-      drift_rate_ += lp.drift_gain * (measured - drift_rate_);
-      ++counters_.drift_updates;
-      if (lp.recalibrate_path) recalibrate_path(now);
+}
+
+Vec2 Agent::mean_visit(EventId e) const {
+  // Calibrated, the robot's visits of one Place all measure the same spot;
+  // each trigger lies somewhere on the Event's radius, so their mean is the
+  // better Place (one visit is the paper's rule: the last one wins).
+  std::vector<double> times;
+  for (const Visit& v : visits_)
+    if (v.event == e) times.push_back(v.t);
+  const std::size_t n = std::min(times.size(), std::max<std::size_t>(config_.lost.place_mean_visits, 1));
+  times.erase(times.begin(), times.end() - static_cast<std::ptrdiff_t>(n));
+  Vec2 sum{0.0, 0.0};
+  for (const Vec2& p : path_.resummed_at(drift_rate_, start_time_, times)) sum += p;
+  return sum / static_cast<double>(n);
+}
+
+bool Agent::fit_drift() {
+  // Loop closures: each later visit of an Event should land where its first
+  // visit in the history did. A heading that gains w per second turns the
+  // path between them by w (t - t0); the rate that, taken out of the whole
+  // recorded path, best closes every loop is the estimate. The Event's
+  // trigger radius blurs each closure by a metre or so, which matters less
+  // the longer the loops: the estimate sharpens as the history grows.
+  std::vector<double> times;
+  std::vector<std::pair<std::size_t, std::size_t>> loops;
+  for (std::size_t i = 0; i < visits_.size(); ++i) {
+    times.push_back(visits_[i].t);
+    for (std::size_t j = 0; j < i; ++j)
+      if (visits_[j].event == visits_[i].event) {
+        loops.emplace_back(j, i);
+        break;
+      }
+  }
+  double span = 0.0;
+  for (const auto& [a, b] : loops) span = std::max(span, times[b] - times[a]);
+  if (loops.empty() || span < 2.0 * config_.lost.crumb_period_s) return false;
+  const auto misclosure = [&](double rate) {
+    const std::vector<Vec2> at = path_.resummed_at(rate, start_time_, times);
+    double sum = 0.0;
+    for (const auto& [a, b] : loops) sum += (at[b] - at[a]).squaredNorm();
+    return sum;
+  };
+  // A coarse scan (5 degrees over the longest loop per step) finds the right
+  // basin, within a quarter turn of the last estimate once there is one; a
+  // golden-section search then refines it.
+  const double max_rate = deg_to_rad(config_.lost.max_drift_deg_per_min) / 60.0;
+  const double step = deg_to_rad(5.0) / span;
+  // A first estimate from team-mates (calibrate_from_team) does not narrow the
+  // scan: theirs may be as far off as this robot's own frame.
+  const double half = loops_closed_ ? std::clamp(deg_to_rad(90.0) / span, 4.0 * step, max_rate) : max_rate;
+  const double center = loops_closed_ ? drift_rate_ : 0.0;
+  // A long winding loop can close at more than one rate. Of the rates that
+  // close every loop within the Event's blur, take the one nearest the last
+  // estimate (or, before any, nearest the team's estimate or none at all).
+  std::vector<double> rates, costs;
+  for (double r = std::max(-max_rate, center - half); r <= std::min(max_rate, center + half); r += step) {
+    rates.push_back(r);
+    costs.push_back(misclosure(r));
+  }
+  if (rates.empty()) return false;
+  const double blur = static_cast<double>(loops.size()) * kClosureBlurM * kClosureBlurM;
+  std::size_t pick = static_cast<std::size_t>(std::min_element(costs.begin(), costs.end()) - costs.begin());
+  std::optional<std::size_t> nearest;
+  for (std::size_t i = 0; i < rates.size(); ++i) {
+    const bool local_min = (i == 0 || costs[i] <= costs[i - 1]) && (i + 1 == rates.size() || costs[i] <= costs[i + 1]);
+    if (local_min && costs[i] <= blur && (!nearest || std::abs(rates[i] - drift_rate_) < std::abs(rates[*nearest] - drift_rate_)))
+      nearest = i;
+  }
+  if (nearest) pick = *nearest;
+  const double best = rates[pick];
+  constexpr double kGolden = 0.6180339887498949;
+  double lo = best - step, hi = best + step;
+  double x1 = hi - kGolden * (hi - lo), x2 = lo + kGolden * (hi - lo);
+  double f1 = misclosure(x1), f2 = misclosure(x2);
+  for (int i = 0; i < 30; ++i) {
+    if (f1 < f2) {
+      hi = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = hi - kGolden * (hi - lo);
+      f1 = misclosure(x1);
+    } else {
+      lo = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = lo + kGolden * (hi - lo);
+      f2 = misclosure(x2);
     }
   }
+  const double rate = 0.5 * (lo + hi);
+  if (std::abs(rate) > max_rate) return false;   // implausible: keep the last estimate
+  drift_rate_ = rate;
+  loops_closed_ = true;
+  ++counters_.drift_updates;
+  return true;
+}
+
+void Agent::calibrate_from_team(EventId reached, double now) {
+  // Team-mates that know both Places say which way the second lies from the
+  // first in the frame all robots started in; this robot's own way there is
+  // turned by the drift it gathered on the way. Find the rate that, taken out
+  // of its recorded path, turns its way onto theirs.
+  const Place* mine = trail_.place(reached);
+  const Place* other = nullptr;
+  for (const Place& p : trail_.places())
+    if (p.event != reached) other = &p;
+  Vec2 sum{0.0, 0.0};
+  for (const auto& [name, places] : team_places_) {
+    const Place* from = nullptr;
+    const Place* to = nullptr;
+    for (const Place& p : places) {
+      if (p.event == other->event) from = &p;
+      if (p.event == reached) to = &p;
+    }
+    if (from && to && (to->location - from->location).norm() >= config_.lost.limits.min_baseline_m)
+      sum += (to->location - from->location).normalized();
+  }
+  team_places_.clear();
+  if (sum.norm() < 1e-9 || (mine->location - other->location).norm() < config_.lost.limits.min_baseline_m) return;
+  const double team_bearing = std::atan2(sum.y(), sum.x());
+  const std::vector<double> ends{other->stamp, now};   // both Places lie on keyframes
+  const auto misalignment = [&](double rate) {
+    const std::vector<Vec2> at = path_.resummed_at(rate, start_time_, ends);
+    const Vec2 way = at[1] - at[0];
+    return wrap_angle(std::atan2(way.y(), way.x()) - team_bearing);
+  };
+  // Secant steps: the misalignment is close to linear in the rate.
+  const double max_rate = deg_to_rad(config_.lost.max_drift_deg_per_min) / 60.0;
+  double r0 = 0.0, f0 = misalignment(r0);
+  double r1 = deg_to_rad(1.0) / 60.0, f1 = misalignment(r1);
+  for (int i = 0; i < 8 && std::abs(f1) > deg_to_rad(0.2) && f1 != f0; ++i) {
+    const double r2 = std::clamp(r1 - f1 * (r1 - r0) / (f1 - f0), -max_rate, max_rate);
+    r0 = r1;
+    f0 = f1;
+    r1 = r2;
+    f1 = misalignment(r1);
+  }
+  if (std::abs(f1) > deg_to_rad(2.0)) return;   // no rate within reason explains the difference
+  drift_rate_ = r1;
+  ++counters_.drift_updates;
+  if (config_.lost.recalibrate_path) recalibrate_path(now);
 }
 
 void Agent::recalibrate_path(double now) {
@@ -171,7 +322,7 @@ StepOutput Agent::step(const StepInput& in) {
     odometry_.correct_heading(-drift_rate_ * dt);
     drift_applied_ += drift_rate_ * dt;
   }
-  path_.record(now, odometry_.pose().position, drift_applied_);
+  path_.record(now, odometry_.pose().position, drift_applied_, !in.events.empty());
   const Pose2& pose = odometry_.pose();
 
   for (const auto& name : in.events) {
@@ -197,6 +348,10 @@ StepOutput Agent::step(const StepInput& in) {
   control.speed = dt > 0.0 ? odometry_.last_speed() / dt : 0.0;
   control.scan = in.scan;
   control.memory = &memory_;
+  if (const Place* goal = trail_.place(task_.goal()); goal && (goal->location - pose.position).norm() > 1e-6) {
+    const Vec2 to_goal = goal->location - pose.position;
+    control.goal_heading = std::atan2(to_goal.y(), to_goal.x());
+  }
   if (last_hint_) {
     control.hint_heading = last_hint_->heading;
     control.hint_distance = last_hint_->distance;

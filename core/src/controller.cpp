@@ -170,6 +170,10 @@ VelocityCommand Controller::panic(const ControlInput& in) {
 }
 
 std::size_t Controller::choose_opening(const ControlInput& in) {
+  if (in.goal_heading && std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < p_.explore_toward_goal) {
+    const auto o = nearest_opening(wrap_angle(*in.goal_heading - in.heading));
+    if (o) return *o;
+  }
   constexpr double never = -1e18;
   std::vector<double> visited(openings_.size(), never);
   if (in.memory && p_.explore_by_memory)

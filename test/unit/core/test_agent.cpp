@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <numbers>
+#include <span>
 #include <vector>
 
 #include "lost/core/agent.hpp"
@@ -177,4 +179,124 @@ TEST(Agent, SetsTheTrailAsideSoonerWhenItChasesHintsOnTheSpot) {
   EXPECT_TRUE(chase.agent.last_hint());
   chase.run_until(p.still_after_s + 1.0);
   EXPECT_FALSE(chase.agent.last_hint()) << "on the spot: the trail is set aside";
+}
+
+namespace {
+// A robot whose odometric heading gains `drift` rad/s while it truly drives
+// straight along x at 0.25 m/s from home toward a source 20 m away, and a
+// team-mate that already knows both Places in the frame they all started in.
+struct DriftingFirstTrip {
+  OpenWorld w;
+  double drift = deg_to_rad(10.0) / 60.0;
+
+  Agent drive(bool team_knows_source) {
+    Agent agent(w.config, 0.0);
+    const TrailPacket team{"bug", 1, 0.1, {{"home", {0.0, 0.0}}, {"source", {20.0, 0.0}}}, {{"home", {30.0, 30.0}, 9.0, 0.1}}};
+    const std::vector<const TrailPacket*> received{&team};
+    for (int i = 1; i <= 800; ++i) {
+      StepInput in = w.input(i * 0.1, 0.025);
+      in.odometry = wheel_increment_for(0.025, drift * 0.1, w.config.wheel_base_m);
+      if (i == 1 && team_knows_source) in.received = received;
+      const std::vector<std::string> arrived{"source"};
+      if (i == 800) in.events = arrived;
+      agent.step(in);
+    }
+    return agent;
+  }
+};
+}  // namespace
+
+TEST(Agent, FirstArrivalAtASecondPlaceLearnsTheDriftFromTeamMates) {
+  // Optimistic policy: the robots started aligned, so the team-mate's way from
+  // home to source is the way this robot should have measured. Its own way is
+  // turned by the drift it gathered (10 deg/min over 80 s): taking the rate
+  // that explains the difference out of its path puts source, and the robot, where they are.
+  DriftingFirstTrip trip;
+  const Agent agent = trip.drive(true);
+  EXPECT_NEAR(rad_to_deg(agent.drift_estimate()) * 60.0, 10.0, 0.3);
+  EXPECT_EQ(agent.counters().drift_updates, 1u);
+  const Place* source = agent.trail().place(*agent.events().find("source"));
+  ASSERT_NE(source, nullptr);
+  EXPECT_NEAR(source->location.x(), 20.0, 0.1);
+  EXPECT_NEAR(source->location.y(), 0.0, 0.1);
+  EXPECT_NEAR(agent.pose().theta, 0.0, deg_to_rad(0.5));
+
+  // Without a team-mate that knows source, nothing to learn from yet.
+  const Agent alone = trip.drive(false);
+  EXPECT_EQ(alone.drift_estimate(), 0.0);
+  EXPECT_GT(alone.trail().place(*alone.events().find("source"))->location.y(), 1.0);
+}
+
+TEST(Agent, LearnsNoDriftFromTeamMatesUnderThePessimisticPolicy) {
+  // Pessimistic: frames are not assumed aligned, so the team's way says nothing.
+  DriftingFirstTrip trip;
+  trip.w.config.lost.policy = MergePolicy::pessimistic;
+  EXPECT_EQ(trip.drive(true).drift_estimate(), 0.0);
+}
+
+namespace {
+// A robot alone, whose odometric heading gains `drift` rad/s, shuttles truly
+// straight between home and a source 20 m east: a leg, a half turn in place,
+// the Event. `short_m` makes each return home stop that much shorter than
+// the last (where in the Event's radius the trigger fell).
+struct DriftingShuttle {
+  OpenWorld w;
+  double drift = deg_to_rad(6.0) / 60.0;
+  double short_m = 0.0;
+
+  Agent shuttle(int legs) {
+    Agent agent(w.config, 0.0);
+    double now = 0.0, x = 0.0;
+    auto step = [&](double ds, double turn, std::span<const std::string> events) {
+      now += 0.1;
+      StepInput in = w.input(now, 0.0);
+      in.odometry = wheel_increment_for(ds, turn + drift * 0.1, w.config.wheel_base_m);
+      in.events = events;
+      agent.step(in);
+    };
+    for (int k = 0; k < legs; ++k) {
+      const double to = k % 2 == 0 ? 20.0 : short_m * (k + 1) / 2;
+      for (int i = 0; i < static_cast<int>(std::lround(std::abs(to - x) / 0.025)); ++i) step(0.025, 0.0, {});
+      x = to;
+      for (int i = 0; i < 20; ++i) step(0.0, std::numbers::pi / 20, {});
+      const std::vector<std::string> events{k % 2 == 0 ? "source" : "home"};
+      step(0.0, 0.0, events);
+    }
+    return agent;
+  }
+};
+}  // namespace
+
+TEST(Agent, ClosingALoopAtHomeLearnsTheDriftAndPutsThePathRight) {
+  // One shuttle out and back: the odometry says the robot came home metres
+  // away from where it started. The rate that closes that loop, taken out of
+  // the recorded path, is the drift; source and the robot move to where they are.
+  DriftingShuttle s;
+  const Agent agent = s.shuttle(2);
+  EXPECT_NEAR(rad_to_deg(agent.drift_estimate()) * 60.0, 6.0, 0.2);
+  EXPECT_EQ(agent.counters().drift_updates, 1u);
+  EXPECT_NEAR(agent.pose().position.norm(), 0.0, 0.2);
+  const Place* source = agent.trail().place(*agent.events().find("source"));
+  EXPECT_NEAR((source->location - Vec2{20.0, 0.0}).norm(), 0.0, 0.3);
+
+  // Without calibration the same drive comes home far from the start.
+  DriftingShuttle off;
+  off.w.config.lost.calibrate_drift = false;
+  EXPECT_GT(off.shuttle(2).pose().position.norm(), 2.0);
+}
+
+TEST(Agent, ARevisitedPlaceIsTheMeanOfItsVisits) {
+  // Drift-free, each return home stops 0.4 m shorter. Home is then the mean
+  // of the visits (the start included), not the last one.
+  DriftingShuttle s;
+  s.drift = 0.0;
+  s.short_m = 0.4;
+  const Agent agent = s.shuttle(6);   // home at x = 0, 0.4, 0.8, 1.2
+  const Place* home = agent.trail().place(*agent.events().find("home"));
+  EXPECT_NEAR(home->location.x(), 0.6, 0.05);
+  EXPECT_NEAR(agent.pose().position.x(), 1.2, 0.05);
+
+  s.w.config.lost.place_mean_visits = 1;   // II-A.4: the last visit
+  const Agent last = s.shuttle(6);
+  EXPECT_NEAR(last.trail().place(*last.events().find("home"))->location.x(), 1.2, 0.05);
 }

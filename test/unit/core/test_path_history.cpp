@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "lost/core/path_history.hpp"
 
@@ -60,4 +61,21 @@ TEST(PathHistory, KeepsABoundedHistory) {
   path.recalibrate(0.0, 0.0, 50.0, Vec2{50.0, 0.0});
   EXPECT_FALSE(path.shift_at(10.0).has_value()) << "older than the history";
   EXPECT_TRUE(path.shift_at(45.0).has_value());
+}
+
+TEST(PathHistory, ResummedAtAnswersWithoutMovingAnything) {
+  // The positions a rate would give, at chosen times, are those recalibrate()
+  // then moves the keyframes to; asking first changes nothing.
+  DriftingDrive drive;
+  const double rate = deg_to_rad(3.0) / 60.0;
+  drive.run(200.0, rate);
+  const std::vector<double> times{0.0, 100.0, 196.0};
+  const auto asked = drive.path.resummed_at(rate, 0.0, times);
+  const auto again = drive.path.resummed_at(rate, 0.0, times);
+  EXPECT_EQ(asked, again);
+  EXPECT_GT(asked[1].x(), 23.5);   // the keyframe before 100 s of 0.25 m/s due east, straightened
+  EXPECT_NEAR(asked[1].y(), 0.0, 0.05);
+  drive.path.recalibrate(rate, 0.0, drive.t, drive.position);
+  const auto after = drive.path.resummed_at(rate, 0.0, times);
+  for (std::size_t i = 0; i < times.size(); ++i) EXPECT_NEAR((after[i] - asked[i]).norm(), 0.0, 1e-9);
 }

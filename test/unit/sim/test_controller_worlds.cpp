@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <numbers>
+#include <optional>
 
 #include "lost/core/controller.hpp"
 #include "lost/core/trail.hpp"
@@ -37,6 +38,7 @@ struct Drive {
   core::Controller controller{core::ControllerParams{}, 11};
   core::Trail trail{1.5, 1e9, 10'000};
   std::vector<float> ranges;
+  std::optional<double> goal_heading;   // where the goal's Place lies, if the robot has one
   double now = 0.0;
   double max_x = -1e9, max_y = -1e9, min_y = 1e9;
 
@@ -46,7 +48,9 @@ struct Drive {
   void run(double seconds) {
     for (int i = 0; i < static_cast<int>(seconds * 10); ++i) {
       const core::Pose2& pose = world.true_pose(body);
-      const auto cmd = controller.step(control_input(world, body, trail, now, ranges));
+      core::ControlInput in = control_input(world, body, trail, now, ranges);
+      in.goal_heading = goal_heading;
+      const auto cmd = controller.step(in);
       world.command(body, cmd.v, cmd.omega);
       world.step(0.1);
       now += 0.1;
@@ -96,6 +100,31 @@ TEST(ControllerWorlds, TakesTheBranchTheHintPointsTo) {
     }
     EXPECT_EQ(drive.world.contacts(drive.body), 0u);
   }
+}
+
+TEST(ControllerWorlds, ExploresTowardTheGoalsPlaceWhenItHasOne) {
+  // No trail at a T-junction. An explorer that knows which way its goal's
+  // Place lies takes that branch; without the bias (III-D) it takes either.
+  auto branch = [](double toward_goal, std::uint32_t seed, double goal_heading) {
+    core::ControllerParams params;
+    params.explore_toward_goal = toward_goal;
+    Drive drive(t_junction(), core::Pose2{{2.0, 10.0}, 0.0});
+    drive.controller = core::Controller(params, seed);
+    drive.goal_heading = goal_heading;
+    drive.run(80.0);
+    EXPECT_EQ(drive.world.contacts(drive.body), 0u);
+    return drive.max_y > 15.0 ? +1 : drive.min_y < 5.0 ? -1 : 0;
+  };
+  int random_north = 0, random_south = 0;
+  for (std::uint32_t seed = 1; seed <= 8; ++seed) {
+    EXPECT_EQ(branch(1.0, seed, std::numbers::pi / 2), +1) << "seed " << seed;
+    EXPECT_EQ(branch(1.0, seed, -std::numbers::pi / 2), -1) << "seed " << seed;
+    const int b = branch(0.0, seed, std::numbers::pi / 2);
+    random_north += b == +1;
+    random_south += b == -1;
+  }
+  EXPECT_GE(random_north, 1);
+  EXPECT_GE(random_south, 1);
 }
 
 TEST(ControllerWorlds, TurnsRoundAtADeadEnd) {

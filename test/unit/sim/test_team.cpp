@@ -119,9 +119,9 @@ TEST(Policies, UnderStrongDriftNoneFallsBehindLost) {
   // 2 deg/min on every robot for three simulated hours, two seeds each. The
   // earlier system (copy as-is) loses the trail as the frames rotate apart;
   // LOST keeps it, and its lead grows once drift calibration has converged
-  // (hour 3 of bench/drift_sweep.sh). Measured: 169 trips (optimistic) against
-  // 72 (none) over both seeds; the test asks for 1.5 x none + 10. (Over 2 h,
-  // after the stuck rule of agent.hpp, the same seeds gave 66 against 49.)
+  // (hour 3 of bench/drift_sweep.sh). Measured: 392 trips (optimistic) against
+  // 58 (none) over both seeds; the test asks for 1.5 x none + 10. (Before the
+  // loop-closure drift fit, 169 against 72.)
   Office o;
   auto trips = [&](core::MergePolicy policy, std::uint64_t seed) {
     team::TeamOptions options;

@@ -18,20 +18,29 @@
 // similarity, exactly as between two robots (II-A.5): the robot treats its
 // past self as a team-mate and carries its whole Trail into the present frame.
 //
-// Drift calibration (LostParams::calibrate_drift): the rotation of that
-// similarity is the robot's heading drift over the interval. In a shuttle
-// between two Places, coming back to a Place after T seconds, the vectors to
-// the other Place were measured half a cycle apart, so the rotation is
-// drift x T/2. The Agent keeps an estimate of its drift rate, corrects it by a
-// share of each new measurement, and takes it out of its odometric heading
-// every step. Its frame then stays put, and what is left between robots is a
+// Drift calibration (LostParams::calibrate_drift): the Agent keeps its path
+// as keyframes (PathHistory, one per 4 s and one at every Event) and the
+// times of its Events. Each later visit of a Place closes a loop: it should
+// land where the first visit did. A heading that gains w per second turns
+// the path between them by w (t - t0), so the rate that, taken out of the
+// whole recorded path, best closes every loop is the drift estimate (a scan
+// of rates, then a golden-section search; of the rates that close every
+// loop within the Events' 1 m radius, the one nearest the last estimate).
+// The estimate sharpens as the loops grow longer. The Agent takes it out of
+// its odometric heading every step and applies it to the past as well
+// (LostParams::recalibrate_path): it sums its path again without the drift,
+// moves its Places, its own crumbs and its pose there, and carries
+// team-mates' crumbs through the old-to-new Place similarity. Its frame then
+// stays the frame it started in, and what is left between robots is a
 // constant difference of frames: exactly what the Place transform removes.
-// Each new estimate also applies to the past (LostParams::recalibrate_path):
-// the Agent sums its recorded path again without the drift (PathHistory),
-// moves its Places and its pose to where that path puts them, and carries its
-// Trail through the old-to-new Place similarity. Without it, a robot whose
-// first trips took long kept Places measured in frames tens of degrees apart,
-// and its pose disagreed with them by metres.
+// A revisited Place is then the mean of its last place_mean_visits visits
+// on the corrected path: each trigger falls somewhere in the Event's radius.
+// Before any loop closes (LostParams::drift_from_team, optimistic policy:
+// the robots started aligned), the first arrival at a second Place takes
+// the rate that turns this robot's way there onto its team-mates' way
+// between the same Places. Without it, a robot whose first trip took 20
+// minutes had drifted 40 degrees before its first loop, and stayed lost.
+// Policy none (the earlier system) corrects nothing of its own frame.
 //
 // Reading with progress: II-D's lowest-d crumb within r can be one the robot
 // has already passed, where the trail ends (decayed) or turns away; steering
@@ -51,6 +60,7 @@
 // it began to chase them: a crumb beyond a corridor's side wall made a robot
 // turn to face it and back along the corridor, on the spot.
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
@@ -147,6 +157,9 @@ class Agent {
   std::optional<Hint> read_trail(const Vec2& at, double now);
   void experience(EventId e, const Vec2& at, double now);
   void recalibrate_path(double now);
+  void calibrate_from_team(EventId reached, double now);
+  bool fit_drift();
+  Vec2 mean_visit(EventId e) const;
 
   // The explorer's memory: the Trail's newest crumb ahead of the robot.
   class TrailMemory final : public VisitMemory {
@@ -176,8 +189,15 @@ class Agent {
   std::optional<Progress> chasing_;    // the lowest d of the hints steered for, and since when
   double chase_roam_ = 0.0;            // how far the robot has got from where that chase began
   double drift_rate_ = 0.0;            // rad/s, taken out of the odometric heading
-  double drift_applied_ = 0.0;         // rad taken out since the start
+  double drift_applied_ = 0.0;
+  bool loops_closed_ = false;          // drift_rate_ comes from this robot's own loop closures         // rad taken out since the start
   double start_time_;
+  struct Visit {
+    EventId event;
+    double t;
+  };
+  std::vector<Visit> visits_;          // this robot's Events that the path history still covers, oldest first
+  std::map<std::string, std::vector<Place>> team_places_;   // until the first drift estimate: each sender's Places
   PathHistory path_{4.0, 3600};        // 4 h of the path, a keyframe per crumb period
   TrailMemory memory_{*this};
   std::uint32_t seq_ = 0;

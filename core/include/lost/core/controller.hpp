@@ -9,7 +9,11 @@
 // none it explores, keeping to the opening nearest its current way and
 // choosing when a new opening appears (an intersection or a door): at
 // random, as in the paper, or (explore_by_memory) the opening least recently
-// visited by the team, at random among equals.
+// visited by the team, at random among equals. When the robot knows where
+// its goal's Place lies (its own odometry: path integration), a share
+// explore_toward_goal of the choices takes the opening nearest that bearing
+// instead; the rest stay random, so a wall between robot and goal does not
+// trap it.
 // A hint or an exploring way behind the robot makes it turn in place, until
 // it is nearly ahead. A hint the laser shows to lie beyond an obstacle while
 // the robot faces it (a crumb in the next corridor, through a wall) is set
@@ -64,6 +68,10 @@ struct ControllerParams {
   double explore_commit_s = 8.0;    // s: after a choice, hold it this long
   bool explore_by_memory = false;   // true: the least recently visited opening; false: at random (III-D).
                                     // Over 6 seeds of 2 h, random made 80.0 trips and memory 72.2.
+  double explore_toward_goal = 0.5; // chance that a choice takes the opening nearest the goal's Place, when the
+                                    // robot has one (path integration); 0 is III-D's pure random search.
+                                    // lost-sim office, 24 seeds of 3 h: 0.5 made 263 trips per run, 0.8 made 261,
+                                    // 0 made 247 (with the team's first drift estimate)
   double explore_look_ahead = 3.0;  // m: where along an opening the explorer asks about visits
   double explore_same_visit_s = 20.0;   // s: visits this close in time count as equally old
   double stuck_time_s = 5.0;        // s: commanded forward but not moving this long: Panic
@@ -93,6 +101,7 @@ struct ControlInput {
   std::optional<double> hint_heading;  // theta_T in the robot's frame (rad), if the Trail has one
   double hint_distance = 0.0;          // m to the hint's crumb
   const VisitMemory* memory = nullptr; // for the explorer's choices; none: choose at random
+  std::optional<double> goal_heading;  // frame bearing (rad) to the goal's Place, if the robot has one
 };
 
 class Controller {

@@ -13,7 +13,9 @@ namespace lost::core {
 enum class MergePolicy {
   optimistic,   // 2+ common Places: similarity; 1: translation only; 0: copy as-is (the paper's run)
   pessimistic,  // combine only with 2+ common Places
-  none,         // never transform, always copy as-is (the earlier system; breaks under drift)
+  none,         // the earlier system: never transform, always copy as-is; and a robot never corrects its
+                // own frame either (no re-anchoring, no drift calibration: both work from Places, which
+                // that system did not have). Breaks under drift.
 };
 
 std::string_view to_string(MergePolicy p);
@@ -39,7 +41,11 @@ struct LostParams {
   bool calibrate_drift = true;      // estimate this robot's systematic heading drift from Place revisits
                                     // and take it out of its odometry (see agent.hpp)
   bool recalibrate_path = true;     // apply each new drift estimate to the recorded path as well (agent.hpp)
-  double drift_gain = 0.6;          // share of each new drift measurement taken into the estimate
+  std::size_t place_mean_visits = 10;  // with drift calibration, a revisited Place is the mean of this many
+                                    // visits on the re-summed path (1: the last visit, as in II-A.4)
+  bool drift_from_team = true;      // optimistic policy (frames aligned at the start): on the first arrival at a
+                                    // second Place, the drift that turns this robot's way there onto its
+                                    // team-mates' is its first estimate, before any revisit (agent.hpp)
   double max_drift_deg_per_min = 20.0;  // estimates beyond this are implausible and ignored
   std::size_t max_trail_crumbs = 4'000'000;  // hard bound on one robot's Trail; the oldest go first
   MergePolicy policy = MergePolicy::optimistic;
