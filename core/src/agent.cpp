@@ -115,6 +115,26 @@ void Agent::experience(EventId e, const Vec2& at, double now) {
   }
 }
 
+std::optional<Vec2> Agent::team_goal() const {
+  // Where team-mates that have been at the goal say it is, through a Place
+  // both know (optimistic: the frames started aligned). Only the explorer's
+  // bias uses it; it never becomes a Place (merge.hpp).
+  Vec2 sum{0.0, 0.0};
+  int n = 0;
+  for (const auto& [name, places] : team_places_) {
+    const auto goal = std::find_if(places.begin(), places.end(), [&](const Place& p) { return p.event == task_.goal(); });
+    if (goal == places.end()) continue;
+    for (const Place& p : places)
+      if (const Place* mine = trail_.place(p.event); mine && p.event != task_.goal()) {
+        sum += goal->location - p.location + mine->location;
+        ++n;
+        break;
+      }
+  }
+  if (n == 0) return std::nullopt;
+  return sum / n;
+}
+
 Vec2 Agent::mean_visit(EventId e) const {
   // Calibrated, the robot's visits of one Place all measure the same spot;
   // each trigger lies somewhere on the Event's radius, so their mean is the
@@ -348,8 +368,18 @@ StepOutput Agent::step(const StepInput& in) {
   control.speed = dt > 0.0 ? odometry_.last_speed() / dt : 0.0;
   control.scan = in.scan;
   control.memory = &memory_;
-  if (const Place* goal = trail_.place(task_.goal()); goal && (goal->location - pose.position).norm() > 1e-6) {
-    const Vec2 to_goal = goal->location - pose.position;
+  goal_estimate_.reset();
+  if (const Place* own = trail_.place(task_.goal())) {
+    goal_estimate_ = own->location;
+  } else if (config_.lost.explore_by_team_goal && !team_places_.empty()) {
+    if (now - team_goal_at_ >= config_.lost.crumb_period_s) {   // a team changes no faster than its crumbs
+      team_goal_ = team_goal();
+      team_goal_at_ = now;
+    }
+    goal_estimate_ = team_goal_;
+  }
+  if (goal_estimate_ && (*goal_estimate_ - pose.position).norm() > 1e-6) {
+    const Vec2 to_goal = *goal_estimate_ - pose.position;
     control.goal_heading = std::atan2(to_goal.y(), to_goal.x());
   }
   if (last_hint_) {

@@ -300,3 +300,38 @@ TEST(Agent, ARevisitedPlaceIsTheMeanOfItsVisits) {
   const Agent last = s.shuttle(6);
   EXPECT_NEAR(last.trail().place(*last.events().find("home"))->location.x(), 1.2, 0.05);
 }
+
+TEST(Agent, BeforeItHasBeenThereTheGoalIsWhereTeamMatesSayThroughACommonPlace) {
+  // A team-mate's home is at (5, 5) in its frame and its source 20 m east of
+  // it: through home, which both know, source lies at (20, 0) in this
+  // robot's frame. The explorer heads that way; it is not made a Place.
+  OpenWorld w;
+  w.config.lost.explore_by_team_goal = true;
+  Agent agent(w.config, 0.0);
+  const TrailPacket team{"bug", 1, 0.1, {{"home", {5.0, 5.0}}, {"source", {25.0, 5.0}}}, {{"home", {6.0, 5.0}, 4.0, 0.1}}};
+  const std::vector<const TrailPacket*> received{&team};
+  StepInput in = w.input(0.1, 0.0);
+  in.received = received;
+  agent.step(in);
+  ASSERT_TRUE(agent.goal_estimate().has_value());
+  EXPECT_NEAR((*agent.goal_estimate() - Vec2{20.0, 0.0}).norm(), 0.0, 1e-9);
+  EXPECT_EQ(agent.trail().place(*agent.events().find("source")), nullptr);
+
+  // Pessimistic: frames are not assumed aligned, so the team's word is not used.
+  OpenWorld pessimistic;
+  pessimistic.config.lost.explore_by_team_goal = true;
+  pessimistic.config.lost.policy = MergePolicy::pessimistic;
+  Agent careful(pessimistic.config, 0.0);
+  StepInput again = pessimistic.input(0.1, 0.0);
+  again.received = received;
+  careful.step(again);
+  EXPECT_FALSE(careful.goal_estimate().has_value());
+
+  // Off (the default): no word from the team.
+  OpenWorld off;
+  Agent own_only(off.config, 0.0);
+  StepInput third = off.input(0.1, 0.0);
+  third.received = received;
+  own_only.step(third);
+  EXPECT_FALSE(own_only.goal_estimate().has_value());
+}

@@ -42,6 +42,10 @@
 // minutes had drifted 40 degrees before its first loop, and stayed lost.
 // Policy none (the earlier system) corrects nothing of its own frame.
 //
+// The explorer's goal (ControlInput::goal_heading): the robot's own Place for
+// its goal; or, with LostParams::explore_by_team_goal, before it has one, the
+// team-mates' Place for it through a Place both know (goal_estimate()).
+//
 // Reading with progress: II-D's lowest-d crumb within r can be one the robot
 // has already passed, where the trail ends (decayed) or turns away; steering
 // to the best crumb left in reach would then climb d, away from the goal.
@@ -149,6 +153,9 @@ class Agent {
   ControlState state() const { return controller_.state(); }
   const AgentCounters& counters() const { return counters_; }
   const std::optional<Hint>& last_hint() const { return last_hint_; }
+  // Where the robot believed its goal lay at the last step: its own Place, or
+  // before it has one, the team's word for it (optimistic; agent.hpp top).
+  const std::optional<Vec2>& goal_estimate() const { return goal_estimate_; }
   // The estimated systematic heading drift of this robot's odometry (rad/s).
   double drift_estimate() const { return drift_rate_; }
   void count_rejection(Reject r) { ++counters_.rejected[static_cast<std::size_t>(r)]; }
@@ -160,6 +167,7 @@ class Agent {
   void calibrate_from_team(EventId reached, double now);
   bool fit_drift();
   Vec2 mean_visit(EventId e) const;
+  std::optional<Vec2> team_goal() const;
 
   // The explorer's memory: the Trail's newest crumb ahead of the robot.
   class TrailMemory final : public VisitMemory {
@@ -198,6 +206,9 @@ class Agent {
   };
   std::vector<Visit> visits_;          // this robot's Events that the path history still covers, oldest first
   std::map<std::string, std::vector<Place>> team_places_;   // until the first drift estimate: each sender's Places
+  std::optional<Vec2> team_goal_;      // team_goal(), as of team_goal_at_
+  std::optional<Vec2> goal_estimate_;
+  double team_goal_at_ = -1e300;
   PathHistory path_{4.0, 3600};        // 4 h of the path, a keyframe per crumb period
   TrailMemory memory_{*this};
   std::uint32_t seq_ = 0;
