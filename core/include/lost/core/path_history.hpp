@@ -28,7 +28,8 @@ class PathHistory {
   void record(double t, const Vec2& position, double applied, bool force = false);
 
   // Re-sums the path as if `rate` (rad/s) had been taken out since t0: every
-  // stretch turns by applied - rate (t - t0). `now` and `position` are the
+  // stretch between keyframes turns by applied - rate (t - t0), taken as the
+  // mean of its two ends (the drift grows along it). `now` and `position` are the
   // robot's present; returns where the present position moves to. The
   // keyframes take their new positions and corrections.
   Vec2 recalibrate(double rate, double t0, double now, const Vec2& position);
