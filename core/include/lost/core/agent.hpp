@@ -197,8 +197,8 @@ class Agent {
   std::optional<Progress> chasing_;    // the lowest d of the hints steered for, and since when
   double chase_roam_ = 0.0;            // how far the robot has got from where that chase began
   double drift_rate_ = 0.0;            // rad/s, taken out of the odometric heading
-  double drift_applied_ = 0.0;
-  bool loops_closed_ = false;          // drift_rate_ comes from this robot's own loop closures         // rad taken out since the start
+  double drift_applied_ = 0.0;         // rad taken out since the start
+  bool loops_closed_ = false;          // drift_rate_ comes from this robot's own loop closures
   double start_time_;
   struct Visit {
     EventId event;
