@@ -180,29 +180,39 @@ bool Agent::fit_drift() {
   // golden-section search then refines it.
   const double max_rate = deg_to_rad(config_.lost.max_drift_deg_per_min) / 60.0;
   const double step = deg_to_rad(5.0) / span;
-  // A first estimate from team-mates (calibrate_from_team) does not narrow the
-  // scan: theirs may be as far off as this robot's own frame.
-  const double half = loops_closed_ ? std::clamp(deg_to_rad(90.0) / span, 4.0 * step, max_rate) : max_rate;
-  const double center = loops_closed_ ? drift_rate_ : 0.0;
+  const double blur = static_cast<double>(loops.size()) * kClosureBlurM * kClosureBlurM;
   // A long winding loop can close at more than one rate. Of the rates that
   // close every loop within the Event's blur, take the one nearest the last
   // estimate (or, before any, nearest the team's estimate or none at all).
-  std::vector<double> rates, costs;
-  for (double r = std::max(-max_rate, center - half); r <= std::min(max_rate, center + half); r += step) {
-    rates.push_back(r);
-    costs.push_back(misclosure(r));
-  }
-  if (rates.empty()) return false;
-  const double blur = static_cast<double>(loops.size()) * kClosureBlurM * kClosureBlurM;
-  std::size_t pick = static_cast<std::size_t>(std::min_element(costs.begin(), costs.end()) - costs.begin());
-  std::optional<std::size_t> nearest;
-  for (std::size_t i = 0; i < rates.size(); ++i) {
-    const bool local_min = (i == 0 || costs[i] <= costs[i - 1]) && (i + 1 == rates.size() || costs[i] <= costs[i + 1]);
-    if (local_min && costs[i] <= blur && (!nearest || std::abs(rates[i] - drift_rate_) < std::abs(rates[*nearest] - drift_rate_)))
-      nearest = i;
-  }
-  if (nearest) pick = *nearest;
-  const double best = rates[pick];
+  const auto scan = [&](double center, double half) {
+    std::vector<double> rates, costs;
+    for (double r = std::max(-max_rate, center - half); r <= std::min(max_rate, center + half); r += step) {
+      rates.push_back(r);
+      costs.push_back(misclosure(r));
+    }
+    std::optional<double> nearest, lowest;
+    double lowest_cost = 0.0;
+    for (std::size_t i = 0; i < rates.size(); ++i) {
+      if (!lowest || costs[i] < lowest_cost) {
+        lowest = rates[i];
+        lowest_cost = costs[i];
+      }
+      const bool local_min = (i == 0 || costs[i] <= costs[i - 1]) && (i + 1 == rates.size() || costs[i] <= costs[i + 1]);
+      if (local_min && costs[i] <= blur && (!nearest || std::abs(rates[i] - drift_rate_) < std::abs(*nearest - drift_rate_)))
+        nearest = rates[i];
+    }
+    return std::pair{nearest, lowest};
+  };
+  // A first estimate from team-mates (calibrate_from_team) does not narrow the
+  // scan: theirs may be as far off as this robot's own frame. And when no rate
+  // near the last estimate closes the loops, that estimate was a wrong basin
+  // (a first loop of 99 minutes at 10 deg/min settled on 6.5): look everywhere.
+  // If nothing anywhere closes them, the lowest misclosure near the estimate stands.
+  auto [nearest, lowest] = loops_closed_ ? scan(drift_rate_, std::clamp(deg_to_rad(90.0) / span, 4.0 * step, max_rate))
+                                         : scan(0.0, max_rate);
+  if (!nearest && loops_closed_) nearest = scan(0.0, max_rate).first;
+  if (!lowest) return false;
+  const double best = nearest.value_or(*lowest);
   constexpr double kGolden = 0.6180339887498949;
   double lo = best - step, hi = best + step;
   double x1 = hi - kGolden * (hi - lo), x2 = lo + kGolden * (hi - lo);

@@ -98,6 +98,60 @@ void Controller::analyse(const ScanView& scan) {
       openings_.push_back(Opening{candidate_[k], candidate_[k]});
   }
   was_open_ = is_open_;
+  find_bodies(scan);
+}
+
+void Controller::find_bodies(const ScanView& scan) {
+  // A run of returns with no jump between neighbours, no wider than a robot,
+  // standing in front of what lies either side of it: a robot, not a wall.
+  bodies_.clear();
+  if (p_.pass_clearance <= 0.0) return;
+  const std::size_t n = scan.ranges.size();
+  const double near = p_.pass_look_ahead + 1.0;
+  range_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = scan.ranges[i];
+    range_[i] = std::isfinite(r) && r > 0.0 && r < scan.range_max ? r : scan.range_max;
+  }
+  const auto point = [&](std::size_t i) { return Vec2{range_[i] * cos_[i], range_[i] * sin_[i]}; };
+  constexpr double kJoin2 = 0.15 * 0.15, kStandOut = 0.3;
+  const double max_width2 = std::pow(2.8 * p_.body_radius, 2);
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    // Cut by the scan's edge, a run may be the near end of a wall: runs start after beam 0.
+    if (range_[i] > near || range_[i - 1] <= range_[i] + kStandOut) continue;
+    const Vec2 first = point(i);
+    Vec2 last = first;
+    std::size_t j = i;
+    while (j + 1 < n && range_[j + 1] < scan.range_max) {
+      const Vec2 next = point(j + 1);
+      if ((next - last).squaredNorm() >= kJoin2 || (next - first).squaredNorm() >= max_width2) break;
+      last = next;
+      ++j;
+    }
+    if (j > i && j + 1 < n && range_[j + 1] > range_[j] + kStandOut && (point(j + 1) - last).squaredNorm() >= kJoin2) {
+      Vec2 centre{0.0, 0.0};
+      for (std::size_t k = i; k <= j; ++k) centre += point(k) + p_.body_radius * Vec2{cos_[k], sin_[k]};
+      bodies_.push_back(centre / static_cast<double>(j - i + 1));
+    }
+    i = j;
+  }
+}
+
+double Controller::pass_bodies(double bearing) const {
+  // Keep a robot ahead on the left: both of two that meet head on step right.
+  // One already well to the right is passed on its left instead.
+  double shift = 0.0;
+  double nearest = p_.pass_look_ahead;
+  const double c = std::cos(bearing), s = std::sin(bearing);
+  for (const Vec2& b : bodies_) {
+    const double along = b.x() * c + b.y() * s;
+    const double lat = -b.x() * s + b.y() * c;   // + left of the way
+    if (along <= 0.0 || along >= nearest || std::abs(lat) >= p_.pass_clearance) continue;
+    const double aim = lat > -0.3 * p_.pass_clearance ? lat - p_.pass_clearance : lat + p_.pass_clearance;
+    shift = std::atan2(aim, along);
+    nearest = along;
+  }
+  return wrap_angle(bearing + std::clamp(shift, -deg_to_rad(50.0), deg_to_rad(50.0)));
 }
 
 double Controller::free_along(double bearing) const {
@@ -144,8 +198,9 @@ VelocityCommand Controller::turn_toward(double bearing) {
   return {0.0, turn_dir_ * p_.max_turn_rate};
 }
 
-VelocityCommand Controller::drive_toward(double bearing) {
+VelocityCommand Controller::drive_toward(double wanted) {
   turn_dir_ = 0.0;
+  const double bearing = pass_bodies(wanted);
   double omega = 1.8 * bearing;
   // Side walls push the robot off; corridors are followed at a distance.
   if (left_min_ < p_.wall_keep) omega -= 2.0 * (p_.wall_keep - left_min_);

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <numbers>
 #include <span>
 #include <vector>
@@ -243,6 +244,8 @@ struct DriftingShuttle {
   OpenWorld w;
   double drift = deg_to_rad(6.0) / 60.0;
   double short_m = 0.0;
+  double first_wait_s = 0.0;   // standing at source on the first leg (the drift goes on)
+  std::function<void(int, const Agent&)> on_leg;   // after each leg's Event
 
   Agent shuttle(int legs) {
     Agent agent(w.config, 0.0);
@@ -259,8 +262,11 @@ struct DriftingShuttle {
       for (int i = 0; i < static_cast<int>(std::lround(std::abs(to - x) / 0.025)); ++i) step(0.025, 0.0, {});
       x = to;
       for (int i = 0; i < 20; ++i) step(0.0, std::numbers::pi / 20, {});
+      if (k == 0)
+        for (int i = 0; i < static_cast<int>(first_wait_s * 10); ++i) step(0.0, 0.0, {});
       const std::vector<std::string> events{k % 2 == 0 ? "source" : "home"};
       step(0.0, 0.0, events);
+      if (on_leg) on_leg(k, agent);
     }
     return agent;
   }
@@ -283,6 +289,23 @@ TEST(Agent, ClosingALoopAtHomeLearnsTheDriftAndPutsThePathRight) {
   DriftingShuttle off;
   off.w.config.lost.calibrate_drift = false;
   EXPECT_GT(off.shuttle(2).pose().position.norm(), 2.0);
+}
+
+TEST(Agent, ALoopThatClosesAtAWrongRateIsPutRightByTheNextOne) {
+  // A first loop of half an hour (the robot waited at source) closes at
+  // every 360 degrees per loop time: 6 deg/min and, among others, one near
+  // -5.6. The next, short loop closes at 6 alone; the scan near the last
+  // estimate finds nothing that closes both, so it looks everywhere.
+  DriftingShuttle s;
+  s.first_wait_s = 1800.0;
+  std::vector<double> estimates;   // deg/min after each return home
+  s.on_leg = [&](int k, const Agent& a) {
+    if (k % 2 == 1) estimates.push_back(rad_to_deg(a.drift_estimate()) * 60.0);
+  };
+  s.shuttle(4);
+  ASSERT_EQ(estimates.size(), 2u);
+  EXPECT_LT(estimates[0], 0.0) << "the first loop alone should be ambiguous; this test needs a wrong first basin";
+  EXPECT_NEAR(estimates[1], 6.0, 0.2);
 }
 
 TEST(Agent, ARevisitedPlaceIsTheMeanOfItsVisits) {

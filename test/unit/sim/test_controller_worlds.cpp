@@ -30,6 +30,16 @@ core::ControlInput control_input(sim::World& world, sim::BodyId body, const core
   return in;
 }
 
+// Crumbs of event 0 every metre along a polyline, d falling toward its end: a trail to follow.
+void lay_trail_into(core::Trail& trail, const std::vector<Vec2>& line) {
+  double d = 0.0;
+  for (std::size_t i = line.size() - 1; i > 0; --i) {
+    const Vec2 a = line[i], b = line[i - 1];
+    const int n = static_cast<int>(std::ceil((b - a).norm()));
+    for (int k = 0; k < n; ++k) trail.add_crumb(core::Crumb{0, a + (b - a) * (double(k) / n), d += 4.0, 0.0, 0.0});
+  }
+}
+
 // One body in a hand-made world, driven by the core controller. Heading and
 // position come from ground truth: these tests are about behaviour, not drift.
 struct Drive {
@@ -59,17 +69,7 @@ struct Drive {
       min_y = std::min(min_y, pose.position.y());
     }
   }
-  // Crumbs every metre along a polyline, d falling toward its end: a trail to follow.
-  void lay_trail(std::vector<Vec2> line) {
-    double d = 0.0;
-    std::vector<core::Crumb> crumbs;
-    for (std::size_t i = line.size() - 1; i > 0; --i) {
-      const Vec2 a = line[i], b = line[i - 1];
-      const int n = static_cast<int>(std::ceil((b - a).norm()));
-      for (int k = 0; k < n; ++k) crumbs.push_back(core::Crumb{0, a + (b - a) * (double(k) / n), d += 4.0, 0.0, 0.0});
-    }
-    for (const auto& c : crumbs) trail.add_crumb(c);
-  }
+  void lay_trail(const std::vector<Vec2>& line) { lay_trail_into(trail, line); }
 };
 
 // An L: 2 m corridor east from x = 0.5 to 12, then north from y = 1 to 14 (a dead end).
@@ -146,8 +146,12 @@ TEST(ControllerWorlds, PanicsAndRecoversWhenBoxedIn) {
 }
 
 namespace {
-// Two bodies that follow trails toward each other's start along one corridor.
+// Two bodies, each following its own trail (toward the other's start).
 struct Meeting {
+  struct Robot {
+    core::Pose2 start;
+    std::vector<Vec2> trail;   // its trail's polyline, d falling toward the end
+  };
   sim::World world;
   std::vector<sim::BodyId> bodies;
   std::vector<core::Controller> controllers;
@@ -155,23 +159,23 @@ struct Meeting {
   std::vector<float> ranges;
   double now = 0.0;
 
-  Meeting(sim::OccupancyMap map, const core::ControllerParams& params) : world(std::move(map), {}) {
-    const core::Pose2 starts[] = {{{2.0, 2.0}, 0.0}, {{15.0, 2.0}, std::numbers::pi}};
-    for (int i = 0; i < 2; ++i) {
-      bodies.push_back(*world.add_body(starts[i], sim::OdometryError{0.0, 0.0, 0.0}));
-      controllers.emplace_back(params, 5 + i);
+  Meeting(sim::OccupancyMap map, const core::ControllerParams& params, const std::vector<Robot>& robots)
+      : world(std::move(map), {}) {
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      bodies.push_back(*world.add_body(robots[i].start, sim::OdometryError{0.0, 0.0, 0.0}));
+      controllers.emplace_back(params, static_cast<std::uint32_t>(5 + i));
       trails.emplace_back(1.5, 1e9, 10'000);
-      // Crumbs every metre along the corridor's middle, d falling toward the far end.
-      for (int k = 0; k <= 16; ++k) {
-        const double x = i == 0 ? 16.0 - k : 1.0 + k;
-        trails.back().add_crumb(core::Crumb{0, {x, 2.0}, 4.0 * k, 0.0, 0.0});
-      }
+      lay_trail_into(trails.back(), robots[i].trail);
     }
   }
-  double x(int i) const { return world.true_pose(bodies[i]).position.x(); }
+  // Along a 2 m corridor's middle, toward each other from either end.
+  Meeting(sim::OccupancyMap map, const core::ControllerParams& params)
+      : Meeting(std::move(map), params,
+                {{{{2.0, 2.0}, 0.0}, {{1.0, 2.0}, {16.0, 2.0}}}, {{{15.0, 2.0}, std::numbers::pi}, {{16.0, 2.0}, {1.0, 2.0}}}}) {}
+  Vec2 position(int i) const { return world.true_pose(bodies[i]).position; }
   void run(double seconds) {
     for (int step = 0; step < static_cast<int>(seconds * 10); ++step) {
-      for (int i = 0; i < 2; ++i) {
+      for (std::size_t i = 0; i < bodies.size(); ++i) {
         const auto cmd = controllers[i].step(control_input(world, bodies[i], trails[i], now, ranges));
         world.command(bodies[i], cmd.v, cmd.omega);
       }
@@ -186,6 +190,31 @@ TEST(ControllerWorlds, RobotsThatMeetInACorridorPassEachOther) {
   // 13 m apart in a 2 m corridor, each bound for the other's end: 52 s at cruise speed.
   Meeting meeting(sim::test::carve(17.0, 4.0, {{0.5, 1.0, 16.5, 3.0}}), core::ControllerParams{});
   meeting.run(75.0);
-  EXPECT_GT(meeting.x(0), 14.0) << "the east-bound robot did not get past";
-  EXPECT_LT(meeting.x(1), 3.0) << "the west-bound robot did not get past";
+  EXPECT_GT(meeting.position(0).x(), 14.0) << "the east-bound robot did not get past";
+  EXPECT_LT(meeting.position(1).x(), 3.0) << "the west-bound robot did not get past";
+}
+
+TEST(ControllerWorlds, RobotsWhoseTrailsShareALaneKeepToTheirRightAndPass) {
+  // A team's trails both ways lie on one line, seldom the corridor's middle.
+  // Two robots that follow such a lane toward each other both step to their
+  // right of the other; without that rule one steps into the wall and they
+  // dither. 13 m apart: 52 s at cruise speed.
+  auto both_past_s = [](double lane_y, double pass_clearance) {
+    core::ControllerParams params;
+    params.pass_clearance = pass_clearance;
+    Meeting meeting(sim::test::carve(17.0, 4.0, {{0.5, 1.0, 16.5, 3.0}}), params,
+                    {{{{2.0, lane_y}, 0.0}, {{1.0, lane_y}, {16.0, lane_y}}},
+                     {{{15.0, lane_y}, std::numbers::pi}, {{16.0, lane_y}, {1.0, lane_y}}}});
+    while (meeting.now < 150.0) {
+      meeting.run(0.1);
+      if (meeting.position(0).x() > 14.0 && meeting.position(1).x() < 3.0) return meeting.now;
+    }
+    return 1e9;
+  };
+  for (const double lane_y : {1.5, 2.5}) {   // half a metre off the middle, either side
+    const double passing = both_past_s(lane_y, core::ControllerParams{}.pass_clearance);
+    const double not_passing = both_past_s(lane_y, 0.0);
+    EXPECT_LT(passing, 75.0) << "lane y = " << lane_y;
+    EXPECT_GT(not_passing, passing + 20.0) << "lane y = " << lane_y;
+  }
 }

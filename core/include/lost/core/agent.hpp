@@ -26,7 +26,10 @@
 // whole recorded path, best closes every loop is the drift estimate (a scan
 // of rates, then a golden-section search; of the rates that close every
 // loop within the Events' 1 m radius, the one nearest the last estimate).
-// The estimate sharpens as the loops grow longer. The Agent takes it out of
+// Once a loop has closed, the scan stays within a quarter turn of the last
+// estimate; when no rate there closes the loops, the last estimate was a
+// wrong basin of an earlier, ambiguous loop, and the scan covers every
+// plausible rate. The estimate sharpens as the loops grow longer. The Agent takes it out of
 // its odometric heading every step and applies it to the past as well
 // (LostParams::recalibrate_path): it sums its path again without the drift,
 // moves its Places, its own crumbs and its pose there, and carries

@@ -22,6 +22,13 @@
 // coming the other way fills the middle of the corridor), the robot keeps
 // its hint and takes the free direction nearest it, the right-hand one on a
 // near-tie, so that two robots that meet head on both step to their right.
+// Before it comes to that, a robot seen ahead (a short run of laser returns
+// standing in front of what lies either side of it) within pass_look_ahead
+// is passed on the right: the robot steers to leave its centre
+// pass_clearance to the left (or, if it is already well to the right, to
+// the right). A team's trails both ways lie on one line; without this rule
+// two robots on it met face to face, and one stepped into the wall
+// (lost-sim, office, 24 seeds of 3 h: 278.8 trips per run, 268.0 without).
 // Panic subsumes Navigate when anything is too close in front, or when the
 // robot has made no progress for a while: it turns in place, away from the
 // nearer obstacles, until there is room to navigate again. A disc can always
@@ -80,6 +87,9 @@ struct ControllerParams {
   double blocked_hint_s = 6.0;      // s a hint beyond an obstacle is set aside
   double detour_free = 0.6;         // m: with no opening, a direction this free leads round what is in the way.
                                     // lost-sim office, drift 0, 8 seeds of 3 h: 293 trips (no detour: 220)
+  double pass_clearance = 0.7;      // m: a robot ahead is passed with its centre this far to the left (0: off),
+                                    // so that two that meet head on both keep to their right
+  double pass_look_ahead = 2.5;     // m: how far ahead a robot is passed
   double detour_max_s = 8.0;        // s: a way round that finds no opening for this long meets a wall,
                                     // not a robot: the hint is then set aside as blocked
 };
@@ -122,7 +132,9 @@ class Controller {
   std::optional<std::size_t> nearest_opening(double bearing) const;
   double steer_within(const Opening& o, double bearing) const;
   std::optional<double> detour(double bearing) const;
-  VelocityCommand drive_toward(double bearing);
+  void find_bodies(const ScanView& scan);
+  double pass_bodies(double bearing) const;
+  VelocityCommand drive_toward(double wanted);
   VelocityCommand turn_toward(double bearing);
   VelocityCommand panic(const ControlInput& in);
   std::size_t choose_opening(const ControlInput& in);
@@ -139,6 +151,8 @@ class Controller {
   std::vector<double> free_;               // free distance along each candidate
   std::vector<bool> is_open_, was_open_;   // per candidate, this scan and the last
   std::vector<Opening> openings_;
+  std::vector<Vec2> bodies_;               // centres of robot-like obstacles, robot frame
+  std::vector<double> range_;              // per beam: the range, range_max for no return
   double front_min_ = 1e9, left_min_ = 1e9, right_min_ = 1e9;
   double left_space_ = 0.0, right_space_ = 0.0;
   double cached_min_ = 0.0, cached_inc_ = 0.0;
