@@ -24,11 +24,12 @@
 // near-tie, so that two robots that meet head on both step to their right.
 // Before it comes to that, a robot seen ahead (a short run of laser returns
 // standing in front of what lies either side of it) within pass_look_ahead
-// is passed on the right: the robot steers to leave its centre
-// pass_clearance to the left (or, if it is already well to the right, to
-// the right). A team's trails both ways lie on one line; without this rule
-// two robots on it met face to face, and one stepped into the wall
-// (lost-sim, office, 24 seeds of 3 h: 278.8 trips per run, 268.0 without).
+// is passed on the right: the robot steers to leave that robot's centre
+// pass_clearance to its left (or, when that robot is already well to its
+// right, pass_clearance to its right). A team's trails both ways lie on one
+// line; without this rule two robots on it met face to face, and one
+// stepped into the wall (lost-sim, office, 24 seeds of 3 h: 278.8 trips per
+// run, 268.0 without).
 // Panic subsumes Navigate when anything is too close in front, or when the
 // robot has made no progress for a while: it turns in place, away from the
 // nearer obstacles, until there is room to navigate again. A disc can always
