@@ -17,7 +17,7 @@ install(FILES deploy/systemd/lost-agent@.service deploy/systemd/lost-monitor.ser
 install(FILES deploy/dds/profiles.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/lost/dds)
 install(FILES deploy/maps/office.yaml deploy/maps/office.pgm deploy/maps/campus.yaml deploy/maps/campus.pgm
         DESTINATION ${CMAKE_INSTALL_DATADIR}/lost/maps)
-install(FILES deploy/scenarios/office.yaml deploy/scenarios/campus.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/lost/scenarios)
+install(FILES deploy/scenarios/office.yaml deploy/scenarios/office_late.yaml deploy/scenarios/campus.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/lost/scenarios)
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(FILES deploy/examples/agent.yaml deploy/examples/lost-monitor.default DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
 install(DIRECTORY DESTINATION ${CMAKE_INSTALL_FULL_SYSCONFDIR}/lost/agents)

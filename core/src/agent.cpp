@@ -68,20 +68,42 @@ void Agent::receive(const TrailPacket& packet, double now) {
     count_rejection(checked.error().code);
     return;
   }
-  if (checked.value().places.size() >= 2 && counters_.drift_updates == 0 && config_.lost.drift_from_team &&
-      config_.lost.calibrate_drift && config_.lost.policy == MergePolicy::optimistic) {
-    constexpr std::size_t kMaxTeam = 256;   // a hostile network must not grow this without bound
-    if (auto it = team_places_.find(packet.robot); it != team_places_.end())
-      it->second = checked.value().places;
-    else if (team_places_.size() < kMaxTeam)
-      team_places_.emplace(packet.robot, checked.value().places);
-  }
+  if (counters_.drift_updates == 0 && config_.lost.drift_from_team && config_.lost.calibrate_drift &&
+      config_.lost.policy == MergePolicy::optimistic)
+    hear_team_mate(packet.robot, checked.value());
   auto merged = merge_trail(trail_, checked.value(), config_.lost.policy, config_.lost.limits, now);
   if (!merged) {
     count_rejection(merged.error().code);
     return;
   }
   ++counters_.trails_merged;
+}
+
+void Agent::hear_team_mate(const std::string& name, const CheckedTrail& trail) {
+  // Each crumb says when its Event happened (t - d, the sender's clock). Two
+  // different times for one Event mean the sender has been back to a Place:
+  // it has closed a loop, so its drift is out of its frame (or it corrects
+  // none, and its Places are no worse for it). Before that, its Places are
+  // where its drifting odometry put them, and a team-mate that calibrated
+  // against them would take that error for its own drift.
+  constexpr std::size_t kMaxTeam = 256;   // a hostile network must not grow this without bound
+  constexpr double kSameEventS = 1.0;     // one Event seen in crumbs dropped at different times
+  auto it = team_.find(name);
+  if (it == team_.end()) {
+    if (team_.size() >= kMaxTeam) return;
+    it = team_.emplace(name, TeamMate{}).first;
+  }
+  TeamMate& mate = it->second;
+  mate.places = trail.places;
+  for (const Crumb& c : trail.crumbs) {
+    const double at = c.t_created - c.d;
+    const auto [seen, first] = mate.event_at.emplace(c.event, at);
+    if (!first && std::abs(seen->second - at) > kSameEventS) mate.looped = true;
+  }
+}
+
+bool Agent::team_knows_frame() const {
+  return std::any_of(team_.begin(), team_.end(), [](const auto& m) { return m.second.looped && m.second.places.size() >= 2; });
 }
 
 std::optional<double> Agent::TrailMemory::last_visit(double bearing, double ahead) const {
@@ -105,7 +127,7 @@ void Agent::experience(EventId e, const Vec2& at, double now) {
   std::vector<PlacePair> moved;   // this robot's Places: before -> after
   for (const Place& p : trail_.places()) moved.push_back(PlacePair{p.location, p.event == e ? here : p.location});
   trail_.experience(e, here, now);
-  if (!revisit && moved.size() == 1 && !team_places_.empty()) calibrate_from_team(e, now);
+  if (!revisit && moved.size() == 1 && team_knows_frame()) calibrate_from_team(e, now);
   if (moved.size() < 2 || !revisit) return;   // one anchor says nothing about rotation
   auto t = similarity_from_places(moved, lp.limits);
   if (!t) return;                 // an ill-conditioned or implausible change: keep the Trail as it is
@@ -121,7 +143,9 @@ std::optional<Vec2> Agent::team_goal() const {
   // bias uses it; it never becomes a Place (merge.hpp).
   Vec2 sum{0.0, 0.0};
   int n = 0;
-  for (const auto& [name, places] : team_places_) {
+  for (const auto& [name, mate] : team_) {
+    if (!mate.looped) continue;
+    const auto& places = mate.places;
     const auto goal = std::find_if(places.begin(), places.end(), [&](const Place& p) { return p.event == task_.goal(); });
     if (goal == places.end()) continue;
     for (const Place& p : places)
@@ -250,17 +274,18 @@ void Agent::calibrate_from_team(EventId reached, double now) {
   for (const Place& p : trail_.places())
     if (p.event != reached) other = &p;
   Vec2 sum{0.0, 0.0};
-  for (const auto& [name, places] : team_places_) {
+  for (const auto& [name, mate] : team_) {
+    if (!mate.looped) continue;
     const Place* from = nullptr;
     const Place* to = nullptr;
-    for (const Place& p : places) {
+    for (const Place& p : mate.places) {
       if (p.event == other->event) from = &p;
       if (p.event == reached) to = &p;
     }
     if (from && to && (to->location - from->location).norm() >= config_.lost.limits.min_baseline_m)
       sum += (to->location - from->location).normalized();
   }
-  team_places_.clear();
+  team_.clear();
   if (sum.norm() < 1e-9 || (mine->location - other->location).norm() < config_.lost.limits.min_baseline_m) return;
   const double team_bearing = std::atan2(sum.y(), sum.x());
   const std::vector<double> ends{other->stamp, now};   // both Places lie on keyframes
@@ -381,7 +406,7 @@ StepOutput Agent::step(const StepInput& in) {
   goal_estimate_.reset();
   if (const Place* own = trail_.place(task_.goal())) {
     goal_estimate_ = own->location;
-  } else if (config_.lost.explore_by_team_goal && !team_places_.empty()) {
+  } else if (config_.lost.explore_by_team_goal && team_knows_frame()) {
     if (now - team_goal_at_ >= config_.lost.crumb_period_s) {   // a team changes no faster than its crumbs
       team_goal_ = team_goal();
       team_goal_at_ = now;

@@ -183,21 +183,30 @@ TEST(Agent, SetsTheTrailAsideSoonerWhenItChasesHintsOnTheSpot) {
 }
 
 namespace {
+// Two trails from team-mate bug, which knows both Places: its crumbs show
+// home at one time (on its first trip) or, with `looped`, at two (it has
+// been back home, so its drift is out of its frame).
+std::vector<TrailPacket> team_mate_knowing(Vec2 source, bool looped) {
+  const std::vector<NamedPlace> places{{"home", {0.0, 0.0}}, {"source", source}};
+  return {TrailPacket{"bug", 1, 10.0, places, {{"home", {30.0, 30.0}, 9.0, 10.0}}},
+          TrailPacket{"bug", 2, 20.0, places, {{"home", {30.0, 30.0}, looped ? 2.0 : 19.0, 20.0}}}};
+}
+
 // A robot whose odometric heading gains `drift` rad/s while it truly drives
 // straight along x at 0.25 m/s from home toward a source 20 m away, and a
-// team-mate that already knows both Places in the frame they all started in.
+// team-mate's trails heard on the way.
 struct DriftingFirstTrip {
   OpenWorld w;
   double drift = deg_to_rad(10.0) / 60.0;
 
-  Agent drive(bool team_knows_source) {
+  Agent drive(const std::vector<TrailPacket>& team) {
     Agent agent(w.config, 0.0);
-    const TrailPacket team{"bug", 1, 0.1, {{"home", {0.0, 0.0}}, {"source", {20.0, 0.0}}}, {{"home", {30.0, 30.0}, 9.0, 0.1}}};
-    const std::vector<const TrailPacket*> received{&team};
+    std::vector<const TrailPacket*> received;
+    for (const auto& p : team) received.push_back(&p);
     for (int i = 1; i <= 800; ++i) {
       StepInput in = w.input(i * 0.1, 0.025);
       in.odometry = wheel_increment_for(0.025, drift * 0.1, w.config.wheel_base_m);
-      if (i == 1 && team_knows_source) in.received = received;
+      if (i == 1) in.received = received;
       const std::vector<std::string> arrived{"source"};
       if (i == 800) in.events = arrived;
       agent.step(in);
@@ -213,7 +222,7 @@ TEST(Agent, FirstArrivalAtASecondPlaceLearnsTheDriftFromTeamMates) {
   // turned by the drift it gathered (10 deg/min over 80 s): taking the rate
   // that explains the difference out of its path puts source, and the robot, where they are.
   DriftingFirstTrip trip;
-  const Agent agent = trip.drive(true);
+  const Agent agent = trip.drive(team_mate_knowing({20.0, 0.0}, true));
   EXPECT_NEAR(rad_to_deg(agent.drift_estimate()) * 60.0, 10.0, 0.3);
   EXPECT_EQ(agent.counters().drift_updates, 1u);
   const Place* source = agent.trail().place(*agent.events().find("source"));
@@ -223,16 +232,32 @@ TEST(Agent, FirstArrivalAtASecondPlaceLearnsTheDriftFromTeamMates) {
   EXPECT_NEAR(agent.pose().theta, 0.0, deg_to_rad(0.5));
 
   // Without a team-mate that knows source, nothing to learn from yet.
-  const Agent alone = trip.drive(false);
+  const Agent alone = trip.drive({});
   EXPECT_EQ(alone.drift_estimate(), 0.0);
   EXPECT_GT(alone.trail().place(*alone.events().find("source"))->location.y(), 1.0);
+}
+
+TEST(Agent, LearnsNoDriftFromATeamMateStillOnItsFirstTrip) {
+  // This robot does not drift. Bug's source lies 14 degrees off, where its
+  // own drift put it on its first trip. Until bug has been back to a Place,
+  // its frame is not the one they started in: nothing to learn from it.
+  DriftingFirstTrip trip;
+  trip.drift = 0.0;
+  const Vec2 drifted_source{19.4, -4.8};
+  const Agent careful = trip.drive(team_mate_knowing(drifted_source, false));
+  EXPECT_EQ(careful.drift_estimate(), 0.0);
+  EXPECT_NEAR((careful.trail().place(*careful.events().find("source"))->location - Vec2{20.0, 0.0}).norm(), 0.0, 0.1);
+
+  // The same Places from a bug that had closed a loop would be taken at their word.
+  const Agent trusting = trip.drive(team_mate_knowing(drifted_source, true));
+  EXPECT_GT(std::abs(rad_to_deg(trusting.drift_estimate()) * 60.0), 5.0);
 }
 
 TEST(Agent, LearnsNoDriftFromTeamMatesUnderThePessimisticPolicy) {
   // Pessimistic: frames are not assumed aligned, so the team's way says nothing.
   DriftingFirstTrip trip;
   trip.w.config.lost.policy = MergePolicy::pessimistic;
-  EXPECT_EQ(trip.drive(true).drift_estimate(), 0.0);
+  EXPECT_EQ(trip.drive(team_mate_knowing({20.0, 0.0}, true)).drift_estimate(), 0.0);
 }
 
 namespace {
@@ -328,17 +353,27 @@ TEST(Agent, BeforeItHasBeenThereTheGoalIsWhereTeamMatesSayThroughACommonPlace) {
   // A team-mate's home is at (5, 5) in its frame and its source 20 m east of
   // it: through home, which both know, source lies at (20, 0) in this
   // robot's frame. The explorer heads that way; it is not made a Place.
+  // The team-mate has been home twice (its crumbs say so): its frame is calibrated.
   OpenWorld w;
   w.config.lost.explore_by_team_goal = true;
+  const std::vector<NamedPlace> places{{"home", {5.0, 5.0}}, {"source", {25.0, 5.0}}};
+  const TrailPacket first{"bug", 1, 0.1, places, {{"home", {6.0, 5.0}, 4.0, 0.1}}};
+  const TrailPacket back_home{"bug", 2, 0.2, places, {{"home", {6.0, 5.0}, 1.0, 300.0}}};
+  const std::vector<const TrailPacket*> received{&first, &back_home};
   Agent agent(w.config, 0.0);
-  const TrailPacket team{"bug", 1, 0.1, {{"home", {5.0, 5.0}}, {"source", {25.0, 5.0}}}, {{"home", {6.0, 5.0}, 4.0, 0.1}}};
-  const std::vector<const TrailPacket*> received{&team};
   StepInput in = w.input(0.1, 0.0);
   in.received = received;
   agent.step(in);
   ASSERT_TRUE(agent.goal_estimate().has_value());
   EXPECT_NEAR((*agent.goal_estimate() - Vec2{20.0, 0.0}).norm(), 0.0, 1e-9);
   EXPECT_EQ(agent.trail().place(*agent.events().find("source")), nullptr);
+
+  // Its first trail alone does not show a loop: its Places may be where its drift put them.
+  Agent unsure(w.config, 0.0);
+  StepInput once = w.input(0.1, 0.0);
+  once.received = std::span(received).first(1);
+  unsure.step(once);
+  EXPECT_FALSE(unsure.goal_estimate().has_value());
 
   // Pessimistic: frames are not assumed aligned, so the team's word is not used.
   OpenWorld pessimistic;

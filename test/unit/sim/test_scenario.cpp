@@ -43,6 +43,18 @@ TEST(Scenario, OfficeLoadsWithPaperRobotsAndDefaults) {
   EXPECT_DOUBLE_EQ(s->place("home")->radius, 1.0);
 }
 
+TEST(Scenario, OfficeLateIsOfficeWithAntJoiningTwentyMinutesIn) {
+  auto office = load_scenario(kDeploy / "scenarios/office.yaml");
+  auto late = load_scenario(kDeploy / "scenarios/office_late.yaml");
+  ASSERT_TRUE(office && late) << (late ? "" : late.error().code.what());
+  ASSERT_EQ(late->robots.size(), office->robots.size());
+  for (std::size_t i = 0; i < office->robots.size(); ++i) {
+    EXPECT_EQ(late->robots[i].name, office->robots[i].name);
+    EXPECT_DOUBLE_EQ(late->robots[i].odometry.drift_deg_per_min, office->robots[i].odometry.drift_deg_per_min);
+    EXPECT_DOUBLE_EQ(late->robots[i].start, office->robots[i].name == "ant" ? 1200.0 : office->robots[i].start);
+  }
+}
+
 TEST(Scenario, OfficeRouteIs31MetresWithTwoCorners) {
   auto s = load_scenario(kDeploy / "scenarios/office.yaml");
   ASSERT_TRUE(s);

@@ -43,6 +43,10 @@
 // the rate that turns this robot's way there onto its team-mates' way
 // between the same Places. Without it, a robot whose first trip took 20
 // minutes had drifted 40 degrees before its first loop, and stayed lost.
+// Only team-mates that have closed a loop count (their crumbs show one Event
+// at two times): a team-mate on its own first trip has Places where its
+// drift put them, and a robot that joined late took 20 minutes of a
+// team-mate's drift for 5 deg/min of its own (lost-sim, office, seed 3).
 // Policy none (the earlier system) corrects nothing of its own frame.
 //
 // The explorer's goal (ControlInput::goal_heading): the robot's own Place for
@@ -171,6 +175,8 @@ class Agent {
   bool fit_drift();
   Vec2 mean_visit(EventId e) const;
   std::optional<Vec2> team_goal() const;
+  void hear_team_mate(const std::string& name, const CheckedTrail& trail);
+  bool team_knows_frame() const;   // a team-mate that has closed a loop knows both of its Places
 
   // The explorer's memory: the Trail's newest crumb ahead of the robot.
   class TrailMemory final : public VisitMemory {
@@ -208,7 +214,12 @@ class Agent {
     double t;
   };
   std::vector<Visit> visits_;          // this robot's Events that the path history still covers, oldest first
-  std::map<std::string, std::vector<Place>> team_places_;   // until the first drift estimate: each sender's Places
+  struct TeamMate {
+    std::vector<Place> places;             // as of its last trail
+    std::map<EventId, double> event_at;    // when each Event happened, from its crumbs (t - d)
+    bool looped = false;                   // seen at one Event twice: its frame is calibrated
+  };
+  std::map<std::string, TeamMate> team_;   // until the first drift estimate: each sender heard
   std::optional<Vec2> team_goal_;      // team_goal(), as of team_goal_at_
   std::optional<Vec2> goal_estimate_;
   double team_goal_at_ = -1e300;

@@ -45,12 +45,14 @@ struct LostParams {
                                     // visits on the re-summed path (1: the last visit, as in II-A.4)
   bool drift_from_team = true;      // optimistic policy (frames aligned at the start): on the first arrival at a
                                     // second Place, the drift that turns this robot's way there onto its
-                                    // team-mates' is its first estimate, before any revisit (agent.hpp)
+                                    // team-mates' (those that have closed a loop) is its first estimate,
+                                    // before any revisit (agent.hpp)
   bool explore_by_team_goal = false;  // optimistic, before this robot has been at its goal: the explorer heads
                                     // for where team-mates say the goal is (agent.hpp; it uses the Places
                                     // drift_from_team keeps, so needs it). lost-sim office, 24 seeds:
                                     // on 270.8 trips per run (worst 251), off 268.0 (worst 218); at 10 deg/min
-                                    // on 182.5, off 198.2
+                                    // on 182.5, off 198.2. Only team-mates that have closed a loop count:
+                                    // on 277.2, off 282.0
   double max_drift_deg_per_min = 20.0;  // estimates beyond this are implausible and ignored
   std::size_t max_trail_crumbs = 4'000'000;  // hard bound on one robot's Trail; the oldest go first
   MergePolicy policy = MergePolicy::optimistic;

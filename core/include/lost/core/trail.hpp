@@ -25,7 +25,7 @@ struct Crumb {
   EventId event = 0;
   Vec2 location{0.0, 0.0};
   double d = 0.0;
-  double t_created = 0.0;     // the creator's clock: kept for logs only
+  double t_created = 0.0;     // the creator's clock: compared only with its other crumbs
   double t_received = 0.0;    // this robot's clock: decay counts from here
   bool own = false;           // dropped by this robot (its path says where; see Agent)
 };
