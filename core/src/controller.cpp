@@ -31,7 +31,7 @@ Controller::Controller(ControllerParams params, std::uint32_t seed) : p_(params)
   was_open_.assign(candidate_.size(), false);
 }
 
-void Controller::analyse(const ScanView& scan) {
+void Controller::analyse(const ScanView& scan, double exact_within) {
   const std::size_t n = scan.ranges.size();
   if (cos_.size() != n || cached_min_ != scan.angle_min || cached_inc_ != scan.angle_increment) {
     cos_.resize(n);
@@ -66,16 +66,27 @@ void Controller::analyse(const ScanView& scan) {
   }
   // Free distance along each candidate: how far a corridor of half-width w runs
   // before a scan point enters it. A point at range r can only enter the
-  // corridors of candidates within asin(w / r) of its own bearing.
+  // corridors of candidates within asin(w / r) of its own bearing; its
+  // tangent, w / sqrt(r^2 - w^2), bounds it from above without an asin (the
+  // test on lat below is exact, so a wider span changes nothing). A point
+  // beyond exact_within + w leaves every corridor free at least that far, so
+  // it is skipped: free_ is exact below exact_within, and beyond it says only so.
   const double w = p_.body_radius + p_.path_margin;
   const double w2 = w * w;
+  const double skip2 = (exact_within + w) * (exact_within + w);
   std::fill(free_.begin(), free_.end(), scan.range_max);
   const auto last = static_cast<long>(candidate_.size()) - 1;
   for (std::size_t j = 0; j < px_.size(); ++j) {
     const double r2 = px_[j] * px_[j] + py_[j] * py_[j];
-    const double reach = r2 <= w2 ? std::numbers::pi / 2 : std::asin(w / std::sqrt(r2));
-    const long k0 = std::max(0L, static_cast<long>(std::ceil((pa_[j] - reach + kCandidateMax) / kCandidateStep)));
-    const long k1 = std::min(last, static_cast<long>(std::floor((pa_[j] + reach + kCandidateMax) / kCandidateStep)));
+    if (r2 >= skip2) continue;
+    const double reach = r2 <= w2 ? std::numbers::pi / 2 : std::min(std::numbers::pi / 2, w / std::sqrt(r2 - w2));
+    // ceil and floor by truncation (no libm call): exact for spans that start
+    // at or above 0; one below 0 starts at candidate 0, which the test on lat
+    // then judges exactly.
+    const double from = (pa_[j] - reach + kCandidateMax) / kCandidateStep;
+    const double to = (pa_[j] + reach + kCandidateMax) / kCandidateStep;
+    const long k0 = from <= 0.0 ? 0L : static_cast<long>(from) + (static_cast<double>(static_cast<long>(from)) < from);
+    const long k1 = std::min(last, static_cast<long>(to));
     for (long k = k0; k <= k1; ++k) {
       const double along = px_[j] * ucos_[k] + py_[j] * usin_[k];
       if (along <= 0.0) continue;
@@ -140,6 +151,7 @@ void Controller::find_bodies(const ScanView& scan) {
 double Controller::pass_bodies(double bearing) const {
   // Keep a robot ahead on the left: both of two that meet head on step right.
   // One already well to the right is passed on its left instead.
+  if (bodies_.empty()) return wrap_angle(bearing);   // nearly always: no trigonometry per step
   double shift = 0.0;
   double nearest = p_.pass_look_ahead;
   const double c = std::cos(bearing), s = std::sin(bearing);
@@ -243,7 +255,9 @@ std::size_t Controller::choose_opening(const ControlInput& in) {
 }
 
 VelocityCommand Controller::step(const ControlInput& in) {
-  analyse(in.scan);
+  // Every test of a free distance compares it with one of these, or with at
+  // most 1 m more (full speed at 1 m, the hint's 0.3 m): beyond, only "farther" matters.
+  analyse(in.scan, std::max({p_.open_distance, p_.detour_free, p_.dead_end_distance, in.hint_distance}) + 1.0);
 
   // Panic: entry on a close obstacle in front, or on no progress while driving.
   const bool too_close = front_min_ < p_.body_radius + p_.panic_gap;

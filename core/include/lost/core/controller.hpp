@@ -128,7 +128,7 @@ class Controller {
     double lo, hi;   // bearing interval (rad, robot frame)
     double gap(double bearing) const;   // 0 inside, else the angle to the nearer edge
   };
-  void analyse(const ScanView& scan);
+  void analyse(const ScanView& scan, double exact_within);
   double free_along(double bearing) const;
   std::optional<std::size_t> nearest_opening(double bearing) const;
   double steer_within(const Opening& o, double bearing) const;
