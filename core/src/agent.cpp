@@ -202,7 +202,7 @@ bool Agent::fit_drift() {
   // A coarse scan (5 degrees over the longest loop per step) finds the right
   // basin, within a quarter turn of the last estimate once there is one; a
   // golden-section search then refines it.
-  const double max_rate = deg_to_rad(config_.lost.max_drift_deg_per_min) / 60.0;
+  const double max_rate = max_drift_rate();
   const double step = deg_to_rad(5.0) / span;
   const double blur = static_cast<double>(loops.size()) * kClosureBlurM * kClosureBlurM;
   // A long winding loop can close at more than one rate. Of the rates that
@@ -295,7 +295,7 @@ void Agent::calibrate_from_team(EventId reached, double now) {
     return wrap_angle(std::atan2(way.y(), way.x()) - team_bearing);
   };
   // Secant steps: the misalignment is close to linear in the rate.
-  const double max_rate = deg_to_rad(config_.lost.max_drift_deg_per_min) / 60.0;
+  const double max_rate = max_drift_rate();
   double r0 = 0.0, f0 = misalignment(r0);
   double r1 = deg_to_rad(1.0) / 60.0, f1 = misalignment(r1);
   for (int i = 0; i < 8 && std::abs(f1) > deg_to_rad(0.2) && f1 != f0; ++i) {

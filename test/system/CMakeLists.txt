@@ -8,7 +8,7 @@ target_link_libraries(trip_listener PRIVATE lost::dds CLI11::CLI11 lost::warning
 
 add_test(NAME system.agents_team
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/agents_team.sh $<TARGET_FILE:lost-agent> $<TARGET_FILE:trip_listener>
-                 ${PROJECT_SOURCE_DIR}/deploy 71)
+                 $<TARGET_FILE:lost-ctl> ${PROJECT_SOURCE_DIR}/deploy 71)
 set_tests_properties(system.agents_team PROPERTIES LABELS system TIMEOUT 1800)
 
 add_test(NAME system.agent_notify

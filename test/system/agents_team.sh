@@ -4,13 +4,17 @@
 # subscriber on lost/trip. kill -9 one agent: the other three keep making
 # trips. Restart it: it makes trips again. Every wait is bounded; every
 # process started is stopped, whatever happens.
-# Usage: agents_team.sh LOST_AGENT TRIP_LISTENER DEPLOY_DIR DOMAIN
+# When a check fails, the agents' logs and lost-ctl's view of their statuses
+# (state, goal, trails received and merged) are printed.
+# Usage: agents_team.sh LOST_AGENT TRIP_LISTENER LOST_CTL DEPLOY_DIR DOMAIN
 set -euo pipefail
 source "$(dirname "$0")/testlib.sh"
-agent=$1 listener=$2 deploy=$(cd "$3" && pwd) domain=$4
+agent=$1 listener=$2 ctl=$3 deploy=$(cd "$4" && pwd) domain=$5
 work=$(mktemp -d)
 pids=()
 cleanup() {
+  [ "$fails" -eq 0 ] || "$ctl" --domain "$domain" --team "system-test-$domain" --profiles "$deploy/dds/profiles.xml" \
+    --wait 3s status > "$work/status.log" 2>&1 || true
   show_logs "$work"
   stop_pids "${pids[@]}"
   rm -rf "$work"
@@ -49,7 +53,8 @@ ant_before=$(trips_of ant)
 check "after kill -9 of ant the other three keep making trips" "wait_for 420 '[ \$(trips) -ge \$((before + 3)) ]'"
 check "a killed agent makes no trips" "[ \$(trips_of ant) -eq $ant_before ]"
 
-"$agent" --config "$work/ant.yaml" 2> "$work/ant2.log" &
+sed 's/level: warn/level: info/' "$work/ant.yaml" > "$work/ant2.yaml"   # its start and trips in the log
+"$agent" --config "$work/ant2.yaml" 2> "$work/ant2.log" &
 agent_pid[ant]=$!
 pids+=($!)
 check "restarted, ant makes trips again" "wait_for 420 '[ \$(trips_of ant) -gt $ant_before ]'"

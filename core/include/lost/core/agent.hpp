@@ -173,6 +173,7 @@ class Agent {
   void recalibrate_path(double now);
   void calibrate_from_team(EventId reached, double now);
   bool fit_drift();
+  double max_drift_rate() const { return deg_to_rad(config_.lost.max_drift_deg_per_min) / 60.0; }   // rad/s
   Vec2 mean_visit(EventId e) const;
   std::optional<Vec2> team_goal() const;
   void hear_team_mate(const std::string& name, const CheckedTrail& trail);
