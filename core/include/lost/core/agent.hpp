@@ -46,7 +46,7 @@
 // Only team-mates that have closed a loop count (their crumbs show one Event
 // at two times): a team-mate on its own first trip has Places where its
 // drift put them, and a robot that joined late took 20 minutes of a
-// team-mate's drift for 5 deg/min of its own (lost-sim, office, seed 3).
+// team-mate's drift for 5 deg/min of its own (lost-sim, office_late.yaml, seed 3).
 // Policy none (the earlier system) corrects nothing of its own frame.
 //
 // The explorer's goal (ControlInput::goal_heading): the robot's own Place for
