@@ -74,9 +74,11 @@ agent_pid[fly]=$!
 pids+=($!)
 check "the state file holds fly's next trip index" "[ \$(cat '$work/state/fly.trip' 2>/dev/null || echo 0) -eq \$(( ${fly_max:--1} + 1 )) ]"
 
-ctl_status() { "$ctl" --domain "$domain" --team "$team" --profiles "$profiles" status > "$work/status.txt" 2>&1; }
-check "lost-ctl status lists the three agents (the restarted fly within 30 s)" \
-      "wait_for 30 'ctl_status && [ \$(grep -cE \"^(tanis|bug|fly) \" \"$work/status.txt\") -eq 3 ]'"
+# Each lost-ctl is a new participant that must discover all three within its
+# --wait; under asan, with other tests running, 2 s saw one agent (CI).
+ctl_status() { "$ctl" --domain "$domain" --team "$team" --profiles "$profiles" --wait 6s status > "$work/status.txt" 2>&1; }
+check "lost-ctl status lists the three agents (the restarted fly within 10 tries of 6 s)" \
+      "wait_for 10 'ctl_status && [ \$(grep -cE \"^(tanis|bug|fly) \" \"$work/status.txt\") -eq 3 ]'"
 cat "$work/status.txt"
 check "lost-ctl event reaches the agents" \
       "'$ctl' --domain $domain --team $team --profiles '$profiles' event tanis source | grep -q 'sent source to tanis'"
