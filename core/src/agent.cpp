@@ -103,7 +103,7 @@ void Agent::hear_team_mate(const std::string& name, const CheckedTrail& trail) {
 }
 
 bool Agent::team_knows_frame() const {
-  return std::any_of(team_.begin(), team_.end(), [](const auto& m) { return m.second.looped && m.second.places.size() >= 2; });
+  return std::any_of(team_.begin(), team_.end(), [](const auto& m) { return m.second.knows_frame(); });
 }
 
 std::optional<double> Agent::TrailMemory::last_visit(double bearing, double ahead) const {
@@ -144,7 +144,7 @@ std::optional<Vec2> Agent::team_goal() const {
   Vec2 sum{0.0, 0.0};
   int n = 0;
   for (const auto& [name, mate] : team_) {
-    if (!mate.looped) continue;
+    if (!mate.knows_frame()) continue;
     const auto& places = mate.places;
     const auto goal = std::find_if(places.begin(), places.end(), [&](const Place& p) { return p.event == task_.goal(); });
     if (goal == places.end()) continue;
@@ -275,7 +275,7 @@ void Agent::calibrate_from_team(EventId reached, double now) {
     if (p.event != reached) other = &p;
   Vec2 sum{0.0, 0.0};
   for (const auto& [name, mate] : team_) {
-    if (!mate.looped) continue;
+    if (!mate.knows_frame()) continue;
     const Place* from = nullptr;
     const Place* to = nullptr;
     for (const Place& p : mate.places) {

@@ -177,7 +177,7 @@ class Agent {
   Vec2 mean_visit(EventId e) const;
   std::optional<Vec2> team_goal() const;
   void hear_team_mate(const std::string& name, const CheckedTrail& trail);
-  bool team_knows_frame() const;   // a team-mate that has closed a loop knows both of its Places
+  bool team_knows_frame() const;   // some team-mate knows_frame()
 
   // The explorer's memory: the Trail's newest crumb ahead of the robot.
   class TrailMemory final : public VisitMemory {
@@ -219,6 +219,8 @@ class Agent {
     std::vector<Place> places;             // as of its last trail
     std::map<EventId, double> event_at;    // when each Event happened, from its crumbs (t - d)
     bool looped = false;                   // seen at one Event twice: its frame is calibrated
+    // Its Places are in the frame the team started in, and there are two to take a way from.
+    bool knows_frame() const { return looped && places.size() >= 2; }
   };
   std::map<std::string, TeamMate> team_;   // until the first drift estimate: each sender heard
   std::optional<Vec2> team_goal_;      // team_goal(), as of team_goal_at_
