@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <optional>
 
 namespace lost::core {
@@ -37,6 +38,9 @@ std::optional<Error<ConfigError>> check_config(const AgentConfig& c) {
   if (!(l.decay_s > 0.0)) return bad(ConfigError::bad_parameter, "decay_s: must be > 0");
   if (!(l.read_radius_m > 0.0)) return bad(ConfigError::bad_parameter, "read_radius_m: must be > 0");
   if (!(c.controller.cruise_speed > 0.0)) return bad(ConfigError::bad_parameter, "cruise_speed: must be > 0");
+  if (!(c.controller.full_speed_bearing >= 0.0 && c.controller.full_speed_bearing < c.controller.stop_bearing &&
+        c.controller.stop_bearing <= std::numbers::pi))
+    return bad(ConfigError::bad_parameter, "full_speed_bearing, stop_bearing: need 0 <= full < stop <= pi");
   if (!(c.wheel_base_m > 0.0)) return bad(ConfigError::bad_parameter, "wheel_base_m: must be > 0");
   return std::nullopt;
 }
@@ -69,8 +73,8 @@ void Agent::receive(const TrailPacket& packet, double now) {
     return;
   }
   if (counters_.drift_updates == 0 && config_.lost.drift_from_team && config_.lost.calibrate_drift &&
-      config_.lost.policy == MergePolicy::optimistic)
-    hear_team_mate(packet.robot, checked.value());
+      config_.lost.policy == MergePolicy::optimistic && hear_team_mate(packet.robot, checked.value()))
+    calibrate_late(now);
   auto merged = merge_trail(trail_, checked.value(), config_.lost.policy, config_.lost.limits, now);
   if (!merged) {
     count_rejection(merged.error().code);
@@ -79,7 +83,7 @@ void Agent::receive(const TrailPacket& packet, double now) {
   ++counters_.trails_merged;
 }
 
-void Agent::hear_team_mate(const std::string& name, const CheckedTrail& trail) {
+bool Agent::hear_team_mate(const std::string& name, const CheckedTrail& trail) {
   // Each crumb says when its Event happened (t - d, the sender's clock). Two
   // different times for one Event mean the sender has been back to a Place:
   // it has closed a loop, so its drift is out of its frame (or it corrects
@@ -90,16 +94,29 @@ void Agent::hear_team_mate(const std::string& name, const CheckedTrail& trail) {
   constexpr double kSameEventS = 1.0;     // one Event seen in crumbs dropped at different times
   auto it = team_.find(name);
   if (it == team_.end()) {
-    if (team_.size() >= kMaxTeam) return;
+    if (team_.size() >= kMaxTeam) return false;
     it = team_.emplace(name, TeamMate{}).first;
   }
   TeamMate& mate = it->second;
+  const bool knew = mate.knows_frame();
   mate.places = trail.places;
   for (const Crumb& c : trail.crumbs) {
     const double at = c.t_created - c.d;
     const auto [seen, first] = mate.event_at.emplace(c.event, at);
     if (!first && std::abs(seen->second - at) > kSameEventS) mate.looped = true;
   }
+  return !knew && mate.knows_frame();
+}
+
+void Agent::calibrate_late(double now) {
+  // A robot that reached its second Place before any team-mate had closed a
+  // loop took no first estimate there; the first team-mate to close one gives
+  // it its way between the two, as long as it has not been back to either.
+  if (trail_.places().size() != 2 || task_.trips() != 1) return;
+  const Place& a = trail_.places()[0];
+  const Place& b = trail_.places()[1];
+  const Place& second = a.stamp > b.stamp ? a : b;
+  calibrate_from_team(second.event, second.stamp, now);
 }
 
 bool Agent::team_knows_frame() const {
@@ -127,7 +144,7 @@ void Agent::experience(EventId e, const Vec2& at, double now) {
   std::vector<PlacePair> moved;   // this robot's Places: before -> after
   for (const Place& p : trail_.places()) moved.push_back(PlacePair{p.location, p.event == e ? here : p.location});
   trail_.experience(e, here, now);
-  if (!revisit && moved.size() == 1 && team_knows_frame()) calibrate_from_team(e, now);
+  if (!revisit && moved.size() == 1 && team_knows_frame()) calibrate_from_team(e, now, now);
   if (moved.size() < 2 || !revisit) return;   // one anchor says nothing about rotation
   auto t = similarity_from_places(moved, lp.limits);
   if (!t) return;                 // an ill-conditioned or implausible change: keep the Trail as it is
@@ -264,7 +281,7 @@ bool Agent::fit_drift() {
   return true;
 }
 
-void Agent::calibrate_from_team(EventId reached, double now) {
+void Agent::calibrate_from_team(EventId reached, double reached_at, double now) {
   // Team-mates that know both Places say which way the second lies from the
   // first in the frame all robots started in; this robot's own way there is
   // turned by the drift it gathered on the way. Find the rate that, taken out
@@ -288,7 +305,7 @@ void Agent::calibrate_from_team(EventId reached, double now) {
   team_.clear();
   if (sum.norm() < 1e-9 || (mine->location - other->location).norm() < config_.lost.limits.min_baseline_m) return;
   const double team_bearing = std::atan2(sum.y(), sum.x());
-  const std::vector<double> ends{other->stamp, now};   // both Places lie on keyframes
+  const std::vector<double> ends{other->stamp, reached_at};   // both Places lie on keyframes
   const auto misalignment = [&](double rate) {
     const std::vector<Vec2> at = path_.resummed_at(rate, start_time_, ends);
     const Vec2 way = at[1] - at[0];

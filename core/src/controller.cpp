@@ -221,7 +221,7 @@ VelocityCommand Controller::drive_toward(double wanted) {
 
   const double free_ahead = std::min(free_along(bearing), free_along(0.0) + 0.5);
   double v = p_.cruise_speed * std::clamp((free_ahead - 0.25) / 0.75, 0.0, 1.0);
-  v *= std::clamp(1.0 - std::abs(bearing) / deg_to_rad(75.0), 0.0, 1.0);
+  v *= std::clamp(1.0 - (std::abs(bearing) - p_.full_speed_bearing) / (p_.stop_bearing - p_.full_speed_bearing), 0.0, 1.0);
   return {v, omega};
 }
 

@@ -42,6 +42,11 @@ TEST(AgentConfig, ChecksNameTaskAndStartEvent) {
   c = w.config;
   c.lost.decay_s = -1.0;
   EXPECT_EQ(check_config(c)->code, ConfigError::bad_parameter);
+  c = w.config;
+  c.controller.full_speed_bearing = c.controller.stop_bearing;   // no slope left between them
+  ASSERT_TRUE(check_config(c));
+  EXPECT_EQ(check_config(c)->code, ConfigError::bad_parameter);
+  EXPECT_NE(check_config(c)->message.find("full_speed_bearing"), std::string::npos);
 }
 
 TEST(Agent, StartsAtHomePlaceAndSeeksTheFirstGoal) {
@@ -199,14 +204,20 @@ struct DriftingFirstTrip {
   OpenWorld w;
   double drift = deg_to_rad(10.0) / 60.0;
 
-  Agent drive(const std::vector<TrailPacket>& team) {
+  // `team` is heard on the way; `after_arrival`, 2 s after the arrival at
+  // source, while the robot stands there.
+  Agent drive(const std::vector<TrailPacket>& team, const std::vector<TrailPacket>& after_arrival = {}) {
     Agent agent(w.config, 0.0);
-    std::vector<const TrailPacket*> received;
+    std::vector<const TrailPacket*> received, later;
     for (const auto& p : team) received.push_back(&p);
-    for (int i = 1; i <= 800; ++i) {
-      StepInput in = w.input(i * 0.1, 0.025);
-      in.odometry = wheel_increment_for(0.025, drift * 0.1, w.config.wheel_base_m);
+    for (const auto& p : after_arrival) later.push_back(&p);
+    const int last = after_arrival.empty() ? 800 : 850;
+    for (int i = 1; i <= last; ++i) {
+      const bool driving = i <= 800;
+      StepInput in = w.input(i * 0.1, driving ? 0.025 : 0.0);
+      in.odometry = wheel_increment_for(driving ? 0.025 : 0.0, drift * 0.1, w.config.wheel_base_m);
       if (i == 1) in.received = received;
+      if (i == 820) in.received = later;
       const std::vector<std::string> arrived{"source"};
       if (i == 800) in.events = arrived;
       agent.step(in);
@@ -251,6 +262,27 @@ TEST(Agent, LearnsNoDriftFromATeamMateStillOnItsFirstTrip) {
   // The same Places from a bug that had closed a loop would be taken at their word.
   const Agent trusting = trip.drive(team_mate_knowing(drifted_source, true));
   EXPECT_GT(std::abs(rad_to_deg(trusting.drift_estimate()) * 60.0), 5.0);
+}
+
+TEST(Agent, ATeamMateThatClosesItsLoopAfterTheArrivalStillGivesTheFirstEstimate) {
+  // At source, bug was still on its first trip: nothing to learn. When bug's
+  // crumbs then show it back home, its way from home to source is in the
+  // frame they started in; this robot has not been back to either Place, so
+  // its own way there is still the one its drift turned, and it takes the rate then.
+  DriftingFirstTrip trip;
+  const std::vector<NamedPlace> places{{"home", {0.0, 0.0}}, {"source", {20.0, 0.0}}};
+  const std::vector<TrailPacket> bug_back_home{TrailPacket{"bug", 3, 80.0, places, {{"home", {30.0, 30.0}, 2.0, 80.0}}}};
+  const Agent agent = trip.drive(team_mate_knowing({20.0, 0.0}, false), bug_back_home);
+  EXPECT_NEAR(rad_to_deg(agent.drift_estimate()) * 60.0, 10.0, 0.3);
+  EXPECT_EQ(agent.counters().drift_updates, 1u);
+  const Place* source = agent.trail().place(*agent.events().find("source"));
+  ASSERT_NE(source, nullptr);
+  EXPECT_NEAR((source->location - Vec2{20.0, 0.0}).norm(), 0.0, 0.1);
+
+  // Bug still on its first trip: the robot keeps its drifted frame.
+  const Agent waiting = trip.drive(team_mate_knowing({20.0, 0.0}, false), team_mate_knowing({20.0, 0.0}, false));
+  EXPECT_EQ(waiting.counters().drift_updates, 0u);
+  EXPECT_GT(waiting.trail().place(*waiting.events().find("source"))->location.y(), 1.0);
 }
 
 TEST(Agent, LearnsNoDriftFromTeamMatesUnderThePessimisticPolicy) {

@@ -47,6 +47,10 @@
 // at two times): a team-mate on its own first trip has Places where its
 // drift put them, and a robot that joined late took 20 minutes of a
 // team-mate's drift for 5 deg/min of its own (lost-sim, office_late.yaml, seed 3).
+// A robot that reached its second Place before any team-mate had closed a
+// loop takes the estimate when the first one does, if it has not been back
+// to a Place itself by then: its way between the two is still the one its
+// drift turned (seed 1's Tanis took 1089 s home without it).
 // Policy none (the earlier system) corrects nothing of its own frame.
 //
 // The explorer's goal (ControlInput::goal_heading): the robot's own Place for
@@ -171,12 +175,13 @@ class Agent {
   std::optional<Hint> read_trail(const Vec2& at, double now);
   void experience(EventId e, const Vec2& at, double now);
   void recalibrate_path(double now);
-  void calibrate_from_team(EventId reached, double now);
+  void calibrate_from_team(EventId reached, double reached_at, double now);
+  void calibrate_late(double now);
   bool fit_drift();
   double max_drift_rate() const { return deg_to_rad(config_.lost.max_drift_deg_per_min) / 60.0; }   // rad/s
   Vec2 mean_visit(EventId e) const;
   std::optional<Vec2> team_goal() const;
-  void hear_team_mate(const std::string& name, const CheckedTrail& trail);
+  bool hear_team_mate(const std::string& name, const CheckedTrail& trail);   // true: this mate now knows_frame()
   bool team_knows_frame() const;   // some team-mate knows_frame()
 
   // The explorer's memory: the Trail's newest crumb ahead of the robot.

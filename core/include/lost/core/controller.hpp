@@ -64,6 +64,11 @@ std::string_view to_string(ControlState s);
 struct ControllerParams {
   double cruise_speed = 0.25;       // m/s: the paper's Navigate cruise speed and top speed
   double max_turn_rate = 1.2;       // rad/s
+  // Speed against the bearing of the way: cruise up to full_speed_bearing (a
+  // differential drive corrects small errors while it drives), then falling
+  // linearly to 0 at stop_bearing.
+  double full_speed_bearing = deg_to_rad(15.0);
+  double stop_bearing = deg_to_rad(75.0);
   double body_radius = 0.25;        // m: Pioneer 2DX footprint as a disc
   double path_margin = 0.1;         // m: added to the radius for a free direction's corridor
   double open_distance = 2.0;       // m: a direction this free is an opening

@@ -46,7 +46,7 @@ struct LostParams {
   bool drift_from_team = true;      // optimistic policy (frames aligned at the start): on the first arrival at a
                                     // second Place, the drift that turns this robot's way there onto its
                                     // team-mates' (those that have closed a loop) is its first estimate,
-                                    // before any revisit (agent.hpp)
+                                    // before any revisit; or, if none had, when the first one does (agent.hpp)
   bool explore_by_team_goal = false;  // optimistic, before this robot has been at its goal: the explorer heads
                                     // for where team-mates say the goal is (agent.hpp; it uses the Places
                                     // drift_from_team keeps, so needs it). lost-sim office, 24 seeds:
