@@ -112,11 +112,7 @@ void Agent::calibrate_late(double now) {
   // A robot that reached its second Place before any team-mate had closed a
   // loop took no first estimate there; the first team-mate to close one gives
   // it its way between the two, as long as it has not been back to either.
-  if (trail_.places().size() != 2 || task_.trips() != 1) return;
-  const Place& a = trail_.places()[0];
-  const Place& b = trail_.places()[1];
-  const Place& second = a.stamp > b.stamp ? a : b;
-  calibrate_from_team(second.event, second.stamp, now);
+  if (trail_.places().size() == 2 && task_.trips() == 1) calibrate_from_team(task_.last_event(), now);
 }
 
 bool Agent::team_knows_frame() const {
@@ -144,7 +140,7 @@ void Agent::experience(EventId e, const Vec2& at, double now) {
   std::vector<PlacePair> moved;   // this robot's Places: before -> after
   for (const Place& p : trail_.places()) moved.push_back(PlacePair{p.location, p.event == e ? here : p.location});
   trail_.experience(e, here, now);
-  if (!revisit && moved.size() == 1 && team_knows_frame()) calibrate_from_team(e, now, now);
+  if (!revisit && moved.size() == 1 && team_knows_frame()) calibrate_from_team(e, now);
   if (moved.size() < 2 || !revisit) return;   // one anchor says nothing about rotation
   auto t = similarity_from_places(moved, lp.limits);
   if (!t) return;                 // an ill-conditioned or implausible change: keep the Trail as it is
@@ -281,7 +277,7 @@ bool Agent::fit_drift() {
   return true;
 }
 
-void Agent::calibrate_from_team(EventId reached, double reached_at, double now) {
+void Agent::calibrate_from_team(EventId reached, double now) {
   // Team-mates that know both Places say which way the second lies from the
   // first in the frame all robots started in; this robot's own way there is
   // turned by the drift it gathered on the way. Find the rate that, taken out
@@ -305,7 +301,7 @@ void Agent::calibrate_from_team(EventId reached, double reached_at, double now) 
   team_.clear();
   if (sum.norm() < 1e-9 || (mine->location - other->location).norm() < config_.lost.limits.min_baseline_m) return;
   const double team_bearing = std::atan2(sum.y(), sum.x());
-  const std::vector<double> ends{other->stamp, reached_at};   // both Places lie on keyframes
+  const std::vector<double> ends{other->stamp, mine->stamp};   // both Places lie on keyframes
   const auto misalignment = [&](double rate) {
     const std::vector<Vec2> at = path_.resummed_at(rate, start_time_, ends);
     const Vec2 way = at[1] - at[0];

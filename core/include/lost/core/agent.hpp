@@ -175,7 +175,7 @@ class Agent {
   std::optional<Hint> read_trail(const Vec2& at, double now);
   void experience(EventId e, const Vec2& at, double now);
   void recalibrate_path(double now);
-  void calibrate_from_team(EventId reached, double reached_at, double now);
+  void calibrate_from_team(EventId reached, double now);   // `reached`: this robot's second Place
   void calibrate_late(double now);
   bool fit_drift();
   double max_drift_rate() const { return deg_to_rad(config_.lost.max_drift_deg_per_min) / 60.0; }   // rad/s
