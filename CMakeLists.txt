@@ -7,6 +7,12 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# Before anything that can fail: a first configure that stops at a missing
+# package would otherwise cache /usr/local, and no later run could tell it
+# from a prefix the user chose.
+if(CMAKE_INSTALL_PREFIX_INITIALIZED_TO_DEFAULT)
+  set(CMAKE_INSTALL_PREFIX /usr CACHE PATH "Install prefix: a system runtime goes in /usr" FORCE)
+endif()
 
 option(LOST_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(LOST_BUILD_BENCH "Build the Google Benchmark programs" ON)

@@ -5,9 +5,7 @@
 #   /usr/share/lost/{maps,scenarios}
 #   /usr/share/doc/lost           README.md, examples/ (an agent config, /etc/default/lost-monitor)
 #   /etc/lost/agents              one NAME.yaml per robot of this host (empty: enable nothing)
-if(CMAKE_INSTALL_PREFIX_INITIALIZED_TO_DEFAULT)
-  set(CMAKE_INSTALL_PREFIX /usr CACHE PATH "Install prefix: a system runtime goes in /usr" FORCE)
-endif()
+# (The default prefix, /usr, is set at the top of CMakeLists.txt.)
 include(GNUInstallDirs)   # with /usr, SYSCONFDIR is /etc
 
 install(TARGETS lost-agent lost-monitor lost-ctl lost-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
