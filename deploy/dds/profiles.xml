@@ -5,9 +5,15 @@
      config gives under dds.profiles. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
+    <!-- UDP only by default, and data-sharing OFF in every endpoint profile
+         below. Fast DDS 2.9 keeps shared-memory transport ports and
+         data-sharing pools in /dev/shm; a killed process (kill -9, the OOM
+         killer, a watchdog) leaves them behind, and peers can stop hearing
+         the restarted process (upstream issues; once in our CI, lost-ctl did
+         not see an agent restarted after kill -9 for 70 s). A team sends a
+         few small samples per robot per second, so loopback UDP costs
+         nothing that matters, and UDP is what separate hosts need anyway. -->
     <transport_descriptors>
-      <!-- UDP only: for hosts in separate network namespaces on one machine,
-           where shared memory would cross between them. -->
       <transport_descriptor>
         <transport_id>lost_udp</transport_id>
         <type>UDPv4</type>
@@ -17,16 +23,20 @@
     <participant profile_name="lost_participant" is_default_profile="true">
       <rtps>
         <name>lost</name>
-      </rtps>
-    </participant>
-
-    <participant profile_name="lost_participant_udp">
-      <rtps>
-        <name>lost</name>
         <userTransports>
           <transport_id>lost_udp</transport_id>
         </userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
+      </rtps>
+    </participant>
+
+    <!-- Fast DDS's built-in transports (shared memory and UDPv4), for
+         processes on one host that want shared memory; see above for what a
+         killed process leaves behind. Never across network namespaces:
+         shared memory crosses them on one machine. -->
+    <participant profile_name="lost_participant_shm">
+      <rtps>
+        <name>lost</name>
       </rtps>
     </participant>
 
@@ -55,6 +65,10 @@
             </discoveryServersList>
           </discovery_config>
         </builtin>
+        <userTransports>
+          <transport_id>lost_udp</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
       </rtps>
     </participant>
 
@@ -66,6 +80,7 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_writer>
     <data_reader profile_name="lost_trail_reader">
@@ -82,6 +97,7 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>
 
@@ -99,6 +115,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_writer>
     <data_reader profile_name="lost_trip_reader">
@@ -113,6 +130,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>
 
@@ -124,6 +142,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_writer>
     <data_reader profile_name="lost_status_reader">
@@ -138,6 +157,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>
 
@@ -149,6 +169,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_writer>
     <data_reader profile_name="lost_event_reader">
@@ -158,6 +179,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>
   </profiles>

@@ -78,7 +78,7 @@ TEST_P(TrailRoundTrip, ThroughLostTrail) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EachParticipantProfile, TrailRoundTrip,
-                         ::testing::Values(std::pair{"lost_participant", 61}, std::pair{"lost_participant_udp", 62}),
+                         ::testing::Values(std::pair{"lost_participant", 61}, std::pair{"lost_participant_shm", 62}),
                          [](const auto& param_info) { return std::string(param_info.param.first); });
 
 TEST(HostileTrails, AreRejectedCountedAndLeaveTheTrailAsItWas) {

@@ -3,7 +3,8 @@
 # this test's own DDS domain. Trips appear in the monitor's trips.csv. kill -9
 # the monitor and start it again: no trip is lost or doubled (the agents'
 # reliable, transient-local lost/trip history fills the gap). An agent killed
-# and restarted with a state_dir numbers on. `lost-monitor report` rebuilds
+# and restarted with a state_dir numbers on, and no shared-memory port is left
+# behind. `lost-monitor report` rebuilds
 # Table I and valid SVG (xmllint). lost-ctl prints every agent's status and
 # delivers an Event; bad arguments exit 2. Every wait is bounded; every
 # process started is stopped, whatever happens.
@@ -72,6 +73,12 @@ fly_max=$(grep '^fly ' "$work/heard" | cut -d' ' -f2 | sort -n | tail -1 || true
 "$agent" --config "$work/fly.yaml" 2> "$work/fly2.log" &
 agent_pid[fly]=$!
 pids+=($!)
+# The default profile keeps off shared memory, which a kill -9 like the one
+# above leaves behind: no Fast DDS port of this domain (7400 + 250 domain +
+# 0..249) is in /dev/shm.
+shm_ports() { for p in $(seq $((7400 + 250 * domain)) $((7649 + 250 * domain))); do
+                [ -e "/dev/shm/fastrtps_port$p" ] && echo "$p"; done; true; }
+check "the team opened no shared-memory port (domain $domain)" "[ -z \"\$(shm_ports)\" ]"
 check "the state file holds fly's next trip index" "[ \$(cat '$work/state/fly.trip' 2>/dev/null || echo 0) -eq \$(( ${fly_max:--1} + 1 )) ]"
 
 # Each lost-ctl is a new participant that must discover all three within its

@@ -35,10 +35,10 @@ on 4 fastdds discovery -i 0 -l "$(host_ip 4)" -p 11811 > "$work/server.log" 2>&1
 wait_for 10 "grep -q 'Server is running' '$work/server.log'" || { echo "FAIL - the discovery server did not start"; exit 1; }
 
 netns_agents "$agent" "$work" "$team" "$domain" "$deploy" ", discovery_server: \"$server\""
-on 4 "$monitor" --domain "$domain" --team "$team" --profiles "$profiles" --participant-profile lost_participant_udp \
+on 4 "$monitor" --domain "$domain" --team "$team" --profiles "$profiles" --participant-profile lost_participant \
   --discovery-server "$server" --out "$work/out" --no-console 2> "$work/monitor.log" &
 
-ctl() { on 4 "$ctl" --domain "$domain" --team "$team" --profiles "$profiles" --participant-profile lost_participant_udp "$@"; }
+ctl() { on 4 "$ctl" --domain "$domain" --team "$team" --profiles "$profiles" --participant-profile lost_participant "$@"; }
 rc=0; ctl --wait 10s status > "$work/simple.txt" 2>&1 || rc=$?
 check "without the server (multicast dropped) lost-ctl finds no agent (exit $rc)" "[ $rc -eq 1 ]"
 check "through the server lost-ctl finds all three agents (within 60 s)" \

@@ -6,7 +6,7 @@
 #   host_ip HOST             10.77.0.HOST
 #   netns_cleanup            removes every namespace made (their veths go with them)
 #
-# The hosts use the UDP transport only (profile lost_participant_udp): shared
+# The hosts use the UDP transport only (profile lost_participant): shared
 # memory would cross namespaces on one machine. Exits 77 (ctest: skipped)
 # with a message when this machine cannot make namespaces.
 NETNS_MADE=()
@@ -72,7 +72,7 @@ name: $r
 team: $team
 domain: $domain
 driver: {kind: sim, scenario: $deploy/scenarios/office.yaml, time_scale: 20, epoch: $epoch}
-dds: {profiles: $deploy/dds/profiles.xml, participant_profile: lost_participant_udp$extra}
+dds: {profiles: $deploy/dds/profiles.xml, participant_profile: lost_participant$extra}
 log: {level: warn}
 YAML
     on "$i" "$agent" --config "$work/$r.yaml" 2> "$work/$r.log" &

@@ -28,7 +28,7 @@ netns_hosts "lost-$domain-$$" 4
 netns_agents "$agent" "$work" "$team" "$domain" "$deploy"
 epoch=$NETNS_EPOCH
 on 4 "$monitor" --domain "$domain" --team "$team" --profiles "$deploy/dds/profiles.xml" \
-  --participant-profile lost_participant_udp --out "$work/out" --no-console 2> "$work/monitor.log" &
+  --participant-profile lost_participant --out "$work/out" --no-console 2> "$work/monitor.log" &
 
 trips() { logged_trips "$work/out/trips.csv"; }
 trips_of() { grep -c "^$1," "$work/out/trips.csv" || true; }
