@@ -373,8 +373,13 @@ std::optional<Hint> Agent::read_trail(const Vec2& at, double now) {
     chase_roam_ = 0.0;
   }
   chase_roam_ = std::max(chase_roam_, (at - chasing_->at).norm());
-  if (now - chasing_->time > p.stuck_after_s || (now - chasing_->time > p.still_after_s && chase_roam_ < p.still_radius_m)) {
-    return search();   // the hints' d stopped falling: they lie where it cannot go
+  const double held = now - chasing_->time;   // the hints' d stopped falling: they lie where it cannot go
+  if (held > p.stuck_after_s) return search();
+  if (held > p.still_after_s && chase_roam_ < p.still_radius_m) {
+    // ... unless a team-mate close by holds it up: two robots meeting at a
+    // junction dance for a while, and a search then sends one the wrong way.
+    const auto mate = trail_.newest_near(at, p.meeting_radius_m, events_.size(), true);
+    if (!mate || now - *mate > p.still_after_s) return search();
   }
   return hint;
 }

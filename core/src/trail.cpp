@@ -116,7 +116,7 @@ std::optional<Hint> Trail::best_crumb_near(EventId goal, const Vec2& at, double 
   return make_hint(*best, at);
 }
 
-std::optional<double> Trail::newest_near(const Vec2& at, double radius, std::size_t event_count) const {
+std::optional<double> Trail::newest_near(const Vec2& at, double radius, std::size_t event_count, bool mates_only) const {
   const double r2 = radius * radius;
   std::optional<double> newest;
   for (EventId e = 0; e < event_count; ++e) {
@@ -130,7 +130,7 @@ std::optional<double> Trail::newest_near(const Vec2& at, double radius, std::siz
         // Crumbs in a cell are in receipt order: scan from the newest.
         for (std::size_t i = cell.crumbs.size(); i-- > cell.head;) {
           const Crumb& c = cell.crumbs[i];
-          if ((c.location - at).squaredNorm() > r2) continue;
+          if ((mates_only && c.own) || (c.location - at).squaredNorm() > r2) continue;
           if (!newest || c.t_received > *newest) newest = c.t_received;
           break;
         }

@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <functional>
 #include <numbers>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -132,7 +134,9 @@ TEST(Agent, FollowsTheHintTowardTheGoal) {
 namespace {
 // A team-mate's crumb that the Agent steers for but never reaches: its wheels
 // take it `span` metres forward along x and back, over and over (0: they do
-// not turn at all), while the crumb stays within the read radius and out of reach.
+// not turn at all), while the crumb stays within the read radius and out of
+// reach. While `in_the_way` is set, team-mate fly stands there and sends a
+// crumb every 4 s.
 struct ChaseWithoutProgress {
   OpenWorld w;
   Agent agent{w.config, 0.0};
@@ -154,9 +158,21 @@ struct ChaseWithoutProgress {
         ds = dir * 0.02;
         x += ds;
       }
-      agent.step(w.input(t, ds));
+      auto in = w.input(t, ds);
+      std::optional<TrailPacket> fly;
+      std::vector<const TrailPacket*> received;
+      if (in_the_way && t >= next_fly) {
+        fly = TrailPacket{"fly", seq++, t, {{"home", {0.0, 0.0}}}, {{"home", *in_the_way, 50.0, t}}};
+        received.push_back(&*fly);
+        in.received = received;
+        next_fly = t + 4.0;
+      }
+      agent.step(in);
     }
   }
+  std::optional<Vec2> in_the_way;
+  std::uint32_t seq = 1;
+  double next_fly = 0.0;
   double span_;
 };
 }  // namespace
@@ -185,6 +201,40 @@ TEST(Agent, SetsTheTrailAsideSoonerWhenItChasesHintsOnTheSpot) {
   EXPECT_TRUE(chase.agent.last_hint());
   chase.run_until(p.still_after_s + 1.0);
   EXPECT_FALSE(chase.agent.last_hint()) << "on the spot: the trail is set aside";
+}
+
+TEST(Agent, WaitsOutATeamMateInTheWayButNotForever) {
+  // On the spot again, but team-mate fly stands 2 m ahead: two robots meeting
+  // at a junction. The still rule waits while fly is near and for
+  // still_after_s after its last crumb; the stuck rule still ends a long wait.
+  const ReadingParams p = OpenWorld{}.config.reading;
+  ASSERT_LT(2.0, p.meeting_radius_m);
+  {
+    ChaseWithoutProgress chase(0.0);
+    chase.in_the_way = Vec2{2.0, 0.0};
+    chase.run_until(p.still_after_s + 5.0);
+    EXPECT_TRUE(chase.agent.last_hint()) << "fly in the way: the still rule waits";
+    chase.run_until(p.stuck_after_s - 1.0);
+    EXPECT_TRUE(chase.agent.last_hint());
+    chase.run_until(p.stuck_after_s + 1.0);
+    EXPECT_FALSE(chase.agent.last_hint()) << "stuck for stuck_after_s: the trail is set aside all the same";
+  }
+  {
+    ChaseWithoutProgress chase(0.0);
+    chase.in_the_way = Vec2{2.0, 0.0};
+    chase.run_until(10.0);   // fly's crumbs come at t = 0.2, 4.2 and 8.2
+    chase.in_the_way.reset();
+    chase.run_until(8.2 + p.still_after_s - 1.0);
+    EXPECT_TRUE(chase.agent.last_hint());
+    chase.run_until(8.2 + p.still_after_s + 1.0);
+    EXPECT_FALSE(chase.agent.last_hint()) << "fly has gone: the still rule sets the trail aside";
+  }
+  {
+    ChaseWithoutProgress chase(0.0);
+    chase.in_the_way = Vec2{p.meeting_radius_m + 1.0, 0.0};   // fly is busy elsewhere
+    chase.run_until(p.still_after_s + 1.0);
+    EXPECT_FALSE(chase.agent.last_hint());
+  }
 }
 
 namespace {

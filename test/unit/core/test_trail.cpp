@@ -77,6 +77,18 @@ TEST(TrailReading, Figure2SteersToLowestDistanceNotNearest) {
   EXPECT_NEAR(hint->distance, std::sqrt(2.0), 1e-12);
 }
 
+TEST(TrailNewestNear, CanLeaveOutTheRobotsOwnCrumbs) {
+  Trail trail(1.5, 240.0, 1000);
+  trail.add_crumb(crumb(A, {0.5, 0.0}, 5.0, 10.0));    // a team-mate's
+  Crumb own = crumb(B, {0.0, 0.5}, 3.0, 30.0);          // this robot's, newer
+  own.own = true;
+  trail.add_crumb(own);
+  trail.add_crumb(crumb(A, {4.0, 0.0}, 1.0, 40.0));    // a team-mate's, out of reach
+  EXPECT_EQ(trail.newest_near({0.0, 0.0}, 1.0, 2), 30.0);
+  EXPECT_EQ(trail.newest_near({0.0, 0.0}, 1.0, 2, true), 10.0);
+  EXPECT_FALSE(trail.newest_near({0.0, 3.0}, 1.0, 2, true));
+}
+
 TEST(TrailReading, NoCrumbWithinRadiusIsNoInformation) {
   Trail trail(1.5, 240.0, 1000);
   trail.add_crumb(crumb(A, {5.0, 5.0}, 1.0));

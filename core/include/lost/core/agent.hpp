@@ -102,6 +102,8 @@ struct ReadingParams {
   double stuck_after_s = 60.0;      // s of steering for hints whose d does not fall: search
   double still_after_s = 20.0;      // ... or this long without getting still_radius_m away
   double still_radius_m = 1.5;
+  double meeting_radius_m = 3.5;    // a team-mate's crumb this near, received within the last
+                                    // still_after_s: a meeting, which the still rule waits out
 };
 
 struct AgentConfig {

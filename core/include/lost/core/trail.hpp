@@ -67,8 +67,10 @@ class Trail {
   // and benchmarked against.
   std::optional<Hint> best_crumb_near_linear(EventId goal, const Vec2& at, double radius) const;
 
-  // The newest receipt time among crumbs of any Event within `radius` of `at`.
-  std::optional<double> newest_near(const Vec2& at, double radius, std::size_t event_count) const;
+  // The newest receipt time among crumbs of any Event within `radius` of `at`;
+  // with mates_only, among team-mates' crumbs alone (not this robot's own).
+  std::optional<double> newest_near(const Vec2& at, double radius, std::size_t event_count,
+                                    bool mates_only = false) const;
 
   // Moves every crumb through `t` (the Places stay: they are the anchors).
   // Receipt order, and so decay, is kept.
