@@ -1,7 +1,8 @@
-// Trail query (II-D) and merge (II-A.5) cost against trail size, indexed
-// against a linear scan. Crumbs are spread at a constant density (2.5 per m^2,
-// two Events: a busy corridor) over a square that grows with their number, so
-// the figures show cost against trail size, not against crowding.
+// Trail query (II-D), nearest crumb (the explorer's) and merge (II-A.5) cost
+// against trail size, the query indexed against a linear scan. Crumbs are
+// spread at a constant density (2.5 per m^2, two Events: a busy corridor) over
+// a square that grows with their number, so the figures show cost against
+// trail size, not against crowding.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -40,6 +41,20 @@ void BM_Query(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
+// The explorer's question: where does the trail to an Event come nearest?
+// One pass over the cells, pruned by the best so far.
+void BM_Nearest(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const Trail trail = make_trail(n);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> pos(-half_side(n), half_side(n));
+  for (auto _ : state) {
+    auto where = trail.nearest_crumb(0, Vec2{pos(rng), pos(rng)});
+    benchmark::DoNotOptimize(where);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
 void BM_Merge(benchmark::State& state) {
   Trail trail = make_trail(static_cast<std::size_t>(state.range(0)));
   EventSet events({"home", "source"});
@@ -58,6 +73,7 @@ void BM_Merge(benchmark::State& state) {
 
 BENCHMARK(BM_Query<true>)->Name("query/indexed")->RangeMultiplier(10)->Range(1'000, 1'000'000);
 BENCHMARK(BM_Query<false>)->Name("query/linear")->RangeMultiplier(10)->Range(1'000, 1'000'000);
+BENCHMARK(BM_Nearest)->Name("nearest/cells")->RangeMultiplier(10)->Range(1'000, 1'000'000);
 BENCHMARK(BM_Merge)->Name("merge/indexed")->RangeMultiplier(10)->Range(1'000, 1'000'000);
 
 BENCHMARK_MAIN();

@@ -430,6 +430,12 @@ StepOutput Agent::step(const StepInput& in) {
       team_goal_at_ = now;
     }
     goal_estimate_ = team_goal_;
+  } else if (config_.lost.explore_to_team_trail) {
+    if (now - team_goal_at_ >= config_.lost.crumb_period_s) {   // the Trail changes no faster than its crumbs
+      team_goal_ = trail_.nearest_crumb(task_.goal(), pose.position);
+      team_goal_at_ = now;
+    }
+    goal_estimate_ = team_goal_;
   }
   if (goal_estimate_ && (*goal_estimate_ - pose.position).norm() > 1e-6) {
     const Vec2 to_goal = *goal_estimate_ - pose.position;

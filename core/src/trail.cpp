@@ -57,6 +57,7 @@ void Trail::add_crumb(Crumb c) {
   last_received_ = c.t_received;
   const CellKey key = key_of(c.event, c.location);
   Cell& cell = cells_[key];
+  if (cell.crumbs.size() == cell.head) ++cells_of_event_[c.event];   // a new cell (an emptied one is erased)
   cell.crumbs.push_back(c);
   fifo_.push_back(FifoEntry{key, cell.base + cell.crumbs.size() - 1});
   while (fifo_.size() > max_crumbs_) pop_oldest();
@@ -69,6 +70,7 @@ void Trail::pop_oldest() {
   Cell& cell = it->second;
   ++cell.head;   // the globally oldest crumb is the oldest of its cell
   if (cell.head == cell.crumbs.size()) {
+    if (--cells_of_event_[oldest.key.event] == 0) cells_of_event_.erase(oldest.key.event);
     cells_.erase(it);
   } else if (cell.head >= 64 && cell.head * 2 >= cell.crumbs.size()) {
     // Compact; FIFO entries hold sequence numbers, so they stay valid.
@@ -137,6 +139,49 @@ std::optional<double> Trail::newest_near(const Vec2& at, double radius, std::siz
       }
   }
   return newest;
+}
+
+std::optional<Vec2> Trail::nearest_crumb(EventId e, const Vec2& at) const {
+  // Rings of cells outward from `at`'s cell, until a ring lies farther than
+  // the best so far; a sparse trail, whose rings would cost more lookups
+  // than it has cells of `e`, gets one pass over its cells instead.
+  const auto count = cells_of_event_.find(e);
+  if (count == cells_of_event_.end()) return std::nullopt;
+  const Crumb* best = nullptr;
+  double best_d2 = 0.0;
+  const auto consider = [&](const Cell& cell) {
+    for (std::size_t i = cell.head; i < cell.crumbs.size(); ++i) {
+      const Crumb& c = cell.crumbs[i];
+      const double d2 = (c.location - at).squaredNorm();
+      if (!best || std::tie(d2, c.t_received, c.location.x(), c.location.y()) <
+                       std::tie(best_d2, best->t_received, best->location.x(), best->location.y())) {
+        best = &c;
+        best_d2 = d2;
+      }
+    }
+  };
+  const CellKey centre = key_of(e, at);
+  std::size_t lookups = 0;
+  for (std::int64_t ring = 0; lookups <= count->second; ++ring) {
+    const double inner = static_cast<double>(ring - 1) * cell_m_;   // no cell of this ring is nearer
+    if (best && ring >= 1 && inner * inner > best_d2) return best->location;
+    for (std::int64_t ix = centre.ix - ring; ix <= centre.ix + ring; ++ix) {
+      const bool edge = ix == centre.ix - ring || ix == centre.ix + ring;
+      for (std::int64_t iy = centre.iy - ring; iy <= centre.iy + ring; iy += edge || ring == 0 ? 1 : 2 * ring) {
+        ++lookups;
+        if (auto it = cells_.find(CellKey{ix, iy, e}); it != cells_.end()) consider(it->second);
+      }
+    }
+  }
+  for (const auto& [key, cell] : cells_) {
+    if (key.event != e) continue;
+    const double x0 = static_cast<double>(key.ix) * cell_m_, y0 = static_cast<double>(key.iy) * cell_m_;
+    const double dx = std::max({x0 - at.x(), 0.0, at.x() - x0 - cell_m_});
+    const double dy = std::max({y0 - at.y(), 0.0, at.y() - y0 - cell_m_});
+    if (!best || dx * dx + dy * dy <= best_d2) consider(cell);
+  }
+  if (!best) return std::nullopt;
+  return best->location;
 }
 
 void Trail::transform_all(const Similarity2& t) {

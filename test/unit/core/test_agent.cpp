@@ -467,11 +467,55 @@ TEST(Agent, BeforeItHasBeenThereTheGoalIsWhereTeamMatesSayThroughACommonPlace) {
   careful.step(again);
   EXPECT_FALSE(careful.goal_estimate().has_value());
 
-  // Off (the default): no word from the team.
+  // Off (the default): no word from the team (and its crumbs here are all for home).
   OpenWorld off;
   Agent own_only(off.config, 0.0);
   StepInput third = off.input(0.1, 0.0);
   third.received = received;
   own_only.step(third);
   EXPECT_FALSE(own_only.goal_estimate().has_value());
+}
+
+TEST(Agent, BeforeItHasBeenThereTheExplorerHeadsForTheTeamsTrailToTheGoal) {
+  // A team-mate whose home is at (5, 5) in its frame has laid a trail from
+  // source; through home (optimistic, one common Place: translation) its
+  // crumbs lie at (6, 8) and (12, 9) in this robot's frame. The explorer
+  // heads for the nearer, not for the nearer crumb of another Event, and
+  // not for the trail's far end.
+  const std::vector<NamedPlace> places{{"home", {5.0, 5.0}}, {"source", {25.0, 5.0}}};
+  const TrailPacket packet{"bug", 1, 0.1, places,
+                           {{"source", {11.0, 13.0}, 30.0, 0.1}, {"source", {17.0, 14.0}, 10.0, 0.1},
+                            {"home", {6.0, 6.0}, 5.0, 0.1}}};
+  const std::vector<const TrailPacket*> received{&packet};
+  const auto estimate_after = [&](const OpenWorld& w) {
+    Agent agent(w.config, 0.0);
+    StepInput in = w.input(0.1, 0.0);
+    in.received = received;
+    agent.step(in);
+    return agent.goal_estimate();
+  };
+  OpenWorld on;
+  const auto estimate = estimate_after(on);
+  ASSERT_TRUE(estimate.has_value());
+  EXPECT_NEAR((*estimate - Vec2{6.0, 8.0}).norm(), 0.0, 1e-9);
+
+  OpenWorld off;
+  off.config.lost.explore_to_team_trail = false;
+  EXPECT_FALSE(estimate_after(off).has_value());
+
+  OpenWorld pessimistic;   // one common Place combines nothing: no trail to head for
+  pessimistic.config.lost.policy = MergePolicy::pessimistic;
+  EXPECT_FALSE(estimate_after(pessimistic).has_value());
+
+  // Once at source, the next goal is home, and its own Place for home comes first.
+  Agent agent(on.config, 0.0);
+  StepInput first = on.input(0.1, 0.0);
+  first.received = received;
+  agent.step(first);
+  StepInput arrived = on.input(0.2, 0.0);
+  const std::vector<std::string> at_source{"source"};
+  arrived.events = at_source;
+  agent.step(arrived);
+  ASSERT_TRUE(agent.goal_estimate().has_value());
+  EXPECT_NEAR(agent.goal_estimate()->norm(), 0.0, 1e-9);
 }

@@ -89,6 +89,38 @@ TEST(TrailNewestNear, CanLeaveOutTheRobotsOwnCrumbs) {
   EXPECT_FALSE(trail.newest_near({0.0, 3.0}, 1.0, 2, true));
 }
 
+TEST(TrailNearestCrumb, IsTheClosestOfItsEventAtAnyDistanceAsAScanFindsIt) {
+  Trail trail(1.5, 240.0, 100'000);
+  EXPECT_FALSE(trail.nearest_crumb(A, {0.0, 0.0}));
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> coord(-60.0, 60.0);
+  for (int i = 0; i < 3000; ++i)
+    trail.add_crumb(crumb(i % 3 == 0 ? B : A, {coord(rng), coord(rng)}, 1.0, static_cast<double>(i) * 0.1));
+  trail.decay(270.0);   // the oldest tenth (received before 30 s) is gone and must not be found
+  for (int q = 0; q < 200; ++q) {
+    const Vec2 at{coord(rng) * 1.5, coord(rng) * 1.5};   // some queries lie outside the crumbs' square
+    for (const EventId e : {A, B}) {
+      std::optional<Vec2> scan;
+      trail.for_each_crumb([&](const Crumb& c) {
+        if (c.event == e && (!scan || (c.location - at).squaredNorm() < (*scan - at).squaredNorm())) scan = c.location;
+      });
+      const auto found = trail.nearest_crumb(e, at);
+      ASSERT_TRUE(found && scan);
+      EXPECT_EQ(*found, *scan) << "query (" << at.x() << ", " << at.y() << "), event " << e;
+    }
+  }
+  EXPECT_FALSE(trail.nearest_crumb(2, {0.0, 0.0}));   // an Event with no crumbs
+
+  // A sparse trail: two crumbs 500 m apart, asked from near one and from far from both.
+  Trail sparse(1.5, 240.0, 10);
+  sparse.add_crumb(crumb(A, {0.0, 0.0}, 1.0));
+  sparse.add_crumb(crumb(A, {500.0, 0.0}, 1.0));
+  sparse.add_crumb(crumb(B, {1.0, 0.0}, 1.0));
+  EXPECT_EQ(sparse.nearest_crumb(A, {2.0, 1.0}), Vec2(0.0, 0.0));
+  EXPECT_EQ(sparse.nearest_crumb(A, {260.0, 300.0}), Vec2(500.0, 0.0));
+  EXPECT_EQ(sparse.nearest_crumb(B, {499.0, 0.0}), Vec2(1.0, 0.0));
+}
+
 TEST(TrailReading, NoCrumbWithinRadiusIsNoInformation) {
   Trail trail(1.5, 240.0, 1000);
   trail.add_crumb(crumb(A, {5.0, 5.0}, 1.0));

@@ -54,8 +54,14 @@
 // Policy none (the earlier system) corrects nothing of its own frame.
 //
 // The explorer's goal (ControlInput::goal_heading): the robot's own Place for
-// its goal; or, with LostParams::explore_by_team_goal, before it has one, the
-// team-mates' Place for it through a Place both know (goal_estimate()).
+// its goal; or, before it has one, with LostParams::explore_by_team_goal the
+// team-mates' Place for it through a Place both know, and otherwise
+// (explore_to_team_trail) the nearest crumb of the team's trail to it
+// (goal_estimate()). Until it has been at its goal, a robot meets the trail
+// only where its random search crosses it: seed 5's Fly reached source at
+// 2251 s, Bug having laid a trail from there at 318 s. Heading for the
+// trail's nearest crumb brings the robot within r of it, and the trail
+// leads on (with it, Fly is there at 598 s).
 //
 // Reading with progress: II-D's lowest-d crumb within r can be one the robot
 // has already passed, where the trail ends (decayed) or turns away; steering
@@ -230,7 +236,7 @@ class Agent {
     bool knows_frame() const { return looped && places.size() >= 2; }
   };
   std::map<std::string, TeamMate> team_;   // until the first drift estimate: each sender heard
-  std::optional<Vec2> team_goal_;      // team_goal(), as of team_goal_at_
+  std::optional<Vec2> team_goal_;      // team_goal() or the trail's nearest crumb, as of team_goal_at_
   std::optional<Vec2> goal_estimate_;
   double team_goal_at_ = -1e300;
   PathHistory path_{4.0, 3600};        // 4 h of the path, a keyframe per crumb period

@@ -67,6 +67,10 @@ class Trail {
   // and benchmarked against.
   std::optional<Hint> best_crumb_near_linear(EventId goal, const Vec2& at, double radius) const;
 
+  // The location of the crumb of Event `e` nearest `at`, at any distance (ties
+  // break by age, then by position): where a trail to `e` comes closest.
+  std::optional<Vec2> nearest_crumb(EventId e, const Vec2& at) const;
+
   // The newest receipt time among crumbs of any Event within `radius` of `at`;
   // with mates_only, among team-mates' crumbs alone (not this robot's own).
   std::optional<double> newest_near(const Vec2& at, double radius, std::size_t event_count,
@@ -114,6 +118,7 @@ class Trail {
   double last_received_ = -1e300;
   std::vector<Place> places_;
   std::unordered_map<CellKey, Cell, CellKeyHash> cells_;
+  std::unordered_map<EventId, std::size_t> cells_of_event_;   // how many of cells_ hold each Event
   std::deque<FifoEntry> fifo_;
 };
 
@@ -123,6 +128,7 @@ void Trail::move_all(F&& where) {
   all.reserve(fifo_.size());
   for_each_crumb([&](const Crumb& c) { all.push_back(c); });
   cells_.clear();
+  cells_of_event_.clear();
   fifo_.clear();
   last_received_ = -1e300;   // re-added in the same receipt order
   for (Crumb& c : all) {
