@@ -42,11 +42,19 @@ void BM_Query(benchmark::State& state) {
 }
 
 // The explorer's question: where does the trail to an Event come nearest?
-// One pass over the cells, pruned by the best so far.
+// Rings of cells outward; when the Event has few cells (Sparse: 16 crumbs of
+// it among N of the other, a trail to a goal only just found), one pass over
+// every cell instead.
+template <bool Sparse>
 void BM_Nearest(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  const Trail trail = make_trail(n);
+  Trail trail = Sparse ? Trail(1.5, 1e9, n + 1) : make_trail(n);
   std::mt19937 rng(3);
+  if (Sparse) {
+    std::uniform_real_distribution<double> spread(-half_side(n), half_side(n));
+    for (std::size_t i = 0; i < n; ++i)
+      trail.add_crumb(Crumb{static_cast<EventId>(i < 16 ? 0 : 1), {spread(rng), spread(rng)}, 1.0, 0.0, 0.0});
+  }
   std::uniform_real_distribution<double> pos(-half_side(n), half_side(n));
   for (auto _ : state) {
     auto where = trail.nearest_crumb(0, Vec2{pos(rng), pos(rng)});
@@ -73,7 +81,8 @@ void BM_Merge(benchmark::State& state) {
 
 BENCHMARK(BM_Query<true>)->Name("query/indexed")->RangeMultiplier(10)->Range(1'000, 1'000'000);
 BENCHMARK(BM_Query<false>)->Name("query/linear")->RangeMultiplier(10)->Range(1'000, 1'000'000);
-BENCHMARK(BM_Nearest)->Name("nearest/cells")->RangeMultiplier(10)->Range(1'000, 1'000'000);
+BENCHMARK(BM_Nearest<false>)->Name("nearest/rings")->RangeMultiplier(10)->Range(1'000, 1'000'000);
+BENCHMARK(BM_Nearest<true>)->Name("nearest/sparse_goal")->RangeMultiplier(10)->Range(1'000, 1'000'000);
 BENCHMARK(BM_Merge)->Name("merge/indexed")->RangeMultiplier(10)->Range(1'000, 1'000'000);
 
 BENCHMARK_MAIN();

@@ -57,7 +57,11 @@ void Trail::add_crumb(Crumb c) {
   last_received_ = c.t_received;
   const CellKey key = key_of(c.event, c.location);
   Cell& cell = cells_[key];
-  if (cell.crumbs.size() == cell.head) ++cells_of_event_[c.event];   // a new cell (an emptied one is erased)
+  if (cell.crumbs.size() == cell.head) {   // a new cell (an emptied one is erased)
+    auto& keys = keys_of_event_[c.event];
+    cell.slot = keys.size();
+    keys.push_back(key);
+  }
   cell.crumbs.push_back(c);
   fifo_.push_back(FifoEntry{key, cell.base + cell.crumbs.size() - 1});
   while (fifo_.size() > max_crumbs_) pop_oldest();
@@ -70,7 +74,14 @@ void Trail::pop_oldest() {
   Cell& cell = it->second;
   ++cell.head;   // the globally oldest crumb is the oldest of its cell
   if (cell.head == cell.crumbs.size()) {
-    if (--cells_of_event_[oldest.key.event] == 0) cells_of_event_.erase(oldest.key.event);
+    auto keys = keys_of_event_.find(oldest.key.event);
+    const CellKey last = keys->second.back();   // takes the erased cell's slot
+    if (!(last == oldest.key)) {
+      keys->second[cell.slot] = last;
+      cells_.at(last).slot = cell.slot;
+    }
+    keys->second.pop_back();
+    if (keys->second.empty()) keys_of_event_.erase(keys);
     cells_.erase(it);
   } else if (cell.head >= 64 && cell.head * 2 >= cell.crumbs.size()) {
     // Compact; FIFO entries hold sequence numbers, so they stay valid.
@@ -144,9 +155,9 @@ std::optional<double> Trail::newest_near(const Vec2& at, double radius, std::siz
 std::optional<Vec2> Trail::nearest_crumb(EventId e, const Vec2& at) const {
   // Rings of cells outward from `at`'s cell, until a ring lies farther than
   // the best so far; a sparse trail, whose rings would cost more lookups
-  // than it has cells of `e`, gets one pass over its cells instead.
-  const auto count = cells_of_event_.find(e);
-  if (count == cells_of_event_.end()) return std::nullopt;
+  // than it has cells of `e`, gets one pass over those cells instead.
+  const auto keys = keys_of_event_.find(e);
+  if (keys == keys_of_event_.end()) return std::nullopt;
   const Crumb* best = nullptr;
   double best_d2 = 0.0;
   const auto consider = [&](const Cell& cell) {
@@ -162,7 +173,7 @@ std::optional<Vec2> Trail::nearest_crumb(EventId e, const Vec2& at) const {
   };
   const CellKey centre = key_of(e, at);
   std::size_t lookups = 0;
-  for (std::int64_t ring = 0; lookups <= count->second; ++ring) {
+  for (std::int64_t ring = 0; lookups <= keys->second.size(); ++ring) {
     const double inner = static_cast<double>(ring - 1) * cell_m_;   // no cell of this ring is nearer
     if (best && ring >= 1 && inner * inner > best_d2) return best->location;
     for (std::int64_t ix = centre.ix - ring; ix <= centre.ix + ring; ++ix) {
@@ -173,12 +184,11 @@ std::optional<Vec2> Trail::nearest_crumb(EventId e, const Vec2& at) const {
       }
     }
   }
-  for (const auto& [key, cell] : cells_) {
-    if (key.event != e) continue;
+  for (const CellKey& key : keys->second) {
     const double x0 = static_cast<double>(key.ix) * cell_m_, y0 = static_cast<double>(key.iy) * cell_m_;
     const double dx = std::max({x0 - at.x(), 0.0, at.x() - x0 - cell_m_});
     const double dy = std::max({y0 - at.y(), 0.0, at.y() - y0 - cell_m_});
-    if (!best || dx * dx + dy * dy <= best_d2) consider(cell);
+    if (!best || dx * dx + dy * dy <= best_d2) consider(cells_.at(key));
   }
   if (!best) return std::nullopt;
   return best->location;

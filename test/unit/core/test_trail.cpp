@@ -111,6 +111,21 @@ TEST(TrailNearestCrumb, IsTheClosestOfItsEventAtAnyDistanceAsAScanFindsIt) {
   }
   EXPECT_FALSE(trail.nearest_crumb(2, {0.0, 0.0}));   // an Event with no crumbs
 
+  // A bounded trail that keeps dropping its oldest crumbs, cells and all.
+  Trail bounded(1.5, 1e9, 300);
+  for (int i = 0; i < 5000; ++i) {
+    bounded.add_crumb(crumb(i % 7 == 0 ? B : A, {coord(rng) * 0.2, coord(rng) * 0.2}, 1.0, static_cast<double>(i)));
+    if (i % 97 != 0) continue;
+    const Vec2 at{coord(rng) * 0.3, coord(rng) * 0.3};
+    for (const EventId e : {A, B}) {
+      std::optional<Vec2> scan;
+      bounded.for_each_crumb([&](const Crumb& c) {
+        if (c.event == e && (!scan || (c.location - at).squaredNorm() < (*scan - at).squaredNorm())) scan = c.location;
+      });
+      EXPECT_EQ(bounded.nearest_crumb(e, at), scan) << "after " << i + 1 << " crumbs, event " << e;
+    }
+  }
+
   // A sparse trail: two crumbs 500 m apart, asked from near one and from far from both.
   Trail sparse(1.5, 240.0, 10);
   sparse.add_crumb(crumb(A, {0.0, 0.0}, 1.0));

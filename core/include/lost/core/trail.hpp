@@ -102,6 +102,7 @@ class Trail {
     std::vector<Crumb> crumbs;
     std::size_t head = 0;       // crumbs before head have decayed
     std::size_t base = 0;       // how many crumbs compaction has erased from the front
+    std::size_t slot = 0;       // its place in keys_of_event_
     const Crumb& at(std::size_t seq) const { return crumbs[seq - base]; }
   };
   struct FifoEntry {
@@ -118,7 +119,7 @@ class Trail {
   double last_received_ = -1e300;
   std::vector<Place> places_;
   std::unordered_map<CellKey, Cell, CellKeyHash> cells_;
-  std::unordered_map<EventId, std::size_t> cells_of_event_;   // how many of cells_ hold each Event
+  std::unordered_map<EventId, std::vector<CellKey>> keys_of_event_;   // every cell of cells_, by Event
   std::deque<FifoEntry> fifo_;
 };
 
@@ -128,7 +129,7 @@ void Trail::move_all(F&& where) {
   all.reserve(fifo_.size());
   for_each_crumb([&](const Crumb& c) { all.push_back(c); });
   cells_.clear();
-  cells_of_event_.clear();
+  keys_of_event_.clear();
   fifo_.clear();
   last_received_ = -1e300;   // re-added in the same receipt order
   for (Crumb& c : all) {
