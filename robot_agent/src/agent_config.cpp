@@ -34,6 +34,43 @@ double number(const YAML::Node& node, const char* key, const std::string& where,
   return v;
 }
 
+// A whole number in [lo, hi], read as a number first so that 2.5 or -1 is an
+// error that names the key rather than a wrapped or truncated count.
+std::size_t count(const YAML::Node& node, const char* key, const std::string& where, std::size_t fallback,
+                  std::size_t lo, std::size_t hi) {
+  const double v = number(node, key, where, static_cast<double>(fallback), static_cast<double>(lo),
+                          static_cast<double>(hi));
+  if (v != std::floor(v)) throw KeyError{where + "." + key, "must be a whole number"};
+  return static_cast<std::size_t>(v);
+}
+
+core::LostParams lost_params(const YAML::Node& l) {
+  core::LostParams p;
+  only_keys(l, "lost", {"crumb_period_s", "decay_s", "read_radius_m", "min_move_m", "crumb_per_event", "policy",
+                        "reanchor", "calibrate_drift", "recalibrate_path", "place_mean_visits", "drift_from_team",
+                        "explore_by_team_goal", "explore_to_team_trail", "max_drift_deg_per_min",
+                        "max_trail_crumbs"});
+  p.crumb_period_s = number(l, "crumb_period_s", "lost", p.crumb_period_s, 0.1, 3600);
+  p.decay_s = number(l, "decay_s", "lost", p.decay_s, 1, 86400);
+  p.read_radius_m = number(l, "read_radius_m", "lost", p.read_radius_m, 0.1, 100);
+  p.min_move_m = number(l, "min_move_m", "lost", p.min_move_m, 0, 100);
+  p.crumb_per_event = get<bool>(l, "crumb_per_event", "lost", p.crumb_per_event);
+  const auto policy = get<std::string>(l, "policy", "lost", "optimistic");
+  const auto parsed = core::merge_policy_from_string(policy);
+  if (!parsed) throw KeyError{"lost.policy", "'" + policy + "' is not optimistic, pessimistic or none"};
+  p.policy = *parsed;
+  p.reanchor = get<bool>(l, "reanchor", "lost", p.reanchor);
+  p.calibrate_drift = get<bool>(l, "calibrate_drift", "lost", p.calibrate_drift);
+  p.recalibrate_path = get<bool>(l, "recalibrate_path", "lost", p.recalibrate_path);
+  p.place_mean_visits = count(l, "place_mean_visits", "lost", p.place_mean_visits, 1, 1000);
+  p.drift_from_team = get<bool>(l, "drift_from_team", "lost", p.drift_from_team);
+  p.explore_by_team_goal = get<bool>(l, "explore_by_team_goal", "lost", p.explore_by_team_goal);
+  p.explore_to_team_trail = get<bool>(l, "explore_to_team_trail", "lost", p.explore_to_team_trail);
+  p.max_drift_deg_per_min = number(l, "max_drift_deg_per_min", "lost", p.max_drift_deg_per_min, 0.01, 360);
+  p.max_trail_crumbs = count(l, "max_trail_crumbs", "lost", p.max_trail_crumbs, 1000, 100'000'000);
+  return p;
+}
+
 std::filesystem::path relative_to(const std::filesystem::path& file, const std::string& p) {
   std::filesystem::path path(p);
   return path.is_relative() ? file.parent_path() / path : path;
@@ -78,18 +115,7 @@ core::Expected<AgentFileConfig, sim::FileError> load_agent_config(const std::fil
       c.epoch = number(d, "epoch", "driver", 0.0, 0.0, 1e11);
     }
     if (c.driver_kind == "sim" && c.scenario.empty()) throw KeyError{"driver.scenario", "missing (the sim driver needs a scenario)"};
-    if (const YAML::Node l = doc["lost"]) {
-      only_keys(l, "lost", {"crumb_period_s", "decay_s", "read_radius_m", "policy", "reanchor", "calibrate_drift"});
-      c.lost.crumb_period_s = number(l, "crumb_period_s", "lost", c.lost.crumb_period_s, 0.1, 3600);
-      c.lost.decay_s = number(l, "decay_s", "lost", c.lost.decay_s, 1, 86400);
-      c.lost.read_radius_m = number(l, "read_radius_m", "lost", c.lost.read_radius_m, 0.1, 100);
-      const auto policy = get<std::string>(l, "policy", "lost", "optimistic");
-      const auto parsed = core::merge_policy_from_string(policy);
-      if (!parsed) throw KeyError{"lost.policy", "'" + policy + "' is not optimistic, pessimistic or none"};
-      c.lost.policy = *parsed;
-      c.lost.reanchor = get<bool>(l, "reanchor", "lost", c.lost.reanchor);
-      c.lost.calibrate_drift = get<bool>(l, "calibrate_drift", "lost", c.lost.calibrate_drift);
-    }
+    if (const YAML::Node l = doc["lost"]) c.lost = lost_params(l);
     if (const YAML::Node d = doc["dds"]) {
       only_keys(d, "dds", {"profiles", "participant_profile", "discovery_server"});
       if (d["profiles"]) c.profiles = relative_to(path, get<std::string>(d, "profiles", "dds", ""));

@@ -43,6 +43,44 @@ TEST(AgentConfigFile, LoadsEveryKeyResolvingPathsAgainstTheFile) {
   EXPECT_EQ(c->log_level, "warn");
 }
 
+TEST(AgentConfigFile, ReadsEveryLostParameterAndLeavesTheRestAtTheirDefaults) {
+  ConfigFile all(
+      "name: bug\ndriver: {scenario: s.yaml}\n"
+      "lost: {crumb_period_s: 2, decay_s: 600, read_radius_m: 2.5, min_move_m: 0.5, crumb_per_event: true,\n"
+      "       policy: none, reanchor: false, calibrate_drift: false, recalibrate_path: false,\n"
+      "       place_mean_visits: 1, drift_from_team: false, explore_by_team_goal: true,\n"
+      "       explore_to_team_trail: false, max_drift_deg_per_min: 5, max_trail_crumbs: 5000}\n");
+  auto c = load_agent_config(all.path);
+  ASSERT_TRUE(c) << c.error().code.what();
+  const lost::core::LostParams& l = c->lost;
+  EXPECT_DOUBLE_EQ(l.crumb_period_s, 2.0);
+  EXPECT_DOUBLE_EQ(l.decay_s, 600.0);
+  EXPECT_DOUBLE_EQ(l.read_radius_m, 2.5);
+  EXPECT_DOUBLE_EQ(l.min_move_m, 0.5);
+  EXPECT_TRUE(l.crumb_per_event);
+  EXPECT_EQ(l.policy, lost::core::MergePolicy::none);
+  EXPECT_FALSE(l.reanchor);
+  EXPECT_FALSE(l.calibrate_drift);
+  EXPECT_FALSE(l.recalibrate_path);
+  EXPECT_EQ(l.place_mean_visits, 1u);
+  EXPECT_FALSE(l.drift_from_team);
+  EXPECT_TRUE(l.explore_by_team_goal);
+  EXPECT_FALSE(l.explore_to_team_trail);
+  EXPECT_DOUBLE_EQ(l.max_drift_deg_per_min, 5.0);
+  EXPECT_EQ(l.max_trail_crumbs, 5000u);
+
+  ConfigFile one("name: bug\ndriver: {scenario: s.yaml}\nlost: {explore_to_team_trail: false}\n");
+  auto d = load_agent_config(one.path);
+  ASSERT_TRUE(d) << d.error().code.what();
+  const lost::core::LostParams defaults;
+  EXPECT_FALSE(d->lost.explore_to_team_trail);
+  EXPECT_EQ(d->lost.place_mean_visits, defaults.place_mean_visits);
+  EXPECT_EQ(d->lost.max_trail_crumbs, defaults.max_trail_crumbs);
+  EXPECT_DOUBLE_EQ(d->lost.min_move_m, defaults.min_move_m);
+  EXPECT_EQ(d->lost.policy, defaults.policy);
+  EXPECT_TRUE(d->lost.drift_from_team);
+}
+
 TEST(AgentConfigFile, FlagsOverrideTheFile) {
   ConfigFile f(kGood);
   auto c = load_agent_config(f.path, Overrides{std::string("ant"), 9, std::string("debug")});
@@ -78,7 +116,17 @@ INSTANTIATE_TEST_SUITE_P(
                       BadConfig{"bad_scale", "name: a\ndriver: {scenario: s.yaml, time_scale: 0}\n", "driver.time_scale"},
                       BadConfig{"bad_kind", "name: a\ndriver: {kind: ros, scenario: s.yaml}\n", "driver.kind"},
                       BadConfig{"no_scenario", "name: a\n", "driver.scenario"},
-                      BadConfig{"text_decay", "name: a\ndriver: {scenario: s.yaml}\nlost: {decay_s: long}\n", "lost.decay_s"}),
+                      BadConfig{"text_decay", "name: a\ndriver: {scenario: s.yaml}\nlost: {decay_s: long}\n", "lost.decay_s"},
+                      BadConfig{"fractional_visits", "name: a\ndriver: {scenario: s.yaml}\nlost: {place_mean_visits: 2.5}\n",
+                                "lost.place_mean_visits"},
+                      BadConfig{"no_visits", "name: a\ndriver: {scenario: s.yaml}\nlost: {place_mean_visits: 0}\n",
+                                "lost.place_mean_visits"},
+                      BadConfig{"negative_bound", "name: a\ndriver: {scenario: s.yaml}\nlost: {max_trail_crumbs: -1}\n",
+                                "lost.max_trail_crumbs"},
+                      BadConfig{"word_for_bool", "name: a\ndriver: {scenario: s.yaml}\nlost: {explore_to_team_trail: maybe}\n",
+                                "lost.explore_to_team_trail"},
+                      BadConfig{"zero_drift_bound", "name: a\ndriver: {scenario: s.yaml}\nlost: {max_drift_deg_per_min: 0}\n",
+                                "lost.max_drift_deg_per_min"}),
     [](const ::testing::TestParamInfo<BadConfig>& param_info) { return std::string(param_info.param.name); });
 
 TEST(SenderThrottle, AdmitsABurstThenTheRatePerSender) {

@@ -13,8 +13,22 @@
 //     robot: NAME                sim: which robot of the scenario this body is (default: name)
 //     time_scale: 1.0            sim: robot time runs this many times faster than wall time (0.01-1000)
 //     epoch: 0                   sim: shared wall-clock epoch (s since 1970) of the team's clock; 0 = now
-//   lost: {crumb_period_s: 4, decay_s: 240, read_radius_m: 1.5, policy: optimistic,
-//          reanchor: true, calibrate_drift: true}
+//   lost:                        core::LostParams (core/params.hpp says what each does)
+//     crumb_period_s: 4          S, 0.1-3600
+//     decay_s: 240               a, 1-86400
+//     read_radius_m: 1.5         r, 0.1-100
+//     min_move_m: 0.2            odometric travel since the last crumb that counts as moving, 0-100
+//     crumb_per_event: false     one crumb per known Event, not only the last
+//     policy: optimistic         optimistic, pessimistic or none
+//     reanchor: true
+//     calibrate_drift: true
+//     recalibrate_path: true
+//     place_mean_visits: 10      1-1000 (1: the last visit of a Place wins)
+//     drift_from_team: true
+//     explore_by_team_goal: false
+//     explore_to_team_trail: true
+//     max_drift_deg_per_min: 20  drift estimates beyond this are ignored, 0.01-360
+//     max_trail_crumbs: 4000000  bound on the Trail, 1000-100000000
 //   dds:
 //     profiles: ../dds/profiles.xml   QoS profiles, relative to this file (default: Fast DDS's own lookup)
 //     participant_profile: lost_participant
