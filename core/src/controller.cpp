@@ -277,7 +277,7 @@ VelocityCommand Controller::step(const ControlInput& in) {
   const bool use_hint = in.hint_heading && in.hint_distance >= p_.hint_min_distance && in.now >= ignore_hint_until_;
   if (use_hint) {
     state_ = ControlState::follow;
-    const double bearing = wrap_angle(*in.hint_heading - in.heading);
+    const double bearing = wrap_angle(*in.hint_heading - in.heading - std::atan2(p_.keep_right, in.hint_distance));
     if (std::abs(bearing) > p_.behind_angle) turning_ = true;
     if (turning_ && std::abs(bearing) < p_.turn_done_angle) turning_ = false;
     if (turning_) {

@@ -202,6 +202,7 @@ TEST(ControllerWorlds, RobotsWhoseTrailsShareALaneKeepToTheirRightAndPass) {
   auto both_past_s = [](double lane_y, double pass_clearance) {
     core::ControllerParams params;
     params.pass_clearance = pass_clearance;
+    params.keep_right = 0.0;   // the pass rule alone
     Meeting meeting(sim::test::carve(17.0, 4.0, {{0.5, 1.0, 16.5, 3.0}}), params,
                     {{{{2.0, lane_y}, 0.0}, {{1.0, lane_y}, {16.0, lane_y}}},
                      {{{15.0, lane_y}, std::numbers::pi}, {{16.0, lane_y}, {1.0, lane_y}}}});
@@ -222,6 +223,51 @@ TEST(ControllerWorlds, RobotsWhoseTrailsShareALaneKeepToTheirRightAndPass) {
   EXPECT_GT(most_saved, 20.0) << "on neither side did the rule spare the robots dithering";
 }
 
+TEST(ControllerWorlds, FollowsATrailKeepingItsOffsetToTheRight) {
+  // A trail along the middle of a corridor 4 m wide (the walls out of
+  // reach): the robot settles about keep_right to the right of it.
+  auto mean_offset = [](double keep_right) {
+    core::ControllerParams params;
+    params.keep_right = keep_right;
+    Meeting one(sim::test::carve(21.0, 5.0, {{0.5, 0.5, 20.5, 4.5}}), params, {{{{2.0, 2.5}, 0.0}, {{1.0, 2.5}, {20.0, 2.5}}}});
+    one.run(20.0);
+    double sum = 0.0;
+    for (int i = 0; i < 100; ++i) {
+      one.run(0.1);
+      sum += 2.5 - one.position(0).y();   // + to the right of an east-bound robot
+    }
+    return sum / 100.0;
+  };
+  const double keep_right = core::ControllerParams{}.keep_right;
+  EXPECT_NEAR(mean_offset(keep_right), keep_right, 0.15);
+  EXPECT_NEAR(mean_offset(0.0), 0.0, 0.1);
+}
+
+TEST(ControllerWorlds, RobotsOnOneLineBothWaysPassByKeepingRight) {
+  // Both ways' trails on one lane along a 2 m corridor, and no pass rule:
+  // keeping right alone parts the two ways. 13 m apart: 52 s at cruise speed.
+  auto both_past_s = [](double lane_y, double keep_right) {
+    core::ControllerParams params;
+    params.pass_clearance = 0.0;
+    params.keep_right = keep_right;
+    Meeting meeting(sim::test::carve(17.0, 4.0, {{0.5, 1.0, 16.5, 3.0}}), params,
+                    {{{{2.0, lane_y}, 0.0}, {{1.0, lane_y}, {16.0, lane_y}}},
+                     {{{15.0, lane_y}, std::numbers::pi}, {{16.0, lane_y}, {1.0, lane_y}}}});
+    while (meeting.now < 150.0) {
+      meeting.run(0.1);
+      if (meeting.position(0).x() > 14.0 && meeting.position(1).x() < 3.0) return meeting.now;
+    }
+    return 1e9;
+  };
+  const double keep_right = core::ControllerParams{}.keep_right;
+  EXPECT_LT(both_past_s(2.0, keep_right), 60.0) << "on the corridor's middle";
+  for (const double lane_y : {1.5, 2.5}) {   // half a metre off the middle, either side
+    const double keeping = both_past_s(lane_y, keep_right);
+    EXPECT_LT(keeping, 60.0) << "lane y = " << lane_y;
+    EXPECT_GT(both_past_s(lane_y, 0.0), keeping + 10.0) << "lane y = " << lane_y << ": without it they dithered";
+  }
+}
+
 TEST(ControllerWorlds, CorrectsSmallHeadingErrorsAtCruiseSpeed) {
   // In the middle of an empty room, a hint `off` degrees to the left: the
   // first command's speed against the bearing of the way.
@@ -235,7 +281,8 @@ TEST(ControllerWorlds, CorrectsSmallHeadingErrorsAtCruiseSpeed) {
     in.hint_distance = 1.2;
     return controller.step(in).v;
   };
-  const core::ControllerParams params;
+  core::ControllerParams params;
+  params.keep_right = 0.0;   // the bearing of the way is the hint's
   EXPECT_DOUBLE_EQ(first_speed(10.0, params), params.cruise_speed);
   EXPECT_DOUBLE_EQ(first_speed(-15.0, params), params.cruise_speed);
   EXPECT_NEAR(first_speed(45.0, params), params.cruise_speed * 0.5, 1e-9);   // halfway from 15 to 75 degrees

@@ -30,6 +30,14 @@
 // line; without this rule two robots on it met face to face, and one
 // stepped into the wall (lost-sim, office, 24 seeds of 3 h: 278.8 trips per
 // run, 268.0 without).
+// Keeping right: the robot steers for a point keep_right to the right of the
+// hint's crumb. A crumb of one Event is dropped by a robot going away from
+// it and read by one going toward it, so each way's trail is laid by the
+// other way's robots: with the offset, the two ways settle keep_right apart
+// (the robots going each way drive keep_right to the right of the crumbs
+// they read), and robots going opposite ways pass instead of meeting face
+// to face on one line (lost-sim, office, seeds 1 to 48: 302.0 to 316.2
+// trips per run, efficiency 88.1% to 92.2%).
 // Panic subsumes Navigate when anything is too close in front, or when the
 // robot has made no progress for a while: it turns in place, away from the
 // nearer obstacles, until there is room to navigate again. A disc can always
@@ -96,6 +104,8 @@ struct ControllerParams {
   double pass_clearance = 0.7;      // m: a robot ahead is passed with its centre this far to the left (0: off),
                                     // so that two that meet head on both keep to their right
   double pass_look_ahead = 2.5;     // m: how far ahead a robot is passed
+  double keep_right = 0.5;          // m: a hint is steered for as if its crumb lay this far to its right (0: off).
+                                    // lost-sim office, seeds 1-48 of 3 h: 316.2 trips per run, 302.0 without
   double detour_max_s = 8.0;        // s: a way round that finds no opening for this long meets a wall,
                                     // not a robot: the hint is then set aside as blocked
 };
