@@ -36,8 +36,9 @@
 // other way's robots: with the offset, the two ways settle keep_right apart
 // (the robots going each way drive keep_right to the right of the crumbs
 // they read), and robots going opposite ways pass instead of meeting face
-// to face on one line (lost-sim, office, seeds 1 to 48: 302.0 to 316.2
-// trips per run, efficiency 88.1% to 92.2%).
+// to face on one line (lost-sim, office, seeds 1 to 48: 302.0 to 315.0
+// trips per run, mean efficiency 88.1% to 91.95%; held-out seeds 49 to 96:
+// 298.7 to 319.7, 87.1% to 93.3%).
 // Panic subsumes Navigate when anything is too close in front, or when the
 // robot has made no progress for a while: it turns in place, away from the
 // nearer obstacles, until there is room to navigate again. A disc can always
@@ -105,7 +106,7 @@ struct ControllerParams {
                                     // so that two that meet head on both keep to their right
   double pass_look_ahead = 2.5;     // m: how far ahead a robot is passed
   double keep_right = 0.5;          // m: a hint is steered for as if its crumb lay this far to its right (0: off).
-                                    // lost-sim office, seeds 1-48 of 3 h: 316.2 trips per run, 302.0 without
+                                    // lost-sim office, seeds 1-48 of 3 h: 315.0 trips per run, 302.0 without
   double detour_max_s = 8.0;        // s: a way round that finds no opening for this long meets a wall,
                                     // not a robot: the hint is then set aside as blocked
 };
