@@ -184,6 +184,20 @@ struct Meeting {
     }
   }
 };
+
+// Two robots on one lane at y = lane_y of a 2 m corridor, each following it
+// toward the other's end, 13 m apart (52 s at cruise speed): when both have
+// got past each other, or 1e9 if not within 150 s.
+double both_past_s(const core::ControllerParams& params, double lane_y) {
+  Meeting meeting(sim::test::carve(17.0, 4.0, {{0.5, 1.0, 16.5, 3.0}}), params,
+                  {{{{2.0, lane_y}, 0.0}, {{1.0, lane_y}, {16.0, lane_y}}},
+                   {{{15.0, lane_y}, std::numbers::pi}, {{16.0, lane_y}, {1.0, lane_y}}}});
+  while (meeting.now < 150.0) {
+    meeting.run(0.1);
+    if (meeting.position(0).x() > 14.0 && meeting.position(1).x() < 3.0) return meeting.now;
+  }
+  return 1e9;
+}
 }  // namespace
 
 TEST(ControllerWorlds, RobotsThatMeetInACorridorPassEachOther) {
@@ -198,24 +212,17 @@ TEST(ControllerWorlds, RobotsWhoseTrailsShareALaneKeepToTheirRightAndPass) {
   // A team's trails both ways lie on one line, seldom the corridor's middle.
   // Two robots that follow such a lane toward each other both step to their
   // right of the other; without that rule, on one side of the middle, one
-  // steps into the wall and they dither. 13 m apart: 52 s at cruise speed.
-  auto both_past_s = [](double lane_y, double pass_clearance) {
+  // steps into the wall and they dither.
+  const auto with_pass_clearance = [](double pass_clearance) {
     core::ControllerParams params;
     params.pass_clearance = pass_clearance;
     params.keep_right = 0.0;   // the pass rule alone
-    Meeting meeting(sim::test::carve(17.0, 4.0, {{0.5, 1.0, 16.5, 3.0}}), params,
-                    {{{{2.0, lane_y}, 0.0}, {{1.0, lane_y}, {16.0, lane_y}}},
-                     {{{15.0, lane_y}, std::numbers::pi}, {{16.0, lane_y}, {1.0, lane_y}}}});
-    while (meeting.now < 150.0) {
-      meeting.run(0.1);
-      if (meeting.position(0).x() > 14.0 && meeting.position(1).x() < 3.0) return meeting.now;
-    }
-    return 1e9;
+    return params;
   };
   double most_saved = 0.0;
   for (const double lane_y : {1.5, 2.5}) {   // half a metre off the middle, either side
-    const double passing = both_past_s(lane_y, core::ControllerParams{}.pass_clearance);
-    const double not_passing = both_past_s(lane_y, 0.0);
+    const double passing = both_past_s(with_pass_clearance(core::ControllerParams{}.pass_clearance), lane_y);
+    const double not_passing = both_past_s(with_pass_clearance(0.0), lane_y);
     EXPECT_LT(passing, 75.0) << "lane y = " << lane_y;
     EXPECT_LE(passing, not_passing) << "lane y = " << lane_y;
     most_saved = std::max(most_saved, not_passing - passing);
@@ -245,26 +252,20 @@ TEST(ControllerWorlds, FollowsATrailKeepingItsOffsetToTheRight) {
 
 TEST(ControllerWorlds, RobotsOnOneLineBothWaysPassByKeepingRight) {
   // Both ways' trails on one lane along a 2 m corridor, and no pass rule:
-  // keeping right alone parts the two ways. 13 m apart: 52 s at cruise speed.
-  auto both_past_s = [](double lane_y, double keep_right) {
+  // keeping right alone parts the two ways.
+  const auto with_keep_right = [](double keep_right) {
     core::ControllerParams params;
     params.pass_clearance = 0.0;
     params.keep_right = keep_right;
-    Meeting meeting(sim::test::carve(17.0, 4.0, {{0.5, 1.0, 16.5, 3.0}}), params,
-                    {{{{2.0, lane_y}, 0.0}, {{1.0, lane_y}, {16.0, lane_y}}},
-                     {{{15.0, lane_y}, std::numbers::pi}, {{16.0, lane_y}, {1.0, lane_y}}}});
-    while (meeting.now < 150.0) {
-      meeting.run(0.1);
-      if (meeting.position(0).x() > 14.0 && meeting.position(1).x() < 3.0) return meeting.now;
-    }
-    return 1e9;
+    return params;
   };
   const double keep_right = core::ControllerParams{}.keep_right;
-  EXPECT_LT(both_past_s(2.0, keep_right), 60.0) << "on the corridor's middle";
+  EXPECT_LT(both_past_s(with_keep_right(keep_right), 2.0), 60.0) << "on the corridor's middle";
   for (const double lane_y : {1.5, 2.5}) {   // half a metre off the middle, either side
-    const double keeping = both_past_s(lane_y, keep_right);
+    const double keeping = both_past_s(with_keep_right(keep_right), lane_y);
     EXPECT_LT(keeping, 60.0) << "lane y = " << lane_y;
-    EXPECT_GT(both_past_s(lane_y, 0.0), keeping + 10.0) << "lane y = " << lane_y << ": without it they dithered";
+    EXPECT_GT(both_past_s(with_keep_right(0.0), lane_y), keeping + 10.0)
+        << "lane y = " << lane_y << ": without it they dithered";
   }
 }
 
