@@ -1,6 +1,7 @@
 #include "lost/dds/team_participant.hpp"
 
 #include <fastdds/rtps/attributes/ServerAttributes.h>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
 #include <fastdds/dds/core/condition/WaitSet.hpp>
@@ -17,6 +18,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "lost/dds/interfaces.hpp"
 #include "lost/msg/lostPubSubTypes.h"
 
 namespace lost::dds {
@@ -66,6 +68,16 @@ void use_discovery_server(fdds::DomainParticipantQos& pqos, const std::string& a
   discovery.m_DiscoveryServers.clear();
   discovery.m_DiscoveryServers.push_back(server);
 }
+// UDPv4 on the whitelisted addresses only, in place of the profile's transports.
+void use_interfaces(fdds::DomainParticipantQos& pqos, const std::vector<std::string>& entries) {
+  const auto addresses = interface_whitelist(entries, host_ipv4_interfaces());
+  if (!addresses) fail("interfaces: " + addresses.error().message);
+  auto udp = std::make_shared<fastdds::rtps::UDPv4TransportDescriptor>();
+  udp->interfaceWhiteList = *addresses;
+  pqos.transport().user_transports.clear();
+  pqos.transport().user_transports.push_back(udp);
+  pqos.transport().use_builtin_transports = false;
+}
 }  // namespace
 
 TeamParticipant::TeamParticipant(const ParticipantConfig& config, const Endpoints& endpoints) {
@@ -77,6 +89,7 @@ TeamParticipant::TeamParticipant(const ParticipantConfig& config, const Endpoint
     fail("no participant profile '" + config.participant_profile + "'");
   pqos.name(config.name);
   if (!config.discovery_server.empty()) use_discovery_server(pqos, config.discovery_server);
+  if (!config.interfaces.empty()) use_interfaces(pqos, config.interfaces);
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(config.domain), pqos);
   if (participant_ == nullptr) fail("cannot create a participant on domain " + std::to_string(config.domain));
 

@@ -16,4 +16,5 @@ dds:
   profiles: /usr/share/lost/dds/profiles.xml
   participant_profile: lost_participant
   # discovery_server: 192.168.1.10:11811   # networks without multicast
+  # interfaces: [wlan0]                      # the team on Wi-Fi only (names or IPv4 addresses)
 log: {level: info}

@@ -20,6 +20,7 @@
 #include "lost/core/events.hpp"
 #include "lost/core/units.hpp"
 #include "lost/dds/convert.hpp"
+#include "lost/dds/interfaces.hpp"
 #include "lost/dds/team_participant.hpp"
 
 namespace {
@@ -94,6 +95,9 @@ int main(int argc, char** argv) {
   app.add_option("--profiles", pc.profiles_file, "Fast DDS XML profiles (default: FASTRTPS_DEFAULT_PROFILES_FILE)");
   app.add_option("--discovery-server", pc.discovery_server, "IPV4:PORT of a Fast DDS discovery server");
   app.add_option("--participant-profile", pc.participant_profile, "participant profile")->capture_default_str();
+  app.add_option("--interfaces", pc.interfaces, "only these network interfaces, by name or IPv4 address (wlan0,10.0.0.5)")
+      ->delimiter(',')
+      ->check(lost::common::validator_from(lost::dds::is_interface_entry, "an interface name or an IPv4 address"));
   app.add_option("--wait", wait, "how long to wait for agents (discovery and answers)")->capture_default_str();
   std::string robot, event;
   auto* ev = app.add_subcommand("event", "give a robot an Event from outside");

@@ -17,6 +17,7 @@
 #include "lost/core/controller.hpp"
 #include "lost/core/report.hpp"
 #include "lost/core/units.hpp"
+#include "lost/dds/interfaces.hpp"
 #include "lost/monitor/monitor_node.hpp"
 #include "lost/monitor/report.hpp"
 #include "lost/sim/scenario.hpp"
@@ -68,6 +69,9 @@ int main(int argc, char** argv) {
   app.add_option("--reference", config.reference, "frame reference robot (default: the first with two Places)");
   app.add_option("--discovery-server", config.discovery_server, "IPV4:PORT of a Fast DDS discovery server");
   app.add_option("--participant-profile", config.participant_profile, "participant profile")->capture_default_str();
+  app.add_option("--interfaces", config.interfaces, "only these network interfaces, by name or IPv4 address (wlan0,10.0.0.5)")
+      ->delimiter(',')
+      ->check(lost::common::validator_from(lost::dds::is_interface_entry, "an interface name or an IPv4 address"));
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error")->capture_default_str();
 
   std::string report_dir, report_scenario, report_reference;

@@ -49,7 +49,7 @@ MonitorNode::MonitorNode(const MonitorConfig& config)
   endpoints.trail_reader = endpoints.trip_reader = endpoints.status_reader = true;
   dds_ = std::make_unique<dds::TeamParticipant>(
       dds::ParticipantConfig{config_.domain, config_.team, config_.profiles.string(), config_.participant_profile,
-                             "lost-monitor", config_.discovery_server},
+                             "lost-monitor", config_.discovery_server, config_.interfaces},
       endpoints);
   spdlog::info("monitor on team {} domain {}: logging to {}", config_.team, config_.domain, config_.out_dir.string());
 }

@@ -1,5 +1,6 @@
 #include "lost/agent/agent_config.hpp"
 
+#include "lost/dds/interfaces.hpp"
 #include "lost/sim/yaml_keys.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -81,6 +82,21 @@ bool valid_server_address(const std::string& s) {
   return std::sscanf(s.c_str(), "%u.%u.%u.%u:%u%c", &a, &b, &c, &d, &port, &end) == 5 && a < 256 && b < 256 &&
          c < 256 && d < 256 && port > 0 && port < 65536;
 }
+// dds.interfaces: a list of interface names or IPv4 addresses. Whether this
+// host has them is the DDS edge's to decide, when the participant starts.
+std::vector<std::string> interface_list(const YAML::Node& node) {
+  if (!node.IsSequence()) throw KeyError{"dds.interfaces", "must be a list of interface names or IPv4 addresses"};
+  if (node.size() > 64) throw KeyError{"dds.interfaces", "must hold at most 64 entries"};
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const std::string field = "dds.interfaces[" + std::to_string(i) + "]";
+    if (!node[i].IsScalar()) throw KeyError{field, "must be an interface name or an IPv4 address"};
+    const auto entry = node[i].as<std::string>();
+    if (!dds::is_interface_entry(entry)) throw KeyError{field, "'" + entry + "' is not an interface name or an IPv4 address"};
+    out.push_back(entry);
+  }
+  return out;
+}
 }  // namespace
 
 core::Expected<AgentFileConfig, sim::FileError> load_agent_config(const std::filesystem::path& path,
@@ -117,12 +133,13 @@ core::Expected<AgentFileConfig, sim::FileError> load_agent_config(const std::fil
     if (c.driver_kind == "sim" && c.scenario.empty()) throw KeyError{"driver.scenario", "missing (the sim driver needs a scenario)"};
     if (const YAML::Node l = doc["lost"]) c.lost = lost_params(l);
     if (const YAML::Node d = doc["dds"]) {
-      only_keys(d, "dds", {"profiles", "participant_profile", "discovery_server"});
+      only_keys(d, "dds", {"profiles", "participant_profile", "discovery_server", "interfaces"});
       if (d["profiles"]) c.profiles = relative_to(path, get<std::string>(d, "profiles", "dds", ""));
       c.participant_profile = get<std::string>(d, "participant_profile", "dds", c.participant_profile);
       c.discovery_server = get<std::string>(d, "discovery_server", "dds", "");
       if (!c.discovery_server.empty() && !valid_server_address(c.discovery_server))
         throw KeyError{"dds.discovery_server", "'" + c.discovery_server + "' is not IPV4:PORT"};
+      if (const YAML::Node i = d["interfaces"]) c.interfaces = interface_list(i);
     }
     if (const YAML::Node l = doc["log"]) {
       only_keys(l, "log", {"level"});

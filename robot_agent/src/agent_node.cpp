@@ -66,7 +66,7 @@ AgentNode::AgentNode(const AgentFileConfig& config)
   endpoints.trip_writer = endpoints.status_writer = endpoints.event_reader = true;
   dds_ = std::make_unique<dds::TeamParticipant>(
       dds::ParticipantConfig{config_.domain, config_.team, config_.profiles.string(), config_.participant_profile, config_.name,
-                             config_.discovery_server},
+                             config_.discovery_server, config_.interfaces},
       endpoints);
 
   if (auto e = driver_->activate()) throw std::runtime_error("driver: " + e->message);

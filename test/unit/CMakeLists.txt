@@ -24,3 +24,6 @@ target_link_libraries(test_agent PRIVATE lost::agent_node)
 
 lost_unit_test(test_monitor monitor/test_logs.cpp monitor/test_report.cpp)
 target_link_libraries(test_monitor PRIVATE lost::monitor)
+
+lost_unit_test(test_dds_edge dds/test_interfaces.cpp)
+target_link_libraries(test_dds_edge PRIVATE lost::dds)

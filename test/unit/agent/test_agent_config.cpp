@@ -81,6 +81,20 @@ TEST(AgentConfigFile, ReadsEveryLostParameterAndLeavesTheRestAtTheirDefaults) {
   EXPECT_TRUE(d->lost.drift_from_team);
 }
 
+TEST(AgentConfigFile, UsesEveryInterfaceUnlessTold) {
+  ConfigFile f(kGood);
+  auto c = load_agent_config(f.path);
+  ASSERT_TRUE(c) << c.error().code.what();
+  EXPECT_TRUE(c->interfaces.empty());
+}
+
+TEST(AgentConfigFile, ReadsTheInterfacesByNameOrAddress) {
+  ConfigFile f("name: bug\ndriver: {scenario: s.yaml}\ndds: {interfaces: [wlan0, 192.168.1.5]}\n");
+  auto c = load_agent_config(f.path);
+  ASSERT_TRUE(c) << c.error().code.what();
+  EXPECT_EQ(c->interfaces, (std::vector<std::string>{"wlan0", "192.168.1.5"}));
+}
+
 TEST(AgentConfigFile, FlagsOverrideTheFile) {
   ConfigFile f(kGood);
   auto c = load_agent_config(f.path, Overrides{std::string("ant"), 9, std::string("debug")});
@@ -126,7 +140,13 @@ INSTANTIATE_TEST_SUITE_P(
                       BadConfig{"word_for_bool", "name: a\ndriver: {scenario: s.yaml}\nlost: {explore_to_team_trail: maybe}\n",
                                 "lost.explore_to_team_trail"},
                       BadConfig{"zero_drift_bound", "name: a\ndriver: {scenario: s.yaml}\nlost: {max_drift_deg_per_min: 0}\n",
-                                "lost.max_drift_deg_per_min"}),
+                                "lost.max_drift_deg_per_min"},
+                      BadConfig{"interfaces_not_a_list", "name: a\ndriver: {scenario: s.yaml}\ndds: {interfaces: wlan0}\n",
+                                "dds.interfaces"},
+                      BadConfig{"interface_not_a_name", "name: a\ndriver: {scenario: s.yaml}\ndds: {interfaces: [wlan0, 'eth 0']}\n",
+                                "dds.interfaces[1]"},
+                      BadConfig{"interface_a_map", "name: a\ndriver: {scenario: s.yaml}\ndds: {interfaces: [{name: wlan0}]}\n",
+                                "dds.interfaces[0]"}),
     [](const ::testing::TestParamInfo<BadConfig>& param_info) { return std::string(param_info.param.name); });
 
 TEST(SenderThrottle, AdmitsABurstThenTheRatePerSender) {

@@ -15,6 +15,13 @@ inline int usage_error(const char* prog, const std::string& message) {
   return 2;
 }
 
+// A CLI11 check from a predicate: a value it refuses is "'VALUE' is not WHAT".
+inline CLI::Validator validator_from(bool (*accepts)(const std::string&), const std::string& what) {
+  return CLI::Validator(
+      [accepts, what](std::string& value) { return accepts(value) ? std::string() : "'" + value + "' is not " + what; },
+      "", what);
+}
+
 // The exit code when the tool must stop now (help, or a bad argument); nothing to go on.
 inline std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv, const char* prog) {
   try {

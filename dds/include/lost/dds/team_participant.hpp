@@ -9,6 +9,7 @@
 // thread wait() on the readers followed by take*() until it returns false.
 #include <chrono>
 #include <string>
+#include <vector>
 
 #include "lost/msg/lost.h"
 
@@ -34,6 +35,11 @@ struct ParticipantConfig {
   // participant becomes its client, for networks without multicast. Empty:
   // the profile's discovery.
   std::string discovery_server;
+  // Interface names or IPv4 addresses (dds/interfaces.hpp) the team's traffic
+  // may use. Non-empty: the profile's transports give way to UDPv4 on exactly
+  // these interfaces' addresses; the constructor throws naming an entry this
+  // host lacks. Empty: the profile's transports.
+  std::vector<std::string> interfaces;
 };
 
 // Which endpoints to create.

@@ -34,11 +34,15 @@
 //     participant_profile: lost_participant
 //     discovery_server: ""       IPV4:PORT of a Fast DDS discovery server (fastdds discovery -i 0);
 //                                empty: the profile's discovery (multicast by default)
+//     interfaces: []             the only network interfaces the team's traffic uses, by name (wlan0)
+//                                or IPv4 address (192.168.1.5); UDPv4 on them replaces the profile's
+//                                transports. Empty: the profile's (every interface for lost_participant)
 //   log: {level: info}           trace, debug, info, warn, error, critical, off
 //   max_trails_per_s: 2          per sender, in robot time: beyond this a sender is throttled
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "lost/core/agent.hpp"
 #include "lost/core/expected.hpp"
@@ -60,6 +64,7 @@ struct AgentFileConfig {
   std::filesystem::path profiles;
   std::string participant_profile = "lost_participant";
   std::string discovery_server;
+  std::vector<std::string> interfaces;   // dds.interfaces: names or IPv4 addresses; empty: all
   std::string log_level = "info";
   double max_trails_per_s = 2.0;
   std::filesystem::path state_dir;
