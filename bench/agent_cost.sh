@@ -15,7 +15,7 @@ epoch=$(date +%s)
 names=(tanis bug fly ant)
 for i in $(seq 0 $((n - 1))); do
   name=${names[$((i % 4))]}$([ "$i" -ge 4 ] && echo "$i" || true)
-  printf 'name: %s\nteam: cost-%s\ndomain: %s\ndriver: {kind: sim, scenario: %s, robot: %s, time_scale: %s, epoch: %s}\ndds: {profiles: %s}\nlog: {level: info}\n' \
+  printf 'name: %s\nteam: cost-%s\ndomain: %s\ndriver: {kind: sim, scenario: %s, robot: %s, time_scale: %s, epoch: %s}\ndds: {profiles: %s, participant_profile: lost_participant_local}\nlog: {level: info}\n' \
     "$name" "$domain" "$domain" "$here/deploy/scenarios/office.yaml" "${names[$((i % 4))]}" "$scale" "$epoch" \
     "$here/deploy/dds/profiles.xml" > "$work/$name.yaml"
   "$agent" --config "$work/$name.yaml" 2> "$work/$name.log" &

@@ -31,6 +31,7 @@ import time
 ROOT = os.path.realpath(os.path.join(os.path.dirname(__file__), ".."))
 BIN = os.path.join(ROOT, "build", "bin")
 PROFILES = os.path.join(ROOT, "deploy", "dds", "profiles.xml")
+PROFILE = "lost_participant_local"   # loopback only: nothing leaves this host
 SCENARIO = os.path.join(ROOT, "deploy", "scenarios", "office.yaml")
 BODIES = ["tanis", "bug", "fly", "ant"]
 TICK = os.sysconf("SC_CLK_TCK")
@@ -70,7 +71,7 @@ def run(n, seconds, mode, domain, work):
         ds_key = f", discovery_server: '127.0.0.1:{port}'"
     team = f"scale-{mode}-{n}"
     monitor = subprocess.Popen([os.path.join(BIN, "lost-monitor"), "--domain", str(domain), "--team", team,
-                                "--profiles", PROFILES, "--out", os.path.join(out, "monitor"), "--no-console",
+                                "--profiles", PROFILES, "--participant-profile", PROFILE, "--out", os.path.join(out, "monitor"), "--no-console",
                                 "--log-level", "warn"] + ds_args, stderr=subprocess.DEVNULL)
     time.sleep(0.5)
     epoch = time.time()
@@ -83,7 +84,7 @@ def run(n, seconds, mode, domain, work):
             f.write(f"name: {name}\nteam: {team}\ndomain: {domain}\n"
                     f"driver: {{kind: sim, scenario: {SCENARIO}, robot: {BODIES[min(i, 3)]}, time_scale: 1, "
                     f"epoch: {epoch:.3f}}}\n"
-                    f"dds: {{profiles: {PROFILES}{ds_key}}}\nlog: {{level: warn}}\n")
+                    f"dds: {{profiles: {PROFILES}, participant_profile: {PROFILE}{ds_key}}}\nlog: {{level: warn}}\n")
         with open(os.path.join(out, f"{name}.log"), "w") as log:
             agents.append(subprocess.Popen([os.path.join(BIN, "lost-agent"), "--config", cfg], stderr=log))
     cpu0 = {p.pid: cpu_seconds(p.pid) or 0.0 for p in agents + [monitor]}

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8" ?>
-<!-- QoS of the LOST topics (../../../shared/DESIGN.md, "Topics and QoS"). Code
+<!-- QoS of the LOST topics (docs/architecture.md, "Topics and QoS"). Code
      chooses these by name and holds no QoS of its own. Fast DDS 2.x reads this
      file from FASTRTPS_DEFAULT_PROFILES_FILE, or from the path an agent's
      config gives under dds.profiles. -->
@@ -18,6 +18,20 @@
         <transport_id>lost_udp</transport_id>
         <type>UDPv4</type>
       </transport_descriptor>
+      <transport_descriptor>
+        <transport_id>lost_shm</transport_id>
+        <type>SHM</type>
+      </transport_descriptor>
+      <!-- UDPv4 bound to the loopback interface only: unicast and discovery
+           multicast (239.255.0.1, sent through 127.0.0.1) never leave the
+           host. For local teams, tests, benches and CI. -->
+      <transport_descriptor>
+        <transport_id>lost_udp_local</transport_id>
+        <type>UDPv4</type>
+        <interfaceWhiteList>
+          <address>127.0.0.1</address>
+        </interfaceWhiteList>
+      </transport_descriptor>
     </transport_descriptors>
 
     <participant profile_name="lost_participant" is_default_profile="true">
@@ -30,13 +44,31 @@
       </rtps>
     </participant>
 
-    <!-- Fast DDS's built-in transports (shared memory and UDPv4), for
-         processes on one host that want shared memory; see above for what a
-         killed process leaves behind. Never across network namespaces:
-         shared memory crosses them on one machine. -->
+    <!-- Local runs (deploy/lost-team, every test and bench script): the
+         same as lost_participant, on loopback only, so that nothing a local
+         team sends leaves the machine. -->
+    <participant profile_name="lost_participant_local">
+      <rtps>
+        <name>lost</name>
+        <userTransports>
+          <transport_id>lost_udp_local</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+      </rtps>
+    </participant>
+
+    <!-- Shared memory and loopback UDP, for processes on one host that want
+         shared memory; see above for what a killed process leaves behind.
+         Never across network namespaces: shared memory crosses them on one
+         machine. -->
     <participant profile_name="lost_participant_shm">
       <rtps>
         <name>lost</name>
+        <userTransports>
+          <transport_id>lost_shm</transport_id>
+          <transport_id>lost_udp_local</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
       </rtps>
     </participant>
 
@@ -67,6 +99,35 @@
         </builtin>
         <userTransports>
           <transport_id>lost_udp</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+      </rtps>
+    </participant>
+
+    <!-- lost_participant_client on loopback only, for local runs with a
+         discovery server on 127.0.0.1. -->
+    <participant profile_name="lost_participant_local_client">
+      <rtps>
+        <name>lost</name>
+        <builtin>
+          <discovery_config>
+            <discoveryProtocol>CLIENT</discoveryProtocol>
+            <discoveryServersList>
+              <RemoteServer prefix="44.53.00.5f.45.50.52.4f.53.49.4d.41">
+                <metatrafficUnicastLocatorList>
+                  <locator>
+                    <udpv4>
+                      <address>127.0.0.1</address>
+                      <port>11811</port>
+                    </udpv4>
+                  </locator>
+                </metatrafficUnicastLocatorList>
+              </RemoteServer>
+            </discoveryServersList>
+          </discovery_config>
+        </builtin>
+        <userTransports>
+          <transport_id>lost_udp_local</transport_id>
         </userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
       </rtps>

@@ -26,11 +26,12 @@ struct RunningAgent {
     config.robot = "ant";
     config.time_scale = 20.0;
     config.profiles = LOST_DEPLOY_DIR "/dds/profiles.xml";
+    config.participant_profile = "lost_participant_local";
     node = std::make_unique<agent::AgentNode>(config);
     dds::Endpoints e;
     e.event_writer = e.trail_writer = e.trip_reader = e.status_reader = true;
     tool = std::make_unique<dds::TeamParticipant>(
-        dds::ParticipantConfig{domain, "node-test", config.profiles.string(), "lost_participant", "tool", {}}, e);
+        dds::ParticipantConfig{domain, "node-test", config.profiles.string(), "lost_participant_local", "tool", {}, {}}, e);
     thread = std::thread([this] { node->run(); });
   }
   ~RunningAgent() {

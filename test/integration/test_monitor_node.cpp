@@ -24,12 +24,13 @@ struct MonitorScene {
     config.domain = domain;
     config.team = "monitor-it";
     config.profiles = LOST_DDS_PROFILES;
+    config.participant_profile = "lost_participant_local";
     config.out_dir = dir.path / "out";
     config.events = {"home", "source"};
     dds::Endpoints e;
     e.trail_writer = e.trip_writer = e.status_writer = true;
     team = std::make_unique<dds::TeamParticipant>(
-        dds::ParticipantConfig{domain, "monitor-it", LOST_DDS_PROFILES, "lost_participant", "team", {}}, e);
+        dds::ParticipantConfig{domain, "monitor-it", LOST_DDS_PROFILES, "lost_participant_local", "team", {}, {}}, e);
   }
   // Runs the monitor for `seconds` of wall time; returns its counters.
   monitor::MonitorCounters run_monitor(double seconds) {
@@ -96,7 +97,7 @@ TEST(MonitorNode, TakesTheTripsOfMoreRobotsThanTheDefaultInstanceLimit) {
   e.trip_writer = e.status_writer = true;
   for (int r = 0; r < 14; ++r) {
     robots.push_back(std::make_unique<dds::TeamParticipant>(
-        dds::ParticipantConfig{67, "monitor-it", LOST_DDS_PROFILES, "lost_participant", "r", {}}, e));
+        dds::ParticipantConfig{67, "monitor-it", LOST_DDS_PROFILES, "lost_participant_local", "r", {}, {}}, e));
     auto t = trip(0);
     t.robot = "r" + std::to_string(r);
     ASSERT_TRUE(robots.back()->write(dds::to_msg(t)));
@@ -119,6 +120,7 @@ TEST(MonitorNode, AForeignLogFolderIsAnErrorNamingTheFile) {
   monitor::MonitorConfig config;
   config.domain = 69;
   config.profiles = LOST_DDS_PROFILES;
+  config.participant_profile = "lost_participant_local";
   config.out_dir = dir.path / "out";
   try {
     monitor::MonitorNode node(config);

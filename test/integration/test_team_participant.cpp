@@ -19,7 +19,7 @@ namespace {
 struct Pair {
   std::unique_ptr<dds::TeamParticipant> writer, reader;
   Pair(int domain, const std::string& profile, dds::Endpoints w, dds::Endpoints r) {
-    dds::ParticipantConfig c{domain, "it-team", LOST_DDS_PROFILES, profile, "test", {}};
+    dds::ParticipantConfig c{domain, "it-team", LOST_DDS_PROFILES, profile, "test", {}, {}};
     writer = std::make_unique<dds::TeamParticipant>(c, w);
     reader = std::make_unique<dds::TeamParticipant>(c, r);
   }
@@ -78,11 +78,11 @@ TEST_P(TrailRoundTrip, ThroughLostTrail) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EachParticipantProfile, TrailRoundTrip,
-                         ::testing::Values(std::pair{"lost_participant", 61}, std::pair{"lost_participant_shm", 62}),
+                         ::testing::Values(std::pair{"lost_participant_local", 61}, std::pair{"lost_participant_shm", 62}),
                          [](const auto& param_info) { return std::string(param_info.param.first); });
 
 TEST(HostileTrails, AreRejectedCountedAndLeaveTheTrailAsItWas) {
-  Pair pair(63, "lost_participant", trail_writer(), trail_reader());
+  Pair pair(63, "lost_participant_local", trail_writer(), trail_reader());
   ASSERT_TRUE(pair.matched());
   core::AgentConfig config;
   config.name = "bug";
@@ -163,7 +163,7 @@ TEST(TripHistory, ALateReaderGetsEveryTripBack) {
   // lost/trip is reliable and transient-local: a monitor that starts late still gets the trips.
   dds::Endpoints w;
   w.trip_writer = true;
-  dds::ParticipantConfig c{64, "it-team", LOST_DDS_PROFILES, "lost_participant", "agent", {}};
+  dds::ParticipantConfig c{64, "it-team", LOST_DDS_PROFILES, "lost_participant_local", "agent", {}, {}};
   dds::TeamParticipant writer(c, w);
   for (std::uint32_t i = 0; i < 5; ++i)
     ASSERT_TRUE(writer.write(dds::to_msg(core::report::TripRow{"ant", i, "home", "source", 10.0 * i, 10.0 * i + 9, 31.0})));
@@ -181,13 +181,13 @@ TEST(TripHistory, ALateReaderGetsEveryTripBack) {
 }
 
 TEST(TeamParticipant, BadProfilesFailWithAMessage) {
-  dds::ParticipantConfig c{65, "it-team", "/nonexistent/profiles.xml", "lost_participant", "x", {}};
+  dds::ParticipantConfig c{65, "it-team", "/nonexistent/profiles.xml", "lost_participant_local", "x", {}, {}};
   try {
     dds::TeamParticipant p(c, trail_writer());
     FAIL() << "constructed with a missing profiles file";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/profiles.xml"), std::string::npos) << e.what();
   }
-  dds::ParticipantConfig bad_profile{65, "it-team", LOST_DDS_PROFILES, "no_such_profile", "x", {}};
+  dds::ParticipantConfig bad_profile{65, "it-team", LOST_DDS_PROFILES, "no_such_profile", "x", {}, {}};
   EXPECT_THROW(dds::TeamParticipant(bad_profile, trail_writer()), std::runtime_error);
 }

@@ -26,6 +26,10 @@ if(NOT LOST_SANITIZE)
   set_tests_properties(system.package PROPERTIES LABELS system TIMEOUT 300)
 endif()
 
+# Needs tcpdump and CAP_NET_RAW to watch the host's interfaces (skipped, exit 77, elsewhere).
+add_test(NAME system.loopback_team COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/loopback_team.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(system.loopback_team PROPERTIES LABELS system TIMEOUT 300 SKIP_RETURN_CODE 77)
+
 add_test(NAME system.lost_team COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lost_team.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(system.lost_team PROPERTIES LABELS system TIMEOUT 300)
 
@@ -36,5 +40,8 @@ add_test(NAME system.netns_team
 add_test(NAME system.netns_discovery
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/netns_discovery.sh $<TARGET_FILE:lost-agent> $<TARGET_FILE:lost-monitor>
                  $<TARGET_FILE:lost-ctl> ${PROJECT_SOURCE_DIR}/deploy 77)
-set_tests_properties(system.netns_team system.netns_discovery PROPERTIES LABELS "system;netns" TIMEOUT 1800
-                     SKIP_RETURN_CODE 77)
+add_test(NAME system.netns_interfaces
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/netns_interfaces.sh $<TARGET_FILE:lost-agent> $<TARGET_FILE:lost-ctl>
+                 ${PROJECT_SOURCE_DIR}/deploy 78)
+set_tests_properties(system.netns_team system.netns_discovery system.netns_interfaces PROPERTIES
+                     LABELS "system;netns" TIMEOUT 1800 SKIP_RETURN_CODE 77)

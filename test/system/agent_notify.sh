@@ -26,8 +26,8 @@ PY
 pids+=($!)
 disown
 for _ in $(seq 1 50); do [ -S "$work/notify.sock" ] && break; sleep 0.1; done
-printf 'name: ant\nteam: notify-%s\ndomain: %s\ndriver: {kind: sim, scenario: %s/scenarios/office.yaml, time_scale: 5}\ndds: {profiles: %s/dds/profiles.xml}\n' \
-  "$domain" "$domain" "$deploy" "$deploy" > "$work/ant.yaml"
+printf 'name: ant\nteam: notify-%s\ndomain: %s\ndriver: {kind: sim, scenario: %s/scenarios/office.yaml, time_scale: 5}\ndds: {profiles: %s/dds/profiles.xml, participant_profile: %s}\n' \
+  "$domain" "$domain" "$deploy" "$deploy" "$LOCAL_PROFILE" > "$work/ant.yaml"
 NOTIFY_SOCKET="$work/notify.sock" JOURNAL_STREAM=1:1 "$agent" --config "$work/ant.yaml" 2> "$work/agent.log" &
 apid=$!
 pids+=($apid)

@@ -14,7 +14,7 @@ work=$(mktemp -d)
 pids=()
 cleanup() {
   [ "$fails" -eq 0 ] || "$ctl" --domain "$domain" --team "system-test-$domain" --profiles "$deploy/dds/profiles.xml" \
-    --wait 3s status > "$work/status.log" 2>&1 || true
+    --participant-profile "$LOCAL_PROFILE" --wait 3s status > "$work/status.log" 2>&1 || true
   show_logs "$work"
   stop_pids "${pids[@]}"
   rm -rf "$work"
@@ -27,7 +27,7 @@ name: $r
 team: system-test-$domain
 domain: $domain
 driver: {kind: sim, scenario: $deploy/scenarios/office.yaml, time_scale: 20, epoch: $epoch}
-dds: {profiles: $deploy/dds/profiles.xml}
+dds: {profiles: $deploy/dds/profiles.xml, participant_profile: $LOCAL_PROFILE}
 log: {level: warn}
 YAML
 done

@@ -35,12 +35,12 @@ team: $team
 domain: $domain
 state_dir: state
 driver: {kind: sim, scenario: $deploy/scenarios/office.yaml, time_scale: 20, epoch: $epoch}
-dds: {profiles: $profiles}
+dds: {profiles: $profiles, participant_profile: $LOCAL_PROFILE}
 log: {level: warn}
 YAML
 done
 run_monitor() {
-  "$monitor" --domain "$domain" --team "$team" --profiles "$profiles" --scenario "$deploy/scenarios/office.yaml" \
+  "$monitor" --domain "$domain" --team "$team" --profiles "$profiles" --participant-profile "$LOCAL_PROFILE" --scenario "$deploy/scenarios/office.yaml" \
              --out "$out" --console >> "$work/console.txt" 2>> "$work/monitor.log" &
   monitor_pid=$!
   pids+=($!)
@@ -83,16 +83,20 @@ check "the state file holds fly's next trip index" "[ \$(cat '$work/state/fly.tr
 
 # Each lost-ctl is a new participant that must discover all three within its
 # --wait; under asan, with other tests running, 2 s saw one agent (CI).
-ctl_status() { "$ctl" --domain "$domain" --team "$team" --profiles "$profiles" --wait 6s status > "$work/status.txt" 2>&1; }
+ctl_status() { "$ctl" --domain "$domain" --team "$team" --profiles "$profiles" --participant-profile "$LOCAL_PROFILE" --wait 6s status > "$work/status.txt" 2>&1; }
 check "lost-ctl status lists the three agents (the restarted fly within 10 tries of 6 s)" \
       "wait_for 10 'ctl_status && [ \$(grep -cE \"^(tanis|bug|fly) \" \"$work/status.txt\") -eq 3 ]'"
 cat "$work/status.txt"
 check "lost-ctl event reaches the agents" \
-      "'$ctl' --domain $domain --team $team --profiles '$profiles' event tanis source | grep -q 'sent source to tanis'"
+      "'$ctl' --domain $domain --team $team --profiles '$profiles' --participant-profile $LOCAL_PROFILE event tanis source | grep -q 'sent source to tanis'"
 rc=0; "$ctl" --domain "$domain" event 'bad name' home 2> "$work/ctl.err" || rc=$?
 check "lost-ctl rejects a bad robot name with exit 2 and one line" "[ $rc -eq 2 ] && [ \$(wc -l < '$work/ctl.err') -eq 1 ]"
 rc=0; "$ctl" --domain 999 status 2> /dev/null || rc=$?
 check "lost-ctl rejects a bad domain with exit 2" "[ $rc -eq 2 ]"
+rc=0; "$ctl" --domain "$domain" --interfaces 'lo,eth 0' status 2> "$work/ctl.err" || rc=$?
+check "lost-ctl rejects a malformed interface with exit 2, naming it" "[ $rc -eq 2 ] && grep -q \"'eth 0'\" '$work/ctl.err'"
+rc=0; "$monitor" --domain "$domain" --profiles "$profiles" --interfaces nosuchif0 --out "$work/if-out" --no-console 2> "$work/mon-if.err" || rc=$?
+check "lost-monitor on an interface this host lacks exits 1 naming it" "[ $rc -eq 1 ] && grep -q \"'nosuchif0'\" '$work/mon-if.err'"
 
 kill -TERM "$monitor_pid"
 rc=0; wait "$monitor_pid" || rc=$?

@@ -1,6 +1,9 @@
 # Shared by the system test scripts (sourced): counted checks, bounded waits,
 # and stopping what a test started.
 fails=0
+# Every process a test starts on this host uses the loopback-only profile
+# (deploy/dds/profiles.xml), so that no test sends anything off the machine.
+LOCAL_PROFILE=lost_participant_local
 # check DESCRIPTION CONDITION: prints ok/FAIL and counts the failures.
 check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails + 1)); fi; }
 # wait_for SECONDS CONDITION...: true as soon as CONDITION holds, false after SECONDS.

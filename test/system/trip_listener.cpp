@@ -11,15 +11,16 @@ int main(int argc, char** argv) {
   CLI::App app{"trip_listener: print lost/trip"};
   int domain = 0;
   double seconds = 60;
-  std::string team = "lost", profiles;
+  std::string team = "lost", profiles, participant_profile = "lost_participant_local";
   app.add_option("--domain", domain)->required();
   app.add_option("--team", team);
   app.add_option("--profiles", profiles);
   app.add_option("--seconds", seconds);
+  app.add_option("--participant-profile", participant_profile);
   CLI11_PARSE(app, argc, argv);
   lost::dds::Endpoints e;
   e.trip_reader = true;
-  lost::dds::TeamParticipant p({domain, team, profiles, "lost_participant", "trip_listener", {}}, e);
+  lost::dds::TeamParticipant p({domain, team, profiles, participant_profile, "trip_listener", {}, {}}, e);
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   lost::msg::TripEvent t;
   while (std::chrono::steady_clock::now() < until) {
