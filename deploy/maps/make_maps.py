@@ -22,15 +22,19 @@ RES = 0.05
 FREE, WALL = 254, 0
 
 
-def write_map(out_dir, name, width_m, height_m, rects, comment, res=RES):
+def write_map(out_dir, name, width_m, height_m, rects, comment, res=RES, blocks=()):
+    """Everything is wall but the free rects (x0, y0, x1, y1 in m); blocks are walled again after."""
     w, h = int(round(width_m / res)), int(round(height_m / res))
     pix = bytearray([WALL]) * (w * h)
-    for (x0, y0, x1, y1) in rects:
-        c0, c1 = int(round(x0 / res)), int(round(x1 / res))
-        r0, r1 = int(round(y0 / res)), int(round(y1 / res))
-        for r in range(max(r0, 0), min(r1, h)):
-            row = h - 1 - r  # PGM row 0 is the top of the map
-            pix[row * w + max(c0, 0):row * w + min(c1, w)] = bytes([FREE]) * (min(c1, w) - max(c0, 0))
+    for value, boxes in ((FREE, rects), (WALL, blocks)):
+        for (x0, y0, x1, y1) in boxes:
+            c0, c1 = max(int(round(x0 / res)), 0), min(int(round(x1 / res)), w)
+            r0, r1 = int(round(y0 / res)), int(round(y1 / res))
+            if c1 <= c0:
+                continue
+            for r in range(max(r0, 0), min(r1, h)):
+                row = h - 1 - r  # PGM row 0 is the top of the map
+                pix[row * w + c0:row * w + c1] = bytes([value]) * (c1 - c0)
     with open(os.path.join(out_dir, name + ".pgm"), "wb") as f:
         f.write(b"P5\n# %s\n%d %d\n255\n" % (comment.encode(), w, h))
         f.write(bytes(pix))

@@ -3,6 +3,9 @@ add_test(NAME system.lost_sim_cli
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lost_sim_cli.sh $<TARGET_FILE:lost-sim> ${PROJECT_SOURCE_DIR}/deploy)
 set_tests_properties(system.lost_sim_cli PROPERTIES LABELS system TIMEOUT 600)
 
+add_test(NAME system.world_suite COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/world_suite.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:lost-sim>)
+set_tests_properties(system.world_suite PROPERTIES LABELS system TIMEOUT 600)
+
 add_executable(trip_listener trip_listener.cpp)
 target_link_libraries(trip_listener PRIVATE lost::dds CLI11::CLI11 lost::warnings)
 

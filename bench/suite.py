@@ -1,0 +1,142 @@
+#!/usr/bin/env python3
+"""The world-suite benchmark: lost-sim over the suite's worlds x seeds x
+conditions, two runs at a time, and one table per world family.
+
+    bench/suite.py [--seeds N] [--conditions LIST] [--worlds NAME,...] [--duration D]
+                   [--jobs J] [--out DIR] [--sim PATH]
+
+Worlds come from deploy/worlds/make_worlds.py (the suite in
+deploy/worlds/suite.txt unless --worlds names FAMILY-SEED worlds), generated
+into OUT/worlds. Conditions (default paper,drift0,none):
+  paper     the scenarios' drifts (the paper's 0.35 to 2 deg/min), optimistic
+  drift0    every drift 0, optimistic
+  pess0     every drift 0, pessimistic
+  drift10   every drift 10 deg/min, optimistic
+  none      every drift 0, policy none (no frame correction: the base behaviour)
+Per run it reads summary.json and trips.csv and reports trips, the hour-3
+efficiency (optimal trip over mean trip duration, trips ending in the run's
+last hour), idle robots (robots with no trip ending in the last hour) and the
+first trip's time. Every run's row goes to OUT/results.csv, so two builds can
+be compared pairwise by world and seed. Progress goes to stderr.
+"""
+import argparse
+import concurrent.futures
+import csv
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+CONDITIONS = {
+    "paper": [],
+    "drift0": ["--drift", "0"],
+    "pess0": ["--drift", "0", "--policy", "pessimistic"],
+    "drift10": ["--drift", "10"],
+    "none": ["--drift", "0", "--policy", "none"],
+}
+
+
+def seconds(text):
+    units = {"s": 1, "min": 60, "m": 60, "h": 3600}
+    for u in sorted(units, key=len, reverse=True):
+        if text.endswith(u) and text[:-len(u)].replace(".", "", 1).isdigit():
+            return float(text[:-len(u)]) * units[u]
+    if text.replace(".", "", 1).isdigit():
+        return float(text)
+    raise argparse.ArgumentTypeError("'%s' is not a duration (90s, 20min, 3h)" % text)
+
+
+def run_one(sim, scenario, seed, condition, duration, out):
+    cmd = [sim, "--scenario", scenario, "--seed", str(seed), "--duration", "%gs" % duration, "--out", out,
+           "--no-progress"] + CONDITIONS[condition]
+    done = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    if done.returncode != 0:
+        raise RuntimeError("%s: exit %d: %s" % (" ".join(cmd), done.returncode, done.stderr.strip()[-300:]))
+    summary = json.load(open(os.path.join(out, "summary.json")))
+    last_hour = max(duration - 3600.0, 0.0)
+    late, robots_late = [], set()
+    with open(os.path.join(out, "trips.csv")) as f:
+        for row in csv.DictReader(f):
+            if float(row["end_s"]) > last_hour:
+                late.append(float(row["duration_s"]))
+                robots_late.add(row["robot"])
+    optimal = summary["optimal_trip_s"]
+    return {
+        "trips": summary["total_trips"],
+        "hour3_eff": (optimal * len(late) / sum(late)) if late and optimal else 0.0,
+        "idle": summary["robots"] - len(robots_late),
+        "first_trip_s": summary["first_trip_s"] if summary["first_trip_s"] is not None else duration,
+        "wall_s": summary["wall_seconds"],
+    }
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--seeds", type=int, default=4, help="seeds 1..N per world (default 4)")
+    ap.add_argument("--conditions", default="paper,drift0,none", help="comma-separated, of " + ",".join(CONDITIONS))
+    ap.add_argument("--worlds", default="", help="FAMILY-SEED,... instead of the suite")
+    ap.add_argument("--duration", type=seconds, default=seconds("3h"), help="simulated time per run (default 3h)")
+    ap.add_argument("--jobs", type=int, default=2, help="runs at a time (default 2)")
+    ap.add_argument("--out", help="folder for worlds, runs and results.csv (default: a temporary one)")
+    ap.add_argument("--sim", default=os.path.join(ROOT, "build", "bin", "lost-sim"))
+    args = ap.parse_args()
+    conditions = [c for c in args.conditions.split(",") if c]
+    bad = [c for c in conditions if c not in CONDITIONS]
+    if bad or not conditions:
+        ap.error("--conditions: '%s' is not one of %s" % (",".join(bad), ",".join(CONDITIONS)))
+    if not 1 <= args.seeds <= 1000 or not 1 <= args.jobs <= 64:
+        ap.error("--seeds must be 1-1000 and --jobs 1-64")
+    if not os.access(args.sim, os.X_OK):
+        ap.error("no lost-sim at %s (make build, or --sim PATH)" % args.sim)
+    out = args.out or tempfile.mkdtemp(prefix="lost-suite-")
+    worlds_dir = os.path.join(out, "worlds")
+    gen = [sys.executable, os.path.join(ROOT, "deploy", "worlds", "make_worlds.py"), "--out", worlds_dir]
+    gen += [w for w in args.worlds.split(",") if w]
+    listing = subprocess.run(gen, check=True, stdout=subprocess.PIPE, text=True).stdout.split("\n")
+    worlds = [line.split()[0] for line in listing if line.strip()]
+
+    jobs = [(w, s, c) for w in worlds for s in range(1, args.seeds + 1) for c in conditions]
+    results = {}
+    with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
+        futures = {pool.submit(run_one, args.sim, os.path.join(worlds_dir, "scenarios", w + ".yaml"), s, c,
+                               args.duration, os.path.join(out, "runs", "%s.%d.%s" % (w, s, c))): (w, s, c)
+                   for w, s, c in jobs}
+        for k, fut in enumerate(concurrent.futures.as_completed(futures), 1):
+            key = futures[fut]
+            results[key] = fut.result()
+            print("[%d/%d] %s seed %d %s: %d trips, hour-3 %.1f%%" % (k, len(jobs), key[0], key[1], key[2],
+                  results[key]["trips"], 100 * results[key]["hour3_eff"]), file=sys.stderr, flush=True)
+
+    with open(os.path.join(out, "results.csv"), "w", newline="") as f:
+        wr = csv.writer(f)
+        wr.writerow(["world", "seed", "condition", "trips", "hour3_eff", "idle", "first_trip_s", "wall_s"])
+        for (w, s, c) in jobs:
+            r = results[(w, s, c)]
+            wr.writerow([w, s, c, r["trips"], "%.4f" % r["hour3_eff"], r["idle"], "%.1f" % r["first_trip_s"],
+                         "%.2f" % r["wall_s"]])
+
+    family = lambda w: w.rpartition("-")[0]
+    families = sorted({family(w) for w in worlds})
+    mean = lambda xs: sum(xs) / len(xs) if xs else 0.0
+    print("world suite: %d worlds, seeds 1-%d, %g s each; means per run" % (len(worlds), args.seeds, args.duration))
+    print("%-14s %-8s %8s %9s %9s %8s %8s" % ("family", "cond", "trips", "hour3", "worst", "idle", "first_s"))
+    for group in families + ["all"]:
+        for c in conditions:
+            rows = [results[(w, s, c)] for w in worlds for s in range(1, args.seeds + 1)
+                    if group == "all" or family(w) == group]
+            # "worst" is the worst world's mean hour-3 efficiency in the group.
+            per_world = {}
+            for w in worlds:
+                if group == "all" or family(w) == group:
+                    per_world[w] = mean([results[(w, s, c)]["hour3_eff"] for s in range(1, args.seeds + 1)])
+            print("%-14s %-8s %8.1f %8.1f%% %8.1f%% %8.2f %8.0f" % (
+                group, c, mean([r["trips"] for r in rows]), 100 * mean([r["hour3_eff"] for r in rows]),
+                100 * min(per_world.values()), mean([r["idle"] for r in rows]),
+                mean([r["first_trip_s"] for r in rows])))
+    print("results: %s" % os.path.join(out, "results.csv"))
+
+
+if __name__ == "__main__":
+    main()
