@@ -2,13 +2,17 @@
 //
 //   lost-sim --scenario FILE [--robots N] [--duration 3h] [--seed 1] [--drift DEG_PER_MIN]
 //            [--policy optimistic|pessimistic|none] [--loss P] [--out DIR] [--progress|--no-progress]
+//            [--trace ROBOT[,ROBOT]]
 //
 // Writes summary.json, trips.csv, crumbs.csv, events.svg, trails.svg and map.svg
 // to --out (default ./lost-out) and ends stdout with Table I and the efficiency.
+// --trace adds trace.jsonl there: one line per traced robot per second (team/trace.hpp).
 #include <CLI/CLI.hpp>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <cstdio>
 #include <iostream>
 
@@ -19,6 +23,7 @@
 #include "lost/sim/shortest_path.hpp"
 #include "lost/team/outputs.hpp"
 #include "lost/team/team.hpp"
+#include "lost/team/trace.hpp"
 
 namespace {
 
@@ -32,6 +37,7 @@ struct Args {
   double loss = 0.0;
   std::string out = "lost-out";
   std::optional<bool> progress;
+  std::vector<std::string> trace;
 };
 
 int fail(const std::string& message) { return lost::common::usage_error("lost-sim", message); }
@@ -61,6 +67,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--loss", a.loss, "probability a trail is lost, per receiver")->check(CLI::Range(0.0, 1.0))->capture_default_str();
   app.add_option("--out", a.out, "output folder")->capture_default_str();
+  app.add_option("--trace", a.trace, "write OUT/trace.jsonl for these robots, one line per second")->delimiter(',');
   bool progress_on = false, progress_off = false;
   auto* on = app.add_flag("--progress", progress_on, "progress line on stderr even when not a terminal");
   auto* off = app.add_flag("--no-progress", progress_off, "no progress line");
@@ -86,9 +93,30 @@ int main(int argc, char** argv) {
   const auto wall_start = std::chrono::steady_clock::now();
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
   lost::team::Team team(*scenario, options);
+  std::optional<lost::team::Trace> trace;
+  if (!a.trace.empty()) {
+    std::vector<std::size_t> traced;
+    for (const auto& name : a.trace) {
+      const auto& robots = team.robots();
+      const auto it = std::find_if(robots.begin(), robots.end(), [&](const auto& r) { return r.name == name; });
+      if (it == robots.end()) {
+        std::string names;
+        for (const auto& r : robots) names += (names.empty() ? "" : ", ") + r.name;
+        return fail("--trace: no robot '" + name + "' in this team (" + names + ")");
+      }
+      traced.push_back(static_cast<std::size_t>(it - robots.begin()));
+    }
+    try {
+      std::filesystem::create_directories(a.out);
+      trace.emplace(std::filesystem::path(a.out) / "trace.jsonl", traced);
+    } catch (const std::exception& e) {
+      return fail(e.what());
+    }
+  }
   double next_progress = 0.5;
   while (!team.done()) {
     team.step();
+    if (trace) trace->sample(team);
     if (progress && wall() >= next_progress) {
       show_progress(team, wall(), false);
       next_progress = wall() + 0.5;

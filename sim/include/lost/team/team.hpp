@@ -68,6 +68,10 @@ class Team {
   const LossyBroadcast& bus() const { return bus_; }
   // The Agent of robot i, once it has started.
   const core::Agent* agent(std::size_t i) const { return members_[i].agent.get(); }
+  // Robot i's ground-truth pose, once its body is in the world.
+  std::optional<core::Pose2> true_pose(std::size_t i) const {
+    return members_[i].body ? std::optional<core::Pose2>(world_.true_pose(*members_[i].body)) : std::nullopt;
+  }
 
  private:
   struct Member {
