@@ -72,6 +72,97 @@ core::LostParams lost_params(const YAML::Node& l) {
   return p;
 }
 
+// One tunable number or switch of a parameter struct, as a YAML key. A
+// number's YAML value times `scale` is the member (degrees to radians for
+// keys ending _deg).
+template <class P>
+struct Field {
+  const char* key;
+  double P::*number = nullptr;
+  bool P::*flag = nullptr;
+  double lo = 0.0, hi = 0.0, scale = 1.0;
+};
+template <class P>
+Field<P> num(const char* key, double P::*m, double lo, double hi, double scale = 1.0) {
+  return Field<P>{key, m, nullptr, lo, hi, scale};
+}
+template <class P>
+Field<P> flag(const char* key, bool P::*m) {
+  return Field<P>{key, nullptr, m, 0.0, 0.0, 1.0};
+}
+
+// Reads the keys `node` gives onto `p`; the others keep their values.
+template <class P>
+void read_fields(const YAML::Node& node, const std::string& where, const std::vector<Field<P>>& fields, P& p) {
+  if (!node.IsMap()) throw KeyError{where, "expected a mapping"};
+  for (const auto& kv : node) {
+    const auto key = kv.first.as<std::string>();
+    const auto f = std::find_if(fields.begin(), fields.end(), [&](const Field<P>& x) { return key == x.key; });
+    if (f == fields.end()) throw KeyError{where + "." + key, "unknown key"};
+    if (f->flag != nullptr)
+      p.*(f->flag) = get<bool>(node, f->key, where, p.*(f->flag));
+    else
+      p.*(f->number) = number(node, f->key, where, p.*(f->number) / f->scale, f->lo, f->hi) * f->scale;
+  }
+}
+
+core::ControllerParams controller_params(const YAML::Node& node) {
+  using C = core::ControllerParams;
+  const double deg = core::deg_to_rad(1.0);
+  static const std::vector<Field<C>> fields = {
+      num("cruise_speed", &C::cruise_speed, 0.01, 5.0),
+      num("max_turn_rate", &C::max_turn_rate, 0.05, 10.0),
+      num("full_speed_bearing_deg", &C::full_speed_bearing, 0.0, 90.0, deg),
+      num("stop_bearing_deg", &C::stop_bearing, 1.0, 180.0, deg),
+      num("body_radius", &C::body_radius, 0.05, 2.0),
+      num("path_margin", &C::path_margin, 0.0, 1.0),
+      num("open_distance", &C::open_distance, 0.2, 20.0),
+      num("open_hysteresis", &C::open_hysteresis, 0.0, 5.0),
+      num("dead_end_distance", &C::dead_end_distance, 0.1, 5.0),
+      num("panic_gap", &C::panic_gap, 0.0, 1.0),
+      num("clear_gap", &C::clear_gap, 0.0, 2.0),
+      num("wall_keep", &C::wall_keep, 0.0, 5.0),
+      num("behind_angle_deg", &C::behind_angle, 30.0, 180.0, deg),
+      num("explore_commit_s", &C::explore_commit_s, 0.0, 600.0),
+      flag("explore_by_memory", &C::explore_by_memory),
+      num("explore_toward_goal", &C::explore_toward_goal, 0.0, 1.0),
+      num("explore_look_ahead", &C::explore_look_ahead, 0.1, 20.0),
+      num("explore_same_visit_s", &C::explore_same_visit_s, 0.0, 600.0),
+      num("stuck_time_s", &C::stuck_time_s, 0.5, 600.0),
+      num("hint_min_distance", &C::hint_min_distance, 0.0, 5.0),
+      num("turn_done_angle_deg", &C::turn_done_angle, 1.0, 180.0, deg),
+      num("blocked_hint_s", &C::blocked_hint_s, 0.0, 600.0),
+      num("detour_free", &C::detour_free, 0.1, 5.0),
+      num("pass_clearance", &C::pass_clearance, 0.0, 5.0),
+      num("pass_look_ahead", &C::pass_look_ahead, 0.0, 20.0),
+      num("keep_right", &C::keep_right, 0.0, 5.0),
+      num("detour_max_s", &C::detour_max_s, 0.0, 600.0),
+  };
+  C p;
+  read_fields(node, "controller", fields, p);
+  if (!(p.stop_bearing > p.full_speed_bearing))
+    throw KeyError{"controller.stop_bearing_deg", "must be more than controller.full_speed_bearing_deg"};
+  return p;
+}
+
+core::ReadingParams reading_params(const YAML::Node& node) {
+  using R = core::ReadingParams;
+  static const std::vector<Field<R>> fields = {
+      num("reach_radius_m", &R::reach_radius_m, 0.05, 10.0),
+      num("forget_distance_m", &R::forget_distance_m, 0.1, 100.0),
+      num("forget_after_s", &R::forget_after_s, 1.0, 3600.0),
+      num("goal_d_s", &R::goal_d_s, 0.0, 3600.0),
+      num("search_s", &R::search_s, 0.0, 3600.0),
+      num("stuck_after_s", &R::stuck_after_s, 1.0, 3600.0),
+      num("still_after_s", &R::still_after_s, 1.0, 3600.0),
+      num("still_radius_m", &R::still_radius_m, 0.1, 50.0),
+      num("meeting_radius_m", &R::meeting_radius_m, 0.0, 50.0),
+  };
+  R p;
+  read_fields(node, "reading", fields, p);
+  return p;
+}
+
 std::filesystem::path relative_to(const std::filesystem::path& file, const std::string& p) {
   std::filesystem::path path(p);
   return path.is_relative() ? file.parent_path() / path : path;
@@ -115,7 +206,8 @@ core::Expected<AgentFileConfig, sim::FileError> load_agent_config(const std::fil
   AgentFileConfig c;
   c.file = path;
   try {
-    only_keys(doc, "", {"name", "team", "domain", "driver", "lost", "dds", "log", "max_trails_per_s", "state_dir"});
+    only_keys(doc, "", {"name", "team", "domain", "driver", "lost", "controller", "reading", "dds", "log",
+                        "max_trails_per_s", "state_dir"});
     c.name = get<std::string>(doc, "name", "", "");
     c.team = get<std::string>(doc, "team", "", c.team);
     c.domain = static_cast<int>(number(doc, "domain", "", 0, 0, 232));
@@ -132,6 +224,8 @@ core::Expected<AgentFileConfig, sim::FileError> load_agent_config(const std::fil
     }
     if (c.driver_kind == "sim" && c.scenario.empty()) throw KeyError{"driver.scenario", "missing (the sim driver needs a scenario)"};
     if (const YAML::Node l = doc["lost"]) c.lost = lost_params(l);
+    if (const YAML::Node n = doc["controller"]) c.controller = controller_params(n);
+    if (const YAML::Node n = doc["reading"]) c.reading = reading_params(n);
     if (const YAML::Node d = doc["dds"]) {
       only_keys(d, "dds", {"profiles", "participant_profile", "discovery_server", "interfaces"});
       if (d["profiles"]) c.profiles = relative_to(path, get<std::string>(d, "profiles", "dds", ""));

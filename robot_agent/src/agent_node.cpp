@@ -51,6 +51,8 @@ AgentNode::AgentNode(const AgentFileConfig& config)
   ac.task = scenario_.task;
   ac.start_event = scenario_.start_event;
   ac.lost = config_.lost;
+  ac.controller = config_.controller;
+  ac.reading = config_.reading;
   ac.seed = static_cast<std::uint32_t>(std::hash<std::string>{}(config_.name));
   if (auto e = core::check_config(ac)) throw std::runtime_error(config_.file.string() + ": " + e->message);
 

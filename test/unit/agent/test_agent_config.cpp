@@ -95,6 +95,25 @@ TEST(AgentConfigFile, ReadsTheInterfacesByNameOrAddress) {
   EXPECT_EQ(c->interfaces, (std::vector<std::string>{"wlan0", "192.168.1.5"}));
 }
 
+TEST(AgentConfigFile, ReadsControllerAndReadingKeysAndLeavesTheRestAtTheirDefaults) {
+  ConfigFile f("name: bug\ndriver: {scenario: s.yaml}\n"
+               "controller: {cruise_speed: 0.4, stop_bearing_deg: 90, explore_by_memory: true, keep_right: 0}\n"
+               "reading: {search_s: 45, meeting_radius_m: 2}\n");
+  auto c = load_agent_config(f.path);
+  ASSERT_TRUE(c) << c.error().code.what();
+  const lost::core::ControllerParams dc;
+  const lost::core::ReadingParams dr;
+  EXPECT_DOUBLE_EQ(c->controller.cruise_speed, 0.4);
+  EXPECT_NEAR(c->controller.stop_bearing, lost::core::deg_to_rad(90.0), 1e-12);   // degrees in the file
+  EXPECT_TRUE(c->controller.explore_by_memory);
+  EXPECT_DOUBLE_EQ(c->controller.keep_right, 0.0);
+  EXPECT_DOUBLE_EQ(c->controller.max_turn_rate, dc.max_turn_rate);
+  EXPECT_DOUBLE_EQ(c->controller.full_speed_bearing, dc.full_speed_bearing);
+  EXPECT_DOUBLE_EQ(c->reading.search_s, 45.0);
+  EXPECT_DOUBLE_EQ(c->reading.meeting_radius_m, 2.0);
+  EXPECT_DOUBLE_EQ(c->reading.stuck_after_s, dr.stuck_after_s);
+}
+
 TEST(AgentConfigFile, FlagsOverrideTheFile) {
   ConfigFile f(kGood);
   auto c = load_agent_config(f.path, Overrides{std::string("ant"), 9, std::string("debug")});
@@ -145,6 +164,16 @@ INSTANTIATE_TEST_SUITE_P(
                                 "dds.interfaces"},
                       BadConfig{"interface_not_a_name", "name: a\ndriver: {scenario: s.yaml}\ndds: {interfaces: [wlan0, 'eth 0']}\n",
                                 "dds.interfaces[1]"},
+                      BadConfig{"unknown_controller_key", "name: a\ndriver: {scenario: s.yaml}\ncontroller: {speed: 1}\n",
+                                "controller.speed"},
+                      BadConfig{"negative_keep_right", "name: a\ndriver: {scenario: s.yaml}\ncontroller: {keep_right: -1}\n",
+                                "controller.keep_right"},
+                      BadConfig{"stop_before_full_speed",
+                                "name: a\ndriver: {scenario: s.yaml}\ncontroller: {full_speed_bearing_deg: 40, stop_bearing_deg: 30}\n",
+                                "controller.stop_bearing_deg"},
+                      BadConfig{"word_for_reading", "name: a\ndriver: {scenario: s.yaml}\nreading: {search_s: long}\n",
+                                "reading.search_s"},
+                      BadConfig{"reading_not_a_map", "name: a\ndriver: {scenario: s.yaml}\nreading: 3\n", "reading"},
                       BadConfig{"interface_a_map", "name: a\ndriver: {scenario: s.yaml}\ndds: {interfaces: [{name: wlan0}]}\n",
                                 "dds.interfaces[0]"}),
     [](const ::testing::TestParamInfo<BadConfig>& param_info) { return std::string(param_info.param.name); });

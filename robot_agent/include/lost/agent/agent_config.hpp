@@ -29,6 +29,9 @@
 //     explore_to_team_trail: true
 //     max_drift_deg_per_min: 20  drift estimates beyond this are ignored, 0.01-360
 //     max_trail_crumbs: 4000000  bound on the Trail, 1000-100000000
+//   controller:                  core::ControllerParams, every member by its name (angles as NAME_deg,
+//                                in degrees); each key optional, with its range: see the README
+//   reading:                     core::ReadingParams, every member by its name; see the README
 //   dds:
 //     profiles: ../dds/profiles.xml   QoS profiles, relative to this file (default: Fast DDS's own lookup)
 //     participant_profile: lost_participant
@@ -61,6 +64,8 @@ struct AgentFileConfig {
   double time_scale = 1.0;
   double epoch = 0.0;
   core::LostParams lost{};
+  core::ControllerParams controller{};
+  core::ReadingParams reading{};
   std::filesystem::path profiles;
   std::string participant_profile = "lost_participant";
   std::string discovery_server;
