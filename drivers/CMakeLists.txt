@@ -7,6 +7,7 @@ target_link_libraries(lost_drivers INTERFACE lost::core)
 add_library(lost_sim_world STATIC
   sim/src/distance_field.cpp
   sim/src/map.cpp
+  sim/src/params_yaml.cpp
   sim/src/scenario.cpp
   sim/src/shortest_path.cpp
   sim/src/sim_driver.cpp

@@ -33,7 +33,7 @@ struct Args {
   std::string duration = "3h";
   std::uint64_t seed = 1;
   std::optional<double> drift;
-  std::string policy = "optimistic";
+  std::optional<std::string> policy;   // default: the scenario's lost.policy (optimistic)
   double loss = 0.0;
   std::string out = "lost-out";
   std::optional<bool> progress;
@@ -62,9 +62,8 @@ int main(int argc, char** argv) {
   app.add_option("--seed", a.seed, "random seed; the same seed gives the same outputs")->capture_default_str();
   app.add_option("--drift", a.drift, "every robot's heading-drift magnitude (deg/min), keeping its sign")
       ->check(CLI::Range(0.0, 360.0));
-  app.add_option("--policy", a.policy, "merge policy")
-      ->check(CLI::IsMember({"optimistic", "pessimistic", "none"}))
-      ->capture_default_str();
+  app.add_option("--policy", a.policy, "merge policy (default: the scenario's lost.policy, optimistic)")
+      ->check(CLI::IsMember({"optimistic", "pessimistic", "none"}));
   app.add_option("--loss", a.loss, "probability a trail is lost, per receiver")->check(CLI::Range(0.0, 1.0))->capture_default_str();
   app.add_option("--out", a.out, "output folder")->capture_default_str();
   app.add_option("--trace", a.trace, "write OUT/trace.jsonl for these robots, one line per second")->delimiter(',');
@@ -88,7 +87,11 @@ int main(int argc, char** argv) {
   options.seed = a.seed;
   options.drift_deg_per_min = a.drift;
   options.loss = a.loss;
-  options.lost.policy = *lost::core::merge_policy_from_string(a.policy);
+  options.lost = scenario->lost;
+  options.controller = scenario->controller;
+  options.reading = scenario->reading;
+  if (a.policy) options.lost.policy = *lost::core::merge_policy_from_string(*a.policy);
+  const std::string policy(lost::core::to_string(options.lost.policy));
 
   const auto wall_start = std::chrono::steady_clock::now();
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
@@ -126,7 +129,7 @@ int main(int argc, char** argv) {
 
   lost::team::RunInfo info;
   info.scenario = a.scenario;
-  info.policy = a.policy;
+  info.policy = policy;
   info.seed = a.seed;
   info.loss = a.loss;
   info.drift = a.drift;
@@ -140,7 +143,7 @@ int main(int argc, char** argv) {
     return fail(e.what());
   }
   std::printf("lost-sim: %zu robots, %s, policy %s, seed %llu: %.0f s simulated in %.2f s (%.0fx)\n", team.robots().size(),
-              a.scenario.c_str(), a.policy.c_str(), static_cast<unsigned long long>(a.seed), team.time(), info.wall_seconds,
+              a.scenario.c_str(), policy.c_str(), static_cast<unsigned long long>(a.seed), team.time(), info.wall_seconds,
               team.time() / std::max(info.wall_seconds, 1e-9));
   std::printf("outputs in %s/\n\n%s", a.out.c_str(), lost::core::report::table_i(stats, info.optimal_trip_s).c_str());
   return 0;

@@ -86,6 +86,24 @@ TEST(Scenario, DefaultStartEventIsTheTasksLast) {
   EXPECT_DOUBLE_EQ(s->robots[0].odometry.noise, 0.005);
 }
 
+TEST(Scenario, CarriesTheTeamsParametersForItsBuilding) {
+  ScenarioFile f(std::string(kPlaces) + "task: [source, home]\n" + kRobot +
+                 "lost: {decay_s: 480, policy: pessimistic}\ncontroller: {keep_right: 0.3, behind_angle_deg: 90}\n"
+                 "reading: {search_s: 50}\n");
+  auto s = load_scenario(f.path);
+  ASSERT_TRUE(s) << s.error().code.what();
+  EXPECT_DOUBLE_EQ(s->lost.decay_s, 480.0);
+  EXPECT_EQ(s->lost.policy, lost::core::MergePolicy::pessimistic);
+  EXPECT_DOUBLE_EQ(s->lost.crumb_period_s, 4.0);   // not given: the paper's
+  EXPECT_DOUBLE_EQ(s->controller.keep_right, 0.3);
+  EXPECT_NEAR(s->controller.behind_angle, lost::core::deg_to_rad(90.0), 1e-12);
+  EXPECT_DOUBLE_EQ(s->controller.cruise_speed, 0.25);
+  EXPECT_DOUBLE_EQ(s->reading.search_s, 50.0);
+  auto office = load_scenario(kDeploy / "scenarios/office.yaml");
+  ASSERT_TRUE(office);
+  EXPECT_DOUBLE_EQ(office->lost.decay_s, lost::core::LostParams{}.decay_s);   // none given: the defaults
+}
+
 struct BadScenario {
   const char* name;
   std::string body;
@@ -117,6 +135,12 @@ INSTANTIATE_TEST_SUITE_P(
                     "robots[1].name"},
         BadScenario{"missing_y", std::string(kPlaces) + "task: [source, home]\nrobots:\n  - {name: a, x: 2}\n", "robots[0].y"},
         BadScenario{"no_robots", std::string(kPlaces) + "task: [source, home]\n", "robots"},
+        BadScenario{"unknown_controller_key", std::string(kPlaces) + "task: [source, home]\n" + kRobot + "controller: {speed: 1}\n",
+                    "controller.speed"},
+        BadScenario{"decay_out_of_range", std::string(kPlaces) + "task: [source, home]\n" + kRobot + "lost: {decay_s: 0}\n",
+                    "lost.decay_s"},
+        BadScenario{"reading_word", std::string(kPlaces) + "task: [source, home]\n" + kRobot + "reading: {search_s: ages}\n",
+                    "reading.search_s"},
         BadScenario{"bad_number", std::string(kPlaces) + "task: [source, home]\nrobots:\n  - {name: a, x: two, y: 2}\n", "robots[0].x"}),
     [](const ::testing::TestParamInfo<BadScenario>& param_info) { return std::string(param_info.param.name); });
 

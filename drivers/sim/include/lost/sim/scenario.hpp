@@ -9,6 +9,9 @@
 //   robots:       required, non-empty; list of
 //                 {name (required, unique), x, y (required, m), theta (0 rad), start (0 s),
 //                  drift_deg_per_min (0), wheel_scale (0), odometry_noise (0.005)}
+//   lost:, controller:, reading:   optional; the team's parameters for this building, as in
+//                 an agent config (params_yaml.hpp); lost-sim runs with them, its
+//                 --policy overriding lost.policy
 //
 // Unknown keys, a task Event no Place has, poses or Places inside walls,
 // duplicate names and the like are errors that name the key.
@@ -16,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "lost/core/agent.hpp"
 #include "lost/core/expected.hpp"
 #include "lost/sim/map.hpp"
 #include "lost/sim/world.hpp"
@@ -37,6 +41,9 @@ struct Scenario {
   std::vector<std::string> task;
   std::string start_event;
   std::vector<ScenarioRobot> robots;
+  core::LostParams lost{};
+  core::ControllerParams controller{};
+  core::ReadingParams reading{};
 
   const Place* place(const std::string& event) const;
 };

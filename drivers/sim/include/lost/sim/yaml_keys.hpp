@@ -4,6 +4,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <initializer_list>
 #include <string>
 
@@ -26,6 +28,42 @@ inline void only_keys(const YAML::Node& node, const std::string& where, std::ini
     if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; }))
       throw KeyError{field_name(where, key), "unknown key"};
   }
+}
+
+// node[key] as a T, or fallback when absent; KeyError "has the wrong type" otherwise.
+template <class T>
+T value(const YAML::Node& node, const char* key, const std::string& where, T fallback) {
+  const YAML::Node n = node[key];
+  if (!n) return fallback;
+  try {
+    return n.as<T>();
+  } catch (const YAML::Exception&) {
+    throw KeyError{field_name(where, key), "has the wrong type"};
+  }
+}
+
+// "[lo, hi]" as a user writes them: [0, 232], [0.01, 360].
+inline std::string range_text(double lo, double hi) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "[%g, %g]", lo, hi);
+  return buf;
+}
+
+// A finite number in [lo, hi], or fallback when absent.
+inline double bounded(const YAML::Node& node, const char* key, const std::string& where, double fallback, double lo,
+                      double hi) {
+  const double v = value<double>(node, key, where, fallback);
+  if (!std::isfinite(v) || v < lo || v > hi) throw KeyError{field_name(where, key), "must be in " + range_text(lo, hi)};
+  return v;
+}
+
+// A whole number in [lo, hi], read as a number first so that 2.5 or -1 is an
+// error that names the key rather than a wrapped or truncated count.
+inline std::size_t whole(const YAML::Node& node, const char* key, const std::string& where, std::size_t fallback,
+                         std::size_t lo, std::size_t hi) {
+  const double v = bounded(node, key, where, static_cast<double>(fallback), static_cast<double>(lo), static_cast<double>(hi));
+  if (v != std::floor(v)) throw KeyError{field_name(where, key), "must be a whole number"};
+  return static_cast<std::size_t>(v);
 }
 
 }  // namespace lost::sim::yaml

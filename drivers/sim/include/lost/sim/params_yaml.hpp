@@ -1,0 +1,21 @@
+#pragma once
+// The parameters a user tunes for a building, as YAML sections: `lost:`
+// (core::LostParams), `controller:` (core::ControllerParams; angles as
+// NAME_deg, in degrees) and `reading:` (core::ReadingParams). Every key is
+// the member's name and optional: each read starts from `base` and sets only
+// the keys the section gives, each range-checked. Both the agent config and
+// the scenario read them with these functions; the README lists every key
+// with its default and range.
+//
+// Throws yaml::KeyError naming the key ("controller.keep_right").
+#include <yaml-cpp/yaml.h>
+
+#include "lost/core/agent.hpp"
+
+namespace lost::sim {
+
+core::LostParams read_lost_params(const YAML::Node& section, core::LostParams base = {});
+core::ControllerParams read_controller_params(const YAML::Node& section, core::ControllerParams base = {});
+core::ReadingParams read_reading_params(const YAML::Node& section, core::ReadingParams base = {});
+
+}  // namespace lost::sim
