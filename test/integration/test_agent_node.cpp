@@ -82,6 +82,7 @@ TEST(AgentNode, PublishesStatusAndThrottlesAFloodingSender) {
   // DDS already collapses what the reader does not take in time; what the
   // reader does take beyond the rate is throttled and counted.
   core::TrailPacket flood{"mallory", 0, 0.0, {{"home", {0.0, 0.0}}}, {{"home", {1.0, 0.0}, 2.0, 0.0}}};
+  const double flood_start = a.node->robot_time();
   for (std::uint32_t i = 0; i < 2000; ++i) {
     flood.seq = i;
     a.tool->write(dds::to_msg(flood));
@@ -99,7 +100,11 @@ TEST(AgentNode, PublishesStatusAndThrottlesAFloodingSender) {
   EXPECT_EQ(status->goal().to_string(), "source");
   EXPECT_GE(status->places().size(), 1u);
   EXPECT_GE(status->trails_received(), 1u);
-  EXPECT_LE(status->trails_received(), 5u + 2u * 60u);   // at most a burst plus the rate reached the Agent
+  // At most a burst of 5 plus the rate of 2 per robot second since the flood
+  // began reached the Agent (one more for a token refilled within the step),
+  // over the robot time that really passed, however loaded the machine.
+  const double window_s = status->stamp() - flood_start;
+  EXPECT_LE(status->trails_received(), 5.0 + 2.0 * window_s + 1.0) << "over " << window_s << " s of robot time";
 }
 
 TEST(AgentNode, AMissingScenarioFailsWithTheFileName) {
