@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -11,9 +12,14 @@ namespace fs = std::filesystem;
 namespace {
 // A scratch folder with a map YAML and its image, written per test.
 struct MapFiles {
-  fs::path dir = fs::temp_directory_path() / ("lost_map_" + std::to_string(::getpid()) + "_" +
-                                              ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  fs::path dir = fs::temp_directory_path() / ("lost_map_" + std::to_string(::getpid()) + "_" + test_name());
   MapFiles() { fs::create_directories(dir / "img"); }
+  // A parameterised test's name holds a '/': one folder per test, removed whole.
+  static std::string test_name() {
+    std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    std::replace(name.begin(), name.end(), '/', '_');
+    return name;
+  }
   ~MapFiles() { fs::remove_all(dir); }
   fs::path write(const std::string& name, const std::string& text) const {
     std::ofstream(dir / name, std::ios::binary) << text;
