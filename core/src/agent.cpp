@@ -21,8 +21,9 @@ std::vector<EventId> cycle_of(const AgentConfig& c, const EventSet& events) {
   for (const auto& e : c.task) cycle.push_back(*events.find(e));
   return cycle;
 }
-const std::string& start_event_of(const AgentConfig& c) {
-  return c.start_event.empty() ? c.task.back() : c.start_event;
+std::optional<EventId> start_event_of(const AgentConfig& c, const EventSet& events) {
+  if (c.start_event.empty()) return std::nullopt;
+  return events.find(c.start_event);
 }
 }  // namespace
 
@@ -30,9 +31,8 @@ std::optional<Error<ConfigError>> check_config(const AgentConfig& c) {
   auto bad = [](ConfigError e, std::string m) { return std::optional{Error<ConfigError>{e, std::move(m)}}; };
   if (c.name.empty()) return bad(ConfigError::empty_name, "name: must not be empty");
   if (c.task.empty()) return bad(ConfigError::empty_task, "task: must list at least one Event");
-  const std::string& start = start_event_of(c);
-  if (std::find(c.task.begin(), c.task.end(), start) == c.task.end())
-    return bad(ConfigError::unknown_start_event, "start_event: '" + start + "' is not in the task");
+  if (!c.start_event.empty() && std::find(c.task.begin(), c.task.end(), c.start_event) == c.task.end())
+    return bad(ConfigError::unknown_start_event, "start_event: '" + c.start_event + "' is not in the task");
   const auto& l = c.lost;
   if (!(l.crumb_period_s > 0.0)) return bad(ConfigError::bad_parameter, "crumb_period_s: must be > 0");
   if (!(l.decay_s > 0.0)) return bad(ConfigError::bad_parameter, "decay_s: must be > 0");
@@ -50,15 +50,18 @@ Agent::Agent(const AgentConfig& config, double start_time)
       events_(events_of(config)),
       odometry_(config.wheel_base_m),
       trail_(config.lost.read_radius_m, config.lost.decay_s, config.lost.max_trail_crumbs),
-      task_(cycle_of(config, events_), *events_.find(start_event_of(config)), start_time, 0.0),
+      task_(cycle_of(config, events_), start_event_of(config, events_), start_time, 0.0),
       controller_(config.controller, config.seed),
       crumb_clock_(config.lost.crumb_period_s, config.lost.min_move_m, start_time, 0.0),
       start_time_(start_time),
       last_now_(start_time) {
   // III-E: "On start-up each robot is told it is at Home/A, so it creates a Place with name A at the origin."
-  trail_.experience(task_.last_event(), odometry_.pose().position, start_time);
-  visits_.push_back(Visit{task_.last_event(), start_time});
+  // A robot switched on where it stands is told nothing and has no Place yet.
   path_.record(start_time, odometry_.pose().position, 0.0);   // the path, and its first loop, begin here
+  if (const auto start = task_.last_event()) {
+    trail_.experience(*start, odometry_.pose().position, start_time);
+    visits_.push_back(Visit{*start, start_time});
+  }
 }
 
 void Agent::receive(const TrailPacket& packet, double now) {
@@ -112,7 +115,7 @@ void Agent::calibrate_late(double now) {
   // A robot that reached its second Place before any team-mate had closed a
   // loop took no first estimate there; the first team-mate to close one gives
   // it its way between the two, as long as it has not been back to either.
-  if (trail_.places().size() == 2 && task_.trips() == 1) calibrate_from_team(task_.last_event(), now);
+  if (trail_.places().size() == 2 && task_.trips() == 1) calibrate_from_team(*task_.last_event(), now);
 }
 
 bool Agent::team_knows_frame() const {
@@ -400,7 +403,7 @@ StepOutput Agent::step(const StepInput& in) {
 
   for (const auto& name : in.events) {
     const auto id = events_.find(name);
-    if (!id || *id != task_.goal()) {
+    if (!id || !task_.accepts(*id)) {
       ++counters_.events_ignored;
       continue;
     }
@@ -449,6 +452,7 @@ StepOutput Agent::step(const StepInput& in) {
 
   if (crumb_clock_.due(now, odometry_.odometer())) {   // II-C: every S seconds while moving
     auto crumbs = crumbs_to_drop(task_, trail_, pose.position, now, config_.lost.crumb_per_event);
+    if (crumbs.empty()) return out;   // no Event yet: nothing to say
     out.broadcast = temporary_trail(config_.name, seq_++, now, trail_, crumbs, events_);
     for (Crumb c : crumbs) {
       c.own = true;

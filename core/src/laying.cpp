@@ -14,7 +14,7 @@ std::vector<Crumb> crumbs_to_drop(const TaskCycle& task, const Trail& trail, con
                                   bool crumb_per_event) {
   std::vector<Crumb> out;
   if (!crumb_per_event) {
-    out.push_back(Crumb{task.last_event(), at, now - task.last_event_time(), now, now});
+    if (const auto e = task.last_event()) out.push_back(Crumb{*e, at, now - task.last_event_time(), now, now});
     return out;
   }
   for (const Place& p : trail.places()) {

@@ -134,7 +134,8 @@ std::string xml_escape(const std::string& s) {
 }
 
 std::vector<std::string> place_order(const std::string& start_event, const std::vector<std::string>& task) {
-  std::vector<std::string> places{start_event};
+  std::vector<std::string> places;
+  if (!start_event.empty()) places.push_back(start_event);   // empty: robots start knowing no Event
   for (const auto& e : task)
     if (std::find(places.begin(), places.end(), e) == places.end()) places.push_back(e);
   return places;

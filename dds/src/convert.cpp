@@ -86,7 +86,7 @@ msg::AgentStatus status_msg(const core::Agent& agent, double now, std::uint64_t 
   s.stamp(now);
   s.state(std::string(core::to_string(agent.state())));
   s.goal(ev.name(agent.task().goal()));
-  s.last_event(ev.name(agent.task().last_event()));
+  if (const auto last = agent.task().last_event()) s.last_event(ev.name(*last));   // none yet: empty
   s.last_event_time(agent.task().last_event_time());
   s.x(agent.pose().position.x());
   s.y(agent.pose().position.y());

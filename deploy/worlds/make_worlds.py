@@ -25,6 +25,10 @@ and some corridors are pinched by door frames to gaps of 0.8 to 1.0):
                 rooms
   three_places  a corridors floor with three Places, task
                 [source1, home, source2, home]
+  strangers     a corridors floor whose robots are switched on where they
+                stand: each at its own spot and heading, knowing no Event
+                (start_event ""), so their frames are unrelated; the team
+                runs the pessimistic policy
 
 Every world is checked before it is written: each leg of its task is 30 to
 120 m long by the shortest path for a robot of radius 0.3 m, or the family
@@ -54,6 +58,7 @@ class World:
         self.family, self.width, self.height = family, width, height
         self.free, self.blocks, self.places = [], [], []   # rects; rects; (event, x, y)
         self.task = ["source", "home"]
+        self.starts = None   # [(x, y, theta)] per robot when they start apart, knowing no Event
 
     def carve(self, x0, y0, x1, y1):
         self.free.append((min(x0, x1), min(y0, y1), max(x0, x1), max(y0, y1)))
@@ -357,8 +362,44 @@ def deadend(rng):
     return w
 
 
+def strangers(rng):
+    w = corridors(rng)
+    if w is not None:
+        w.family = "strangers"
+    return w
+
+
+def clear_of_walls(w, p, radius):
+    """Whether the disc of `radius` about p is free: points on rings of it lie in free space and in no block."""
+    for r in (radius / 2, radius):
+        for k in range(24):
+            a = 2 * math.pi * k / 24
+            q = (p[0] + r * math.cos(a), p[1] + r * math.sin(a))
+            inside = lambda b: b[0] <= q[0] <= b[2] and b[1] <= q[1] <= b[3]
+            if not any(inside(b) for b in w.free) or any(inside(b) for b in w.blocks):
+                return False
+    return True
+
+
+def scatter(rng, w):
+    """Spots for the robots to be switched on at: 1 m clear of walls, reachable from home, 4 m apart and from Places."""
+    dist, _ = route_field(w, next((x, y) for e, x, y in w.places if e == "home"))
+    spots = sorted(dist)
+    chosen = []
+    taken = [(x, y) for _, x, y in w.places]
+    for _ in range(2000):
+        if len(chosen) == len(ROBOTS):
+            break
+        i, j = rng.choice(spots)
+        p = ((i + 0.5) * CELL, (j + 0.5) * CELL)
+        if all(math.hypot(p[0] - q[0], p[1] - q[1]) >= 4.0 for q in taken) and clear_of_walls(w, p, 1.0):
+            taken.append(p)
+            chosen.append((p[0], p[1], rng.uniform(-math.pi, math.pi)))
+    return chosen if len(chosen) == len(ROBOTS) else None
+
+
 FAMILIES = {"corridors": corridors, "loop": loop, "warehouse": warehouse, "hall": hall, "deadend": deadend,
-            "three_places": three_places}
+            "three_places": three_places, "strangers": strangers}
 
 
 # ---- checking routes --------------------------------------------------------
@@ -483,8 +524,13 @@ def generate(family, seed):
             continue
         w = cropped(w)
         route = legs(w)
-        if all(ROUTE_MIN <= r <= ROUTE_MAX for r in route):
-            return w, route
+        if not all(ROUTE_MIN <= r <= ROUTE_MAX for r in route):
+            continue
+        if family == "strangers":
+            w.starts = scatter(rng, w)
+            if w.starts is None:
+                continue
+        return w, route
     raise SystemExit("make_worlds: %s-%d: no world with every leg in [%g, %g] m after 60 draws"
                      % (family, seed, ROUTE_MIN, ROUTE_MAX))
 
@@ -502,10 +548,14 @@ def write_world(out, family, seed):
         f.write("map: ../maps/%s.yaml\nplaces:\n" % name)
         for e, x, y in w.places:
             f.write("  - {event: %s, x: %.2f, y: %.2f, radius: 1.0}\n" % (e, x, y))
-        f.write("task: [%s]\nstart_event: home\nrobots:\n" % ", ".join(w.task))
+        if w.starts:
+            f.write("task: [%s]\nstart_event: \"\"\nlost: {policy: pessimistic}\nrobots:\n" % ", ".join(w.task))
+        else:
+            f.write("task: [%s]\nstart_event: home\nrobots:\n" % ", ".join(w.task))
         for k, (rname, drift, wheel) in enumerate(ROBOTS):
+            x, y, th, start = (w.starts[k] + (0,)) if w.starts else (home[0], home[1], theta, 30 * k)
             f.write("  - {name: %s, x: %.2f, y: %.2f, theta: %.4f, start: %d, drift_deg_per_min: %g, wheel_scale: %g}\n"
-                    % (rname, home[0], home[1], theta, 30 * k, drift, wheel))
+                    % (rname, x, y, th, start, drift, wheel))
     return name, route
 
 

@@ -50,6 +50,8 @@ AgentNode::AgentNode(const AgentFileConfig& config)
   ac.name = config_.name;
   ac.task = scenario_.task;
   ac.start_event = scenario_.start_event;
+  for (const auto& r : scenario_.robots)   // the driver has checked that the scenario lists it
+    if (r.name == config_.robot) ac.start_event = r.start_event;
   ac.lost = config_.lost;
   ac.controller = config_.controller;
   ac.reading = config_.reading;

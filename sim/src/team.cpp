@@ -50,7 +50,7 @@ void Team::try_start(std::size_t i) {
   core::AgentConfig config;
   config.name = spec.name;
   config.task = scenario_.task;
-  config.start_event = scenario_.start_event;
+  config.start_event = spec.start_event;
   config.lost = options_.lost;
   config.controller = options_.controller;
   config.reading = options_.reading;

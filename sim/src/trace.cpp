@@ -24,10 +24,11 @@ std::string pose(const core::Pose2& p) {
 
 std::string trace_line(double t, const std::string& name, const core::Pose2& truth, const core::Agent& agent) {
   const auto& events = agent.events();
+  const auto last = agent.task().last_event();
   std::string line = "{\"t\":" + num(t, 1) + ",\"robot\":" + quoted(name) + ",\"true\":" + pose(truth) +
                      ",\"believed\":" + pose(agent.pose()) + ",\"state\":" + quoted(std::string(core::to_string(agent.state()))) +
                      ",\"goal\":" + quoted(events.name(agent.task().goal())) +
-                     ",\"last_event\":" + quoted(events.name(agent.task().last_event())) +
+                     ",\"last_event\":" + (last ? quoted(events.name(*last)) : std::string("null")) +
                      ",\"last_event_t\":" + num(agent.task().last_event_time(), 1) + ",\"hint\":";
   if (const auto& h = agent.last_hint())
     line += "{\"d\":" + num(h->d, 2) + ",\"x\":" + num(h->target.x()) + ",\"y\":" + num(h->target.y()) +

@@ -87,6 +87,7 @@ TEST(HostileTrails, AreRejectedCountedAndLeaveTheTrailAsItWas) {
   core::AgentConfig config;
   config.name = "bug";
   config.task = {"source", "home"};
+  config.start_event = "home";
   core::Agent receiver(config, 0.0);
   {
     // The receiver drives 5 m and experiences the source: it knows two Places,

@@ -20,6 +20,16 @@ check "at least 24 worlds in at least 6 families" \
 check "the same suite gives the same bytes" "diff -r '$work/a' '$work/b' > /dev/null"
 check "every leg is 30 to 120 m" \
       "awk '{for (i = 3; i < NF; i++) if (\$i < 30 || \$i > 120) bad = 1} END {exit bad}' '$work/a.txt'"
+apart() {   # every strangers world: start_event "", four robots at four spots
+  local f n=0
+  for f in "$work"/a/scenarios/strangers-*.yaml; do
+    grep -q '^start_event: ""' "$f" || return 1
+    [ "$(grep '{name:' "$f" | grep -o 'x: [0-9.]*, y: [0-9.]*' | sort -u | wc -l)" -eq 4 ] || return 1
+    n=$((n + 1))
+  done
+  [ "$n" -ge 4 ]
+}
+check "strangers' robots are switched on apart, knowing no Event" apart
 loaded=0
 for s in "$work"/a/scenarios/*.yaml; do
   if "$sim" --scenario "$s" --duration 2min --seed 1 --out "$work/run" --no-progress > /dev/null 2> "$work/sim.err"; then

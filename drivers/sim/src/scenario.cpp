@@ -23,35 +23,18 @@ const Place* Scenario::place(const std::string& event) const {
 }
 
 namespace {
+using yaml::bounded;
 using yaml::KeyError;
+using yaml::number;
 using yaml::only_keys;
+using yaml::plain_name;
 
-double number(const YAML::Node& node, const char* key, const std::string& where, std::optional<double> fallback) {
-  const std::string field = where.empty() ? key : where + "." + key;
-  const YAML::Node n = node[key];
-  if (!n) {
-    if (!fallback) throw KeyError{field, "missing"};
-    return *fallback;
-  }
-  double v = 0.0;
-  try {
-    v = n.as<double>();
-  } catch (const YAML::Exception&) {
-    throw KeyError{field, "expected a number"};
-  }
-  if (!std::isfinite(v)) throw KeyError{field, "expected a finite number"};
-  return v;
+// Where the start Event is given, it must be one of the task's ("" means none).
+void check_start_event(const std::string& e, const std::vector<std::string>& task, const std::string& field) {
+  if (!e.empty() && std::find(task.begin(), task.end(), e) == task.end())
+    throw KeyError{field, "'" + e + "' is not in the task"};
 }
 
-std::string text(const YAML::Node& node, const char* key, const std::string& where) {
-  const std::string field = where.empty() ? key : where + "." + key;
-  const YAML::Node n = node[key];
-  if (!n) throw KeyError{field, "missing"};
-  if (!n.IsScalar()) throw KeyError{field, "expected a string"};
-  const auto s = n.as<std::string>();
-  if (s.empty() || s.size() > 32) throw KeyError{field, "must be 1 to 32 characters"};
-  return s;
-}
 }  // namespace
 
 Expected<Scenario, FileError> load_scenario(const std::filesystem::path& path, const BodyParams& body) {
@@ -83,7 +66,7 @@ Expected<Scenario, FileError> load_scenario(const std::filesystem::path& path, c
     for (std::size_t i = 0; i < places.size(); ++i) {
       const std::string where = "places[" + std::to_string(i) + "]";
       only_keys(places[i], where, {"event", "x", "y", "radius"});
-      Place p{text(places[i], "event", where),
+      Place p{plain_name(places[i], "event", where),
               {number(places[i], "x", where, std::nullopt), number(places[i], "y", where, std::nullopt)},
               number(places[i], "radius", where, 1.0)};
       if (!(p.radius > 0.0)) throw KeyError{where + ".radius", "must be > 0"};
@@ -98,9 +81,8 @@ Expected<Scenario, FileError> load_scenario(const std::filesystem::path& path, c
       if (!s.place(e)) throw KeyError{"task[" + std::to_string(i) + "]", "'" + e + "' is not an event of any Place"};
       s.task.push_back(e);
     }
-    s.start_event = doc["start_event"] ? text(doc, "start_event", "") : s.task.back();
-    if (std::find(s.task.begin(), s.task.end(), s.start_event) == s.task.end())
-      throw KeyError{"start_event", "'" + s.start_event + "' is not in the task"};
+    s.start_event = plain_name(doc, "start_event", "", s.task.back(), true);
+    check_start_event(s.start_event, s.task, "start_event");
 
     const YAML::Node robots = doc["robots"];
     if (!robots || !robots.IsSequence() || robots.size() == 0) throw KeyError{"robots", "expected a non-empty list"};
@@ -108,15 +90,19 @@ Expected<Scenario, FileError> load_scenario(const std::filesystem::path& path, c
     for (std::size_t i = 0; i < robots.size(); ++i) {
       const std::string where = "robots[" + std::to_string(i) + "]";
       only_keys(robots[i], where,
-                {"name", "x", "y", "theta", "start", "drift_deg_per_min", "wheel_scale", "odometry_noise"});
+                {"name", "x", "y", "theta", "start", "start_event", "drift_deg_per_min", "wheel_scale",
+                 "odometry_noise"});
       ScenarioRobot r;
-      r.name = text(robots[i], "name", where);
+      r.name = plain_name(robots[i], "name", where);
       if (!names.insert(r.name).second) throw KeyError{where + ".name", "'" + r.name + "' is listed twice"};
       r.pose = {{number(robots[i], "x", where, std::nullopt), number(robots[i], "y", where, std::nullopt)},
                 number(robots[i], "theta", where, 0.0)};
       r.start = number(robots[i], "start", where, 0.0);
       if (r.start < 0.0) throw KeyError{where + ".start", "must be >= 0"};
-      r.odometry.drift_deg_per_min = number(robots[i], "drift_deg_per_min", where, 0.0);
+      r.start_event = plain_name(robots[i], "start_event", where, s.start_event, true);
+      check_start_event(r.start_event, s.task, where + ".start_event");
+      // A heading drift beyond a turn a minute is no odometry; 1e300 would be accepted and run.
+      r.odometry.drift_deg_per_min = bounded(robots[i], "drift_deg_per_min", where, 0.0, -360.0, 360.0);
       r.odometry.wheel_scale = number(robots[i], "wheel_scale", where, 0.0);
       if (std::abs(r.odometry.wheel_scale) > 0.1) throw KeyError{where + ".wheel_scale", "must be within +-0.1"};
       r.odometry.noise = number(robots[i], "odometry_noise", where, 0.005);

@@ -59,6 +59,29 @@ TEST(Agent, StartsAtHomePlaceAndSeeksTheFirstGoal) {
   EXPECT_EQ(agent.events().name(agent.task().goal()), "source");
 }
 
+TEST(Agent, SwitchedOnKnowingNoEventItIsSilentUntilItMeetsOneOfTheTasks) {
+  OpenWorld w;
+  w.config.start_event = "";
+  ASSERT_FALSE(check_config(w.config));
+  Agent agent(w.config, 0.0);
+  EXPECT_TRUE(agent.trail().places().empty());
+  for (int i = 1; i <= 100; ++i) EXPECT_FALSE(agent.step(w.input(i * 0.1, 0.025)).broadcast) << i;   // nothing to say
+  const std::vector<std::string> home{"home"};   // not the goal, but the first Event of its task that it meets
+  auto in = w.input(10.1, 0.025);
+  in.events = home;
+  EXPECT_TRUE(agent.step(in).trips.empty());     // it began nowhere: no trip
+  ASSERT_EQ(agent.trail().places().size(), 1u);
+  EXPECT_NEAR(agent.trail().place(*agent.events().find("home"))->location.x(), 101 * 0.025, 1e-9);
+  EXPECT_EQ(agent.events().name(agent.task().goal()), "source");
+  EXPECT_EQ(agent.counters().events_ignored, 0u);
+  std::optional<TrailPacket> sent;
+  for (int i = 102; i <= 160 && !sent; ++i) sent = agent.step(w.input(i * 0.1, 0.025)).broadcast;
+  ASSERT_TRUE(sent);
+  ASSERT_EQ(sent->crumbs.size(), 1u);
+  EXPECT_EQ(sent->crumbs[0].event, "home");
+  EXPECT_LT(sent->crumbs[0].d, 6.0);   // since it met home, not since it was switched on
+}
+
 TEST(Agent, DropsCrumbsEverySWhileMovingAndKeepsItsOwn) {
   OpenWorld w;
   Agent agent(w.config, 0.0);

@@ -52,3 +52,11 @@ TEST(TemporaryTrail, OneCrumbPerKnownEventOption) {
   EXPECT_EQ(crumbs[1].event, s.home);
   EXPECT_DOUBLE_EQ(crumbs[1].d, 130.0);
 }
+
+TEST(TemporaryTrail, NoCrumbBeforeTheFirstEvent) {
+  const EventId source = 0, home = 1;
+  const TaskCycle task{{source, home}, std::nullopt, 0.0, 0.0};
+  const Trail trail{1.5, 240.0, 100};
+  EXPECT_TRUE(crumbs_to_drop(task, trail, {3.0, 1.0}, 20.0, false).empty());
+  EXPECT_TRUE(crumbs_to_drop(task, trail, {3.0, 1.0}, 20.0, true).empty());
+}

@@ -38,3 +38,24 @@ TEST(TaskCycle, FourStepCycleOverThreePlaces) {
   EXPECT_DOUBLE_EQ(*task.last_time_of(s2), 30.0);
   EXPECT_DOUBLE_EQ(*task.last_time_of(home), 60.0);
 }
+
+TEST(TaskCycle, ARobotThatKnowsNoEventStartsItsCycleAtTheFirstItMeets) {
+  constexpr EventId s1 = 0, home = 1, s2 = 2;
+  TaskCycle task({s1, home, s2, home}, std::nullopt, 3.0, 0.0);
+  EXPECT_FALSE(task.last_event());
+  EXPECT_DOUBLE_EQ(task.last_event_time(), 3.0);   // its switch-on
+  EXPECT_EQ(task.goal(), s1);
+  EXPECT_TRUE(task.accepts(s2));                  // any Event of the cycle will do
+  EXPECT_FALSE(task.accepts(7));
+  EXPECT_FALSE(task.experience(s2, 40.0, 9.0));   // began nowhere: no trip
+  EXPECT_EQ(task.last_event(), s2);
+  EXPECT_EQ(task.trips(), 0u);
+  EXPECT_EQ(task.goal(), home);                   // the cycle goes on after s2
+  EXPECT_FALSE(task.accepts(s1));
+  auto trip = task.experience(home, 100.0, 24.0);
+  ASSERT_TRUE(trip);
+  EXPECT_EQ(trip->from, s2);
+  EXPECT_DOUBLE_EQ(trip->start, 40.0);
+  EXPECT_DOUBLE_EQ(trip->distance, 15.0);          // from the odometer at s2, not at switch-on
+  EXPECT_EQ(task.goal(), s1);
+}

@@ -86,6 +86,20 @@ TEST(Scenario, DefaultStartEventIsTheTasksLast) {
   EXPECT_DOUBLE_EQ(s->robots[0].odometry.noise, 0.005);
 }
 
+TEST(Scenario, EachRobotMayStartAtItsOwnEventOrKnowingNone) {
+  ScenarioFile f(std::string(kPlaces) + "task: [source, home]\nrobots:\n  - {name: ant, x: 2.0, y: 2.0}\n"
+                 "  - {name: bee, x: 3.0, y: 2.0, start_event: source}\n  - {name: cat, x: 4.0, y: 2.0, start_event: ''}\n");
+  auto s = load_scenario(f.path);
+  ASSERT_TRUE(s) << s.error().code.what();
+  EXPECT_EQ(s->robots[0].start_event, "home");   // the scenario's
+  EXPECT_EQ(s->robots[1].start_event, "source");
+  EXPECT_EQ(s->robots[2].start_event, "");
+  ScenarioFile none(std::string(kPlaces) + "task: [source, home]\nstart_event: ''\n" + kRobot);
+  auto n = load_scenario(none.path);
+  ASSERT_TRUE(n) << n.error().code.what();
+  EXPECT_EQ(n->robots[0].start_event, "");
+}
+
 TEST(Scenario, CarriesTheTeamsParametersForItsBuilding) {
   ScenarioFile f(std::string(kPlaces) + "task: [source, home]\n" + kRobot +
                  "lost: {decay_s: 480, policy: pessimistic}\ncontroller: {keep_right: 0.3, behind_angle_deg: 90}\n"
@@ -128,6 +142,13 @@ INSTANTIATE_TEST_SUITE_P(
                     "robots[0].colour"},
         BadScenario{"task_without_place", std::string(kPlaces) + "task: [source, dock]\n" + kRobot, "task[1]"},
         BadScenario{"start_not_in_task", std::string(kPlaces) + "task: [source]\nstart_event: home\n" + kRobot, "start_event"},
+        BadScenario{"robot_start_not_in_task",
+                    std::string(kPlaces) + "task: [source, home]\nrobots:\n  - {name: a, x: 2, y: 2, start_event: dock}\n",
+                    "robots[0].start_event"},
+        BadScenario{"huge_drift", std::string(kPlaces) + "task: [source, home]\nrobots:\n  - {name: a, x: 2, y: 2, drift_deg_per_min: 1e300}\n",
+                    "robots[0].drift_deg_per_min"},
+        BadScenario{"robot_name_with_space", std::string(kPlaces) + "task: [source, home]\nrobots:\n  - {name: 'a b', x: 2, y: 2}\n",
+                    "robots[0].name"},
         BadScenario{"pose_in_wall", std::string(kPlaces) + "task: [source, home]\nrobots:\n  - {name: a, x: 0.2, y: 0.2}\n", "robots[0]"},
         BadScenario{"place_in_wall", "places:\n  - {event: home, x: 2.0, y: 2.0}\n  - {event: source, x: 0.1, y: 9}\ntask: [source, home]\n" + std::string(kRobot),
                     "places[1]"},

@@ -2,7 +2,7 @@
 // core::Agent: one robot's mind. Its host steps it at a fixed control rate
 // (10 Hz of the robot's time):
 //
-//   Agent agent(config, start_time);          // experiences config.start_event at (0, 0)
+//   Agent agent(config, start_time);          // experiences config.start_event at (0, 0), if any
 //   loop:
 //     StepOutput out = agent.step(input);     // odometry, Events, received trails, scan in
 //     send out.command to the body; broadcast out.broadcast; record out.trips
@@ -115,7 +115,9 @@ struct ReadingParams {
 struct AgentConfig {
   std::string name;
   std::vector<std::string> task;     // the cycle of goal Events, e.g. {"source", "home"}
-  std::string start_event;           // experienced at start; empty means the task's last
+  std::string start_event;           // experienced at start, at the origin; empty: the robot knows no
+                                     // Event (switched on where it stands) and the first task Event
+                                     // it meets starts its cycle (task_cycle.hpp)
   LostParams lost{};
   ControllerParams controller{};
   ReadingParams reading{};

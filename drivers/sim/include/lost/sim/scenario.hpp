@@ -5,10 +5,12 @@
 //   map:          required; ROS map_server YAML, relative to this file
 //   places:       required; list of {event (required), x, y (required, m), radius (1.0 m)}
 //   task:         required; list of Events, each one a Place's event
-//   start_event:  the Event every robot has just experienced at start (default: task's last)
+//   start_event:  the Event every robot has just experienced at start (default: task's last);
+//                 "" means the robots know none (switched on where they stand)
 //   robots:       required, non-empty; list of
 //                 {name (required, unique), x, y (required, m), theta (0 rad), start (0 s),
-//                  drift_deg_per_min (0), wheel_scale (0), odometry_noise (0.005)}
+//                  start_event (the scenario's; "" for none), drift_deg_per_min (0, within +-360),
+//                  wheel_scale (0), odometry_noise (0.005)}
 //   lost:, controller:, reading:   optional; the team's parameters for this building, as in
 //                 an agent config (params_yaml.hpp); lost-sim runs with them, its
 //                 --policy overriding lost.policy
@@ -30,6 +32,7 @@ struct ScenarioRobot {
   std::string name;
   core::Pose2 pose;          // start pose, map frame
   double start = 0.0;        // s of simulated time
+  std::string start_event;   // the Event it has just experienced at start; "" for none
   OdometryError odometry;
 };
 
@@ -39,7 +42,7 @@ struct Scenario {
   OccupancyMap map;
   std::vector<Place> places;
   std::vector<std::string> task;
-  std::string start_event;
+  std::string start_event;   // the robots' default; each robot's own is in ScenarioRobot
   std::vector<ScenarioRobot> robots;
   core::LostParams lost{};
   core::ControllerParams controller{};

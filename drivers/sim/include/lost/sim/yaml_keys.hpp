@@ -7,7 +7,10 @@
 #include <cmath>
 #include <cstdio>
 #include <initializer_list>
+#include <optional>
 #include <string>
+
+#include "lost/core/events.hpp"
 
 namespace lost::sim::yaml {
 
@@ -55,6 +58,30 @@ inline double bounded(const YAML::Node& node, const char* key, const std::string
   const double v = value<double>(node, key, where, fallback);
   if (!std::isfinite(v) || v < lo || v > hi) throw KeyError{field_name(where, key), "must be in " + range_text(lo, hi)};
   return v;
+}
+
+// A finite number; `required` (no fallback) makes an absent key an error.
+inline double number(const YAML::Node& node, const char* key, const std::string& where, std::optional<double> fallback) {
+  if (!node[key] && !fallback) throw KeyError{field_name(where, key), "missing"};
+  const double v = value<double>(node, key, where, fallback.value_or(0.0));
+  if (!std::isfinite(v)) throw KeyError{field_name(where, key), "expected a finite number"};
+  return v;
+}
+
+// A name that goes on the wire (robots, Events): core::is_plain_name. With a
+// fallback an absent key gives it, and `allow_empty` lets "" through.
+inline std::string plain_name(const YAML::Node& node, const char* key, const std::string& where,
+                              std::optional<std::string> fallback = std::nullopt, bool allow_empty = false) {
+  const YAML::Node n = node[key];
+  if (!n) {
+    if (!fallback) throw KeyError{field_name(where, key), "missing"};
+    return *fallback;
+  }
+  if (!n.IsScalar()) throw KeyError{field_name(where, key), "expected a name"};
+  const auto s = n.as<std::string>();
+  if (s.empty() && allow_empty) return s;
+  if (!core::is_plain_name(s)) throw KeyError{field_name(where, key), "must be 1 to 32 letters, digits, '_', '-' or '.'"};
+  return s;
 }
 
 // A whole number in [lo, hi], read as a number first so that 2.5 or -1 is an
