@@ -2,14 +2,17 @@
 add_library(lost_core STATIC
   src/agent.cpp
   src/controller.cpp
+  src/drift.cpp
   src/frames.cpp
   src/laying.cpp
   src/merge.cpp
   src/odometry.cpp
   src/path_history.cpp
+  src/reading.cpp
   src/params.cpp
   src/report.cpp
   src/task_cycle.cpp
+  src/team_mates.cpp
   src/trail.cpp
   src/transform.cpp
   src/units.cpp)

@@ -8,7 +8,6 @@
 namespace lost::core {
 
 namespace {
-constexpr double kClosureBlurM = 2.0;    // m: how far apart two triggers of one Event's 1 m radius can be
 constexpr std::size_t kMaxVisits = 512;  // bounds the loop-closure fit's work
 
 EventSet events_of(const AgentConfig& c) {
@@ -26,6 +25,16 @@ std::optional<EventId> start_event_of(const AgentConfig& c, const EventSet& even
   return events.find(c.start_event);
 }
 }  // namespace
+
+const char* to_string(GoalSource s) {
+  switch (s) {
+    case GoalSource::none: return "none";
+    case GoalSource::own_place: return "own_place";
+    case GoalSource::team_goal: return "team_goal";
+    case GoalSource::team_trail: return "team_trail";
+  }
+  return "unknown";
+}
 
 std::optional<Error<ConfigError>> check_config(const AgentConfig& c) {
   auto bad = [](ConfigError e, std::string m) { return std::optional{Error<ConfigError>{e, std::move(m)}}; };
@@ -52,6 +61,7 @@ Agent::Agent(const AgentConfig& config, double start_time)
       trail_(config.lost.read_radius_m, config.lost.decay_s, config.lost.max_trail_crumbs),
       task_(cycle_of(config, events_), start_event_of(config, events_), start_time, 0.0),
       controller_(config.controller, config.seed),
+      reader_(config.reading, config.lost.read_radius_m, events_.size()),
       crumb_clock_(config.lost.crumb_period_s, config.lost.min_move_m, start_time, 0.0),
       start_time_(start_time),
       last_now_(start_time) {
@@ -62,6 +72,22 @@ Agent::Agent(const AgentConfig& config, double start_time)
     trail_.experience(*start, odometry_.pose().position, start_time);
     visits_.push_back(Visit{*start, start_time});
   }
+}
+
+std::uint16_t Agent::sender_id(const std::string& name) {
+  // Only traces read it; a hostile network must not grow the table without bound.
+  constexpr std::size_t kMaxSenders = 256;
+  const auto it = std::find(senders_.begin(), senders_.end(), name);
+  if (it != senders_.end()) return static_cast<std::uint16_t>(it - senders_.begin() + 1);
+  if (senders_.size() >= kMaxSenders) return kUnknownSender;
+  senders_.push_back(name);
+  return static_cast<std::uint16_t>(senders_.size());
+}
+
+std::string_view Agent::sender_name(std::uint16_t id) const {
+  if (id == 0) return config_.name;
+  if (id == kUnknownSender || id > senders_.size()) return "";
+  return senders_[id - 1];
 }
 
 void Agent::receive(const TrailPacket& packet, double now) {
@@ -75,8 +101,10 @@ void Agent::receive(const TrailPacket& packet, double now) {
     count_rejection(checked.error().code);
     return;
   }
+  const std::uint16_t sender = sender_id(packet.robot);
+  for (Crumb& c : checked.value().crumbs) c.sender = sender;
   if (counters_.drift_updates == 0 && config_.lost.drift_from_team && config_.lost.calibrate_drift &&
-      config_.lost.policy == MergePolicy::optimistic && hear_team_mate(packet.robot, checked.value()))
+      config_.lost.policy == MergePolicy::optimistic && team_.hear(packet.robot, checked.value()))
     calibrate_late(now);
   auto merged = merge_trail(trail_, checked.value(), config_.lost.policy, config_.lost.limits, now);
   if (!merged) {
@@ -86,40 +114,11 @@ void Agent::receive(const TrailPacket& packet, double now) {
   ++counters_.trails_merged;
 }
 
-bool Agent::hear_team_mate(const std::string& name, const CheckedTrail& trail) {
-  // Each crumb says when its Event happened (t - d, the sender's clock). Two
-  // different times for one Event mean the sender has been back to a Place:
-  // it has closed a loop, so its drift is out of its frame (or it corrects
-  // none, and its Places are no worse for it). Before that, its Places are
-  // where its drifting odometry put them, and a team-mate that calibrated
-  // against them would take that error for its own drift.
-  constexpr std::size_t kMaxTeam = 256;   // a hostile network must not grow this without bound
-  constexpr double kSameEventS = 1.0;     // one Event seen in crumbs dropped at different times
-  auto it = team_.find(name);
-  if (it == team_.end()) {
-    if (team_.size() >= kMaxTeam) return false;
-    it = team_.emplace(name, TeamMate{}).first;
-  }
-  TeamMate& mate = it->second;
-  const bool knew = mate.knows_frame();
-  mate.places = trail.places;
-  for (const Crumb& c : trail.crumbs) {
-    const double at = c.t_created - c.d;
-    const auto [seen, first] = mate.event_at.emplace(c.event, at);
-    if (!first && std::abs(seen->second - at) > kSameEventS) mate.looped = true;
-  }
-  return !knew && mate.knows_frame();
-}
-
 void Agent::calibrate_late(double now) {
   // A robot that reached its second Place before any team-mate had closed a
   // loop took no first estimate there; the first team-mate to close one gives
   // it its way between the two, as long as it has not been back to either.
   if (trail_.places().size() == 2 && task_.trips() == 1) calibrate_from_team(*task_.last_event(), now);
-}
-
-bool Agent::team_knows_frame() const {
-  return std::any_of(team_.begin(), team_.end(), [](const auto& m) { return m.second.knows_frame(); });
 }
 
 std::optional<double> Agent::TrailMemory::last_visit(double bearing, double ahead) const {
@@ -143,7 +142,7 @@ void Agent::experience(EventId e, const Vec2& at, double now) {
   std::vector<PlacePair> moved;   // this robot's Places: before -> after
   for (const Place& p : trail_.places()) moved.push_back(PlacePair{p.location, p.event == e ? here : p.location});
   trail_.experience(e, here, now);
-  if (!revisit && moved.size() == 1 && team_knows_frame()) calibrate_from_team(e, now);
+  if (!revisit && moved.size() == 1 && team_.any_knows_frame()) calibrate_from_team(e, now);
   if (moved.size() < 2 || !revisit) return;   // one anchor says nothing about rotation
   auto t = similarity_from_places(moved, lp.limits);
   if (!t) return;                 // an ill-conditioned or implausible change: keep the Trail as it is
@@ -151,28 +150,6 @@ void Agent::experience(EventId e, const Vec2& at, double now) {
     trail_.transform_all(t.value());
     ++counters_.reanchors;
   }
-}
-
-std::optional<Vec2> Agent::team_goal() const {
-  // Where team-mates that have been at the goal say it is, through a Place
-  // both know (optimistic: the frames started aligned). Only the explorer's
-  // bias uses it; it never becomes a Place (merge.hpp).
-  Vec2 sum{0.0, 0.0};
-  int n = 0;
-  for (const auto& [name, mate] : team_) {
-    if (!mate.knows_frame()) continue;
-    const auto& places = mate.places;
-    const auto goal = std::find_if(places.begin(), places.end(), [&](const Place& p) { return p.event == task_.goal(); });
-    if (goal == places.end()) continue;
-    for (const Place& p : places)
-      if (const Place* mine = trail_.place(p.event); mine && p.event != task_.goal()) {
-        sum += goal->location - p.location + mine->location;
-        ++n;
-        break;
-      }
-  }
-  if (n == 0) return std::nullopt;
-  return sum / n;
 }
 
 Vec2 Agent::mean_visit(EventId e) const {
@@ -190,91 +167,10 @@ Vec2 Agent::mean_visit(EventId e) const {
 }
 
 bool Agent::fit_drift() {
-  // Loop closures: each later visit of an Event should land where its first
-  // visit in the history did. A heading that gains w per second turns the
-  // path between them by w (t - t0); the rate that, taken out of the whole
-  // recorded path, best closes every loop is the estimate. The Event's
-  // trigger radius blurs each closure by a metre or so, which matters less
-  // the longer the loops: the estimate sharpens as the history grows.
-  std::vector<double> times;
-  std::vector<std::pair<std::size_t, std::size_t>> loops;
-  for (std::size_t i = 0; i < visits_.size(); ++i) {
-    times.push_back(visits_[i].t);
-    for (std::size_t j = 0; j < i; ++j)
-      if (visits_[j].event == visits_[i].event) {
-        loops.emplace_back(j, i);
-        break;
-      }
-  }
-  double span = 0.0;
-  for (const auto& [a, b] : loops) span = std::max(span, times[b] - times[a]);
-  if (loops.empty() || span < 2.0 * config_.lost.crumb_period_s) return false;
-  const auto misclosure = [&](double rate) {
-    const std::vector<Vec2> at = path_.resummed_at(rate, start_time_, times);
-    double sum = 0.0;
-    for (const auto& [a, b] : loops) sum += (at[b] - at[a]).squaredNorm();
-    return sum;
-  };
-  // A coarse scan (5 degrees over the longest loop per step) finds the right
-  // basin, within a quarter turn of the last estimate once there is one; a
-  // golden-section search then refines it.
-  const double max_rate = max_drift_rate();
-  const double step = deg_to_rad(5.0) / span;
-  const double blur = static_cast<double>(loops.size()) * kClosureBlurM * kClosureBlurM;
-  // A long winding loop can close at more than one rate. Of the rates that
-  // close every loop within the Event's blur, take the one nearest the last
-  // estimate (or, before any, nearest the team's estimate or none at all).
-  const auto scan = [&](double center, double half) {
-    std::vector<double> rates, costs;
-    for (double r = std::max(-max_rate, center - half); r <= std::min(max_rate, center + half); r += step) {
-      rates.push_back(r);
-      costs.push_back(misclosure(r));
-    }
-    std::optional<double> nearest, lowest;
-    double lowest_cost = 0.0;
-    for (std::size_t i = 0; i < rates.size(); ++i) {
-      if (!lowest || costs[i] < lowest_cost) {
-        lowest = rates[i];
-        lowest_cost = costs[i];
-      }
-      const bool local_min = (i == 0 || costs[i] <= costs[i - 1]) && (i + 1 == rates.size() || costs[i] <= costs[i + 1]);
-      if (local_min && costs[i] <= blur && (!nearest || std::abs(rates[i] - drift_rate_) < std::abs(*nearest - drift_rate_)))
-        nearest = rates[i];
-    }
-    return std::pair{nearest, lowest};
-  };
-  // A first estimate from team-mates (calibrate_from_team) does not narrow the
-  // scan: theirs may be as far off as this robot's own frame. And when no rate
-  // near the last estimate closes the loops, that estimate was a wrong basin
-  // (a first loop of 99 minutes at 10 deg/min settled on 6.5): look everywhere.
-  // If nothing anywhere closes them, the lowest misclosure near the estimate stands.
-  auto [nearest, lowest] = loops_closed_ ? scan(drift_rate_, std::clamp(deg_to_rad(90.0) / span, 4.0 * step, max_rate))
-                                         : scan(0.0, max_rate);
-  if (!nearest && loops_closed_) nearest = scan(0.0, max_rate).first;
-  if (!lowest) return false;
-  const double best = nearest.value_or(*lowest);
-  constexpr double kGolden = 0.6180339887498949;
-  double lo = best - step, hi = best + step;
-  double x1 = hi - kGolden * (hi - lo), x2 = lo + kGolden * (hi - lo);
-  double f1 = misclosure(x1), f2 = misclosure(x2);
-  for (int i = 0; i < 30; ++i) {
-    if (f1 < f2) {
-      hi = x2;
-      x2 = x1;
-      f2 = f1;
-      x1 = hi - kGolden * (hi - lo);
-      f1 = misclosure(x1);
-    } else {
-      lo = x1;
-      x1 = x2;
-      f1 = f2;
-      x2 = lo + kGolden * (hi - lo);
-      f2 = misclosure(x2);
-    }
-  }
-  const double rate = 0.5 * (lo + hi);
-  if (std::abs(rate) > max_rate) return false;   // implausible: keep the last estimate
-  drift_rate_ = rate;
+  const LoopFit fit{max_drift_rate(), 2.0 * config_.lost.crumb_period_s, drift_rate_, loops_closed_};
+  const auto rate = fit_loop_drift(path_, start_time_, visits_, fit);
+  if (!rate) return false;
+  drift_rate_ = *rate;
   loops_closed_ = true;
   ++counters_.drift_updates;
   return true;
@@ -289,40 +185,13 @@ void Agent::calibrate_from_team(EventId reached, double now) {
   const Place* other = nullptr;
   for (const Place& p : trail_.places())
     if (p.event != reached) other = &p;
-  Vec2 sum{0.0, 0.0};
-  for (const auto& [name, mate] : team_) {
-    if (!mate.knows_frame()) continue;
-    const Place* from = nullptr;
-    const Place* to = nullptr;
-    for (const Place& p : mate.places) {
-      if (p.event == other->event) from = &p;
-      if (p.event == reached) to = &p;
-    }
-    if (from && to && (to->location - from->location).norm() >= config_.lost.limits.min_baseline_m)
-      sum += (to->location - from->location).normalized();
-  }
+  const auto team_bearing = team_.bearing(other->event, reached, config_.lost.limits.min_baseline_m);
   team_.clear();
-  if (sum.norm() < 1e-9 || (mine->location - other->location).norm() < config_.lost.limits.min_baseline_m) return;
-  const double team_bearing = std::atan2(sum.y(), sum.x());
-  const std::vector<double> ends{other->stamp, mine->stamp};   // both Places lie on keyframes
-  const auto misalignment = [&](double rate) {
-    const std::vector<Vec2> at = path_.resummed_at(rate, start_time_, ends);
-    const Vec2 way = at[1] - at[0];
-    return wrap_angle(std::atan2(way.y(), way.x()) - team_bearing);
-  };
-  // Secant steps: the misalignment is close to linear in the rate.
-  const double max_rate = max_drift_rate();
-  double r0 = 0.0, f0 = misalignment(r0);
-  double r1 = deg_to_rad(1.0) / 60.0, f1 = misalignment(r1);
-  for (int i = 0; i < 8 && std::abs(f1) > deg_to_rad(0.2) && f1 != f0; ++i) {
-    const double r2 = std::clamp(r1 - f1 * (r1 - r0) / (f1 - f0), -max_rate, max_rate);
-    r0 = r1;
-    f0 = f1;
-    r1 = r2;
-    f1 = misalignment(r1);
-  }
-  if (std::abs(f1) > deg_to_rad(2.0)) return;   // no rate within reason explains the difference
-  drift_rate_ = r1;
+  if (!team_bearing || (mine->location - other->location).norm() < config_.lost.limits.min_baseline_m) return;
+  // Both Places lie on keyframes.
+  const auto rate = fit_team_drift(path_, start_time_, other->stamp, mine->stamp, *team_bearing, max_drift_rate());
+  if (!rate) return;
+  drift_rate_ = *rate;
   ++counters_.drift_updates;
   if (config_.lost.recalibrate_path) recalibrate_path(now);
 }
@@ -351,42 +220,6 @@ void Agent::recalibrate_path(double now) {
   for (const Place& p : places) trail_.experience(p.event, p.location, p.stamp);
 }
 
-std::optional<Hint> Agent::read_trail(const Vec2& at, double now) {
-  const ReadingParams& p = config_.reading;
-  if (progress_ && ((at - progress_->at).norm() > p.forget_distance_m || now - progress_->time > p.forget_after_s))
-    progress_.reset();
-  if (now < search_until_) return std::nullopt;
-  auto hint = trail_.best_crumb_near(task_.goal(), at, config_.lost.read_radius_m);
-  const auto search = [&] {
-    search_until_ = now + p.search_s;
-    progress_.reset();
-    chasing_.reset();
-    return std::nullopt;
-  };
-  if (!hint || (progress_ && hint->d >= progress_->d)) {   // nothing (better) in reach: no information
-    chasing_.reset();
-    return std::nullopt;
-  }
-  if (hint->distance <= p.reach_radius_m) {
-    progress_ = Progress{hint->d, at, now};
-    if (hint->d < p.goal_d_s) return search();   // the trail says "here", yet no Event
-  }
-  if (!chasing_ || hint->d < chasing_->d) {
-    chasing_ = Progress{hint->d, at, now};
-    chase_roam_ = 0.0;
-  }
-  chase_roam_ = std::max(chase_roam_, (at - chasing_->at).norm());
-  const double held = now - chasing_->time;   // the hints' d stopped falling: they lie where it cannot go
-  if (held > p.stuck_after_s) return search();
-  if (held > p.still_after_s && chase_roam_ < p.still_radius_m) {
-    // ... unless a team-mate close by holds it up: two robots meeting at a
-    // junction dance for a while, and a search then sends one the wrong way.
-    const auto mate = trail_.newest_near(at, p.meeting_radius_m, events_.size(), true);
-    if (!mate || now - *mate > p.still_after_s) return search();
-  }
-  return hint;
-}
-
 StepOutput Agent::step(const StepInput& in) {
   StepOutput out;
   const double now = std::max(in.now, last_now_);
@@ -409,15 +242,13 @@ StepOutput Agent::step(const StepInput& in) {
     }
     experience(*id, pose.position, now);   // II-C.1
     if (auto trip = task_.experience(*id, now, odometry_.odometer())) out.trips.push_back(*trip);
-    progress_.reset();   // a new goal
-    chasing_.reset();
-    search_until_ = -1e300;
+    reader_.new_goal();
   }
 
   for (const TrailPacket* packet : in.received) receive(*packet, now);   // II-C.2
   counters_.crumbs_decayed += trail_.decay(now);                          // II-B
 
-  last_hint_ = read_trail(pose.position, now);   // II-D
+  last_hint_ = reader_.read(trail_, task_.goal(), pose.position, now);   // II-D
   ControlInput control;
   control.now = now;
   control.heading = pose.theta;
@@ -425,20 +256,24 @@ StepOutput Agent::step(const StepInput& in) {
   control.scan = in.scan;
   control.memory = &memory_;
   goal_estimate_.reset();
+  goal_source_ = GoalSource::none;
   if (const Place* own = trail_.place(task_.goal())) {
     goal_estimate_ = own->location;
-  } else if (config_.lost.explore_by_team_goal && team_knows_frame()) {
+    goal_source_ = GoalSource::own_place;
+  } else if (config_.lost.explore_by_team_goal && team_.any_knows_frame()) {
     if (now - team_goal_at_ >= config_.lost.crumb_period_s) {   // a team changes no faster than its crumbs
-      team_goal_ = team_goal();
+      team_goal_ = team_.goal_through(task_.goal(), trail_);   // only the explorer's bias: never a Place
       team_goal_at_ = now;
     }
     goal_estimate_ = team_goal_;
+    if (goal_estimate_) goal_source_ = GoalSource::team_goal;
   } else if (config_.lost.explore_to_team_trail) {
     if (now - team_goal_at_ >= config_.lost.crumb_period_s) {   // the Trail changes no faster than its crumbs
       team_goal_ = trail_.nearest_crumb(task_.goal(), pose.position);
       team_goal_at_ = now;
     }
     goal_estimate_ = team_goal_;
+    if (goal_estimate_) goal_source_ = GoalSource::team_trail;
   }
   if (goal_estimate_ && (*goal_estimate_ - pose.position).norm() > 1e-6) {
     const Vec2 to_goal = *goal_estimate_ - pose.position;

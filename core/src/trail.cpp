@@ -17,7 +17,7 @@ bool better(const Crumb& a, double dist2_a, const Crumb& b, double dist2_b) {
 
 Hint make_hint(const Crumb& c, const Vec2& at) {
   const Vec2 delta = c.location - at;
-  return Hint{c.d, c.location, std::atan2(delta.y(), delta.x()), delta.norm()};
+  return Hint{c.d, c.location, std::atan2(delta.y(), delta.x()), delta.norm(), c.sender};
 }
 }  // namespace
 

@@ -32,9 +32,11 @@ std::string trace_line(double t, const std::string& name, const core::Pose2& tru
                      ",\"last_event_t\":" + num(agent.task().last_event_time(), 1) + ",\"hint\":";
   if (const auto& h = agent.last_hint())
     line += "{\"d\":" + num(h->d, 2) + ",\"x\":" + num(h->target.x()) + ",\"y\":" + num(h->target.y()) +
-            ",\"distance\":" + num(h->distance) + "}";
+            ",\"distance\":" + num(h->distance) + ",\"from\":" + quoted(std::string(agent.sender_name(h->sender))) + "}";
   else
     line += "null";
+  line += std::string(",\"why\":{\"reading\":\"") + core::to_string(agent.read_reason()) + "\",\"goal_from\":\"" +
+          core::to_string(agent.goal_source()) + "\"}";
   line += ",\"goal_estimate\":" + (agent.goal_estimate() ? point(*agent.goal_estimate()) : std::string("null"));
   line += ",\"drift_deg_per_min\":" + num(core::rad_to_deg(agent.drift_estimate()) * 60.0, 4);
   line += ",\"crumbs\":" + std::to_string(agent.trail().crumb_count()) + "}";

@@ -60,6 +60,8 @@ check "loss 0.5 loses trails ($lost) and still makes trips ($ltrips)" "[ '$lost'
 "$sim" --scenario "$deploy/scenarios/office.yaml" --duration 20min --seed 1 --trace bug,fly --out "$work/t" > /dev/null
 check "--trace writes trace.jsonl, one parsable line per robot per second of its life (bug 1170 from 31 s, fly 1140 from 61 s, of 1200 s)" \
       "python3 -c \"import json, sys; rows = [json.loads(l) for l in open('$work/t/trace.jsonl')]; n = {r: sum(1 for x in rows if x['robot'] == r) for r in ('bug', 'fly')}; sys.exit(0 if n == {'bug': 1170, 'fly': 1140} and all(k in rows[0] for k in ('true', 'believed', 'state', 'goal', 'hint', 'drift_deg_per_min')) else 1)\""
+check "--trace says which robot each hint came from and why the robot read and headed as it did" \
+      "python3 -c \"import json, sys; rows = [json.loads(l) for l in open('$work/t/trace.jsonl')]; froms = {r['hint']['from'] for r in rows if r['hint']}; why = {(r['why']['reading'], r['why']['goal_from']) for r in rows}; sys.exit(0 if len(froms) >= 2 and froms <= {'tanis', 'bug', 'fly', 'ant'} and ('hint', 'own_place') in why and any(w[0] == 'nothing_in_reach' for w in why) else 1)\""
 check "--trace leaves the run's outputs as they were" "cmp -s '$work/a/trips.csv' '$work/t/trips.csv'"
 set +e; "$sim" --scenario "$deploy/scenarios/office.yaml" --trace nobody --out "$work/u" > /dev/null 2> "$work/err"; rc=$?; set -e
 check "--trace of a robot the team lacks exits 2 naming it and the robots, writing nothing" \

@@ -139,6 +139,28 @@ TEST(Agent, MergesOthersIgnoresItsEchoAndCountsRejections) {
   EXPECT_EQ(agent.trail().crumb_count(), 1u);
 }
 
+TEST(Agent, SaysWhichTeamMateTheHintCameFromAndWhy) {
+  OpenWorld w;
+  Agent agent(w.config, 0.0);
+  auto in = w.input(0.1, 0.0);
+  agent.step(in);
+  EXPECT_EQ(agent.read_reason(), ReadReason::nothing_in_reach);
+  EXPECT_EQ(agent.goal_source(), GoalSource::none);
+  TrailPacket fly{"fly", 1, 5.0, {{"home", {0.0, 0.0}}}, {{"source", {1.0, 0.0}, 40.0, 5.0}}};
+  TrailPacket bug{"bug", 1, 5.0, {{"home", {0.0, 0.0}}}, {{"source", {0.0, 1.0}, 20.0, 5.0}}};
+  const std::vector<const TrailPacket*> received{&fly, &bug};
+  in = w.input(0.2, 0.0);
+  in.received = received;
+  agent.step(in);
+  ASSERT_TRUE(agent.last_hint());
+  EXPECT_EQ(agent.sender_name(agent.last_hint()->sender), "bug");   // the lower d
+  EXPECT_EQ(agent.read_reason(), ReadReason::hint);
+  agent.step(w.input(4.3, 0.0));                                   // the explorer's goal is refreshed once per S
+  EXPECT_EQ(agent.goal_source(), GoalSource::team_trail);          // no source Place of its own yet
+  EXPECT_EQ(agent.sender_name(0), "ant");                          // its own crumbs
+  EXPECT_EQ(agent.sender_name(999), "");
+}
+
 TEST(Agent, FollowsTheHintTowardTheGoal) {
   // A crumb of the goal Event ahead and to the left: the controller turns toward it.
   OpenWorld w;

@@ -20,16 +20,9 @@
 //
 // Drift calibration (LostParams::calibrate_drift): the Agent keeps its path
 // as keyframes (PathHistory, one per 4 s and one at every Event) and the
-// times of its Events. Each later visit of a Place closes a loop: it should
-// land where the first visit did. A heading that gains w per second turns
-// the path between them by w (t - t0), so the rate that, taken out of the
-// whole recorded path, best closes every loop is the drift estimate (a scan
-// of rates, then a golden-section search; of the rates that close every
-// loop within the Events' 1 m radius, the one nearest the last estimate).
-// Once a loop has closed, the scan stays within a quarter turn of the last
-// estimate; when no rate there closes the loops, the last estimate was a
-// wrong basin of an earlier, ambiguous loop, and the scan covers every
-// plausible rate. The estimate sharpens as the loops grow longer. The Agent takes it out of
+// times of its Events. Each later visit of a Place closes a loop, and the
+// rate that best closes them all is the drift estimate (fit_loop_drift,
+// drift.hpp). The Agent takes it out of
 // its odometric heading every step and applies it to the past as well
 // (LostParams::recalibrate_path): it sums its path again without the drift,
 // moves its Places, its own crumbs and its pose there, and carries
@@ -41,76 +34,49 @@
 // Before any loop closes (LostParams::drift_from_team, optimistic policy:
 // the robots started aligned), the first arrival at a second Place takes
 // the rate that turns this robot's way there onto its team-mates' way
-// between the same Places. Without it, a robot whose first trip took 20
-// minutes had drifted 40 degrees before its first loop, and stayed lost.
-// Only team-mates that have closed a loop count (their crumbs show one Event
-// at two times): a team-mate on its own first trip has Places where its
-// drift put them, and a robot that joined late took 20 minutes of a
-// team-mate's drift for 5 deg/min of its own (lost-sim, office_late.yaml, seed 3).
-// A robot that reached its second Place before any team-mate had closed a
-// loop takes the estimate when the first one does, if it has not been back
-// to a Place itself by then: its way between the two is still the one its
-// drift turned (seed 1's Tanis took 1089 s home without it).
+// between the same Places (fit_team_drift): a first trip can take long
+// enough for the drift to turn a frame past use before any loop closes.
+// Only team-mates that have closed a loop count (TeamMates): one on its own
+// first trip has Places where its drift put them. A robot that reached its
+// second Place before any team-mate had closed a loop takes the estimate
+// when the first one does, if it has not been back to a Place itself by
+// then: its way between the two is still the one its drift turned.
 // Policy none (the earlier system) corrects nothing of its own frame.
 //
-// The explorer's goal (ControlInput::goal_heading): the robot's own Place for
-// its goal; or, before it has one, with LostParams::explore_by_team_goal the
-// team-mates' Place for it through a Place both know, and otherwise
-// (explore_to_team_trail) the nearest crumb of the team's trail to it
-// (goal_estimate()). Until it has been at its goal, a robot meets the trail
-// only where its random search crosses it: seed 5's Fly reached source at
-// 2251 s, Bug having laid a trail from there at 318 s. Heading for the
-// trail's nearest crumb brings the robot within r of it, and the trail
-// leads on (with it, Fly is there at 598 s).
+// The explorer's goal (ControlInput::goal_heading, goal_source()): the
+// robot's own Place for its goal; or, before it has one, with
+// LostParams::explore_by_team_goal the team-mates' Place for it through a
+// Place both know, and otherwise (explore_to_team_trail) the nearest crumb
+// of the team's trail to it (goal_estimate()). Until it has been at its
+// goal, a robot meets the trail only where its random search crosses it;
+// heading for the trail's nearest crumb brings the robot within r of it,
+// and the trail leads on. The figures behind these rules are in
+// docs/experiments.md.
 //
-// Reading with progress: II-D's lowest-d crumb within r can be one the robot
-// has already passed, where the trail ends (decayed) or turns away; steering
-// to the best crumb left in reach would then climb d, away from the goal.
-// So the Agent remembers the lowest d it has reached (come within
-// reach_radius_m of) and takes a hint only if it is lower still. The memory
-// clears on a new goal, once the robot is forget_distance_m from where it
-// last made progress, or after forget_after_s without progress, so that
-// another trail can take over. And when the robot reaches a crumb that
-// says the goal is here (d below goal_d_s) but no Event comes, its picture
-// is off: it sets the trail aside for search_s and explores on. It does the
-// same when the d of the hints it steers for has not fallen for stuck_after_s:
-// with its frame off by a metre or two, a team-mate's crumb in the corridor
-// can land beyond the wall of the room it is in, and it circled such a room
-// for nine minutes (lost-sim, office, seed 5) before this rule. It does so
-// sooner (still_after_s) when it has not even got still_radius_m from where
-// it began to chase them: a crumb beyond a corridor's side wall made a robot
-// turn to face it and back along the corridor, on the spot.
+// Reading the trail (II-D, with memory of progress and rules for setting it
+// aside): TrailReader, reading.hpp.
 #include <cstdint>
 #include <map>
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "lost/core/controller.hpp"
+#include "lost/core/drift.hpp"
 #include "lost/core/events.hpp"
 #include "lost/core/laying.hpp"
 #include "lost/core/merge.hpp"
 #include "lost/core/odometry.hpp"
 #include "lost/core/params.hpp"
 #include "lost/core/path_history.hpp"
+#include "lost/core/reading.hpp"
 #include "lost/core/task_cycle.hpp"
+#include "lost/core/team_mates.hpp"
 #include "lost/core/trail.hpp"
 
 namespace lost::core {
-
-struct ReadingParams {
-  double reach_radius_m = 0.5;      // a hint crumb this close counts as reached
-  double forget_distance_m = 4.0;   // m from the last progress: forget it
-  double forget_after_s = 60.0;     // s without progress: forget it
-  double goal_d_s = 4.0;            // a reached crumb this near the goal (s) means "the goal is here"
-  double search_s = 30.0;           // s of exploring when the goal is not where the trail says
-  double stuck_after_s = 60.0;      // s of steering for hints whose d does not fall: search
-  double still_after_s = 20.0;      // ... or this long without getting still_radius_m away
-  double still_radius_m = 1.5;
-  double meeting_radius_m = 3.5;    // a team-mate's crumb this near, received within the last
-                                    // still_after_s: a meeting, which the still rule waits out
-};
 
 struct AgentConfig {
   std::string name;
@@ -155,6 +121,10 @@ struct AgentCounters {
   RejectCounts rejected{};
 };
 
+// Where the explorer's goal came from at the last step (goal_estimate()).
+enum class GoalSource { none, own_place, team_goal, team_trail };
+const char* to_string(GoalSource s);
+
 class Agent {
  public:
   // Precondition: check_config(config) found nothing.
@@ -177,22 +147,25 @@ class Agent {
   // Where the robot believed its goal lay at the last step: its own Place, or
   // before it has one, the team's word for it (optimistic; agent.hpp top).
   const std::optional<Vec2>& goal_estimate() const { return goal_estimate_; }
+  GoalSource goal_source() const { return goal_source_; }
+  // Why the last step's hint was given or not (reading.hpp).
+  ReadReason read_reason() const { return reader_.last_reason(); }
+  // The robot a crumb's Crumb::sender names: this robot for 0, "" when unknown.
+  std::string_view sender_name(std::uint16_t id) const;
   // The estimated systematic heading drift of this robot's odometry (rad/s).
   double drift_estimate() const { return drift_rate_; }
   void count_rejection(Reject r) { ++counters_.rejected[static_cast<std::size_t>(r)]; }
 
  private:
-  std::optional<Hint> read_trail(const Vec2& at, double now);
   void experience(EventId e, const Vec2& at, double now);
   void recalibrate_path(double now);
   void calibrate_from_team(EventId reached, double now);   // `reached`: this robot's second Place
   void calibrate_late(double now);
   bool fit_drift();
+  std::uint16_t sender_id(const std::string& name);
+  static constexpr std::uint16_t kUnknownSender = 0xFFFF;
   double max_drift_rate() const { return deg_to_rad(config_.lost.max_drift_deg_per_min) / 60.0; }   // rad/s
   Vec2 mean_visit(EventId e) const;
-  std::optional<Vec2> team_goal() const;
-  bool hear_team_mate(const std::string& name, const CheckedTrail& trail);   // true: this mate now knows_frame()
-  bool team_knows_frame() const;   // some team-mate knows_frame()
 
   // The explorer's memory: the Trail's newest crumb ahead of the robot.
   class TrailMemory final : public VisitMemory {
@@ -209,37 +182,20 @@ class Agent {
   Trail trail_;
   TaskCycle task_;
   Controller controller_;
+  TrailReader reader_;
   CrumbClock crumb_clock_;
   AgentCounters counters_;
   std::optional<Hint> last_hint_;
-  struct Progress {
-    double d;
-    Vec2 at;
-    double time;
-  };
-  std::optional<Progress> progress_;   // lowest d reached toward the current goal
-  double search_until_ = -1e300;       // exploring without the trail until then
-  std::optional<Progress> chasing_;    // the lowest d of the hints steered for, and since when
-  double chase_roam_ = 0.0;            // how far the robot has got from where that chase began
   double drift_rate_ = 0.0;            // rad/s, taken out of the odometric heading
   double drift_applied_ = 0.0;         // rad taken out since the start
   bool loops_closed_ = false;          // drift_rate_ comes from this robot's own loop closures
   double start_time_;
-  struct Visit {
-    EventId event;
-    double t;
-  };
   std::vector<Visit> visits_;          // this robot's Events that the path history still covers, oldest first
-  struct TeamMate {
-    std::vector<Place> places;             // as of its last trail
-    std::map<EventId, double> event_at;    // when each Event happened, from its crumbs (t - d)
-    bool looped = false;                   // seen at one Event twice: its frame is calibrated
-    // Its Places are in the frame the team started in, and there are two to take a way from.
-    bool knows_frame() const { return looped && places.size() >= 2; }
-  };
-  std::map<std::string, TeamMate> team_;   // until the first drift estimate: each sender heard
-  std::optional<Vec2> team_goal_;      // team_goal() or the trail's nearest crumb, as of team_goal_at_
+  TeamMates team_;                     // until the first drift estimate: each sender heard
+  std::optional<Vec2> team_goal_;      // team_.goal_through() or the trail's nearest crumb, as of team_goal_at_
   std::optional<Vec2> goal_estimate_;
+  GoalSource goal_source_ = GoalSource::none;
+  std::vector<std::string> senders_;   // Crumb::sender - 1 indexes it
   double team_goal_at_ = -1e300;
   PathHistory path_{4.0, 3600};        // 4 h of the path, a keyframe per crumb period
   TrailMemory memory_{*this};

@@ -49,15 +49,12 @@ struct LostParams {
                                     // before any revisit; or, if none had, when the first one does (agent.hpp)
   bool explore_by_team_goal = false;  // optimistic, before this robot has been at its goal: the explorer heads
                                     // for where team-mates say the goal is (agent.hpp; it uses the Places
-                                    // drift_from_team keeps, so needs it). lost-sim office, 24 seeds:
-                                    // on 270.8 trips per run (worst 251), off 268.0 (worst 218); at 10 deg/min
-                                    // on 182.5, off 198.2. Only team-mates that have closed a loop count:
-                                    // on 277.2, off 282.0
+                                    // drift_from_team keeps, so needs it). Off: it did not pay on the office
+                                    // (docs/experiments.md)
   bool explore_to_team_trail = true;  // before this robot has been at its goal (and without
                                     // explore_by_team_goal): the explorer heads for the nearest crumb of the
-                                    // team's trail to the goal, which then leads on (agent.hpp). lost-sim
-                                    // office: seeds 1-48 299.0 trips per run off, 302.0 on; held-out seeds
-                                    // 49-96 292.7 off, 298.7 on
+                                    // team's trail to the goal, which then leads on (agent.hpp;
+                                    // docs/experiments.md)
   double max_drift_deg_per_min = 20.0;  // estimates beyond this are implausible and ignored
   std::size_t max_trail_crumbs = 4'000'000;  // hard bound on one robot's Trail; the oldest go first
   MergePolicy policy = MergePolicy::optimistic;

@@ -28,6 +28,7 @@ struct Crumb {
   double t_created = 0.0;     // the creator's clock: compared only with its other crumbs
   double t_received = 0.0;    // this robot's clock: decay counts from here
   bool own = false;           // dropped by this robot (its path says where; see Agent)
+  std::uint16_t sender = 0;   // who dropped it, as its holder numbers its senders (Agent::sender_name)
 };
 
 // II-D: the reading's answer. d_T is `d`; theta_T is `heading` (frame angle from
@@ -37,6 +38,7 @@ struct Hint {
   Vec2 target{0.0, 0.0};
   double heading = 0.0;
   double distance = 0.0;      // from the query point to `target`
+  std::uint16_t sender = 0;   // the crumb's Crumb::sender
 };
 
 class Trail {

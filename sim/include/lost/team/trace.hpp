@@ -4,13 +4,18 @@
 // so that a user can see why a robot circles a room:
 //
 //   {"t":12,"robot":"bug","true":{"x":..,"y":..,"theta":..},"believed":{..},
-//    "state":"follow","goal":"source","last_event":"home","last_event_t":0.0,
-//    "hint":{"d":..,"x":..,"y":..,"distance":..} or null,
+//    "state":"follow","goal":"source","last_event":"home" or null,"last_event_t":0.0,
+//    "hint":{"d":..,"x":..,"y":..,"distance":..,"from":"tanis"} or null,
+//    "why":{"reading":"hint","goal_from":"own_place"},
 //    "goal_estimate":{"x":..,"y":..} or null,"drift_deg_per_min":..,"crumbs":N}
 //
 // state is the controller's (explore: no hint, heading for goal_estimate when
 // there is one; follow: steering for the hint; turn; panic); believed, hint
 // and goal_estimate are in the robot's own odometric frame, true in the map's.
+// hint.from is the robot that dropped the crumb (the robot itself for its own).
+// why.reading is core::ReadReason (why there is a hint or none: nothing in
+// reach, nothing better than reached, the trail set aside and why);
+// why.goal_from is core::GoalSource (own_place, team_goal, team_trail, none).
 //
 // Use: Trace trace(path, indices); after each Team::step(), trace.sample(team).
 #include <filesystem>

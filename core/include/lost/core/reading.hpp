@@ -1,0 +1,95 @@
+#pragma once
+// TrailReader: how a robot reads the Trail for its goal (II-D), with memory.
+// The host calls, each control step:
+//
+//   std::optional<Hint> hint = reader.read(trail, goal, position, now);
+//   ... and reader.new_goal() whenever the goal changes.
+//
+// II-D's rule is the lowest-d crumb within r. Alone, it can pick a crumb the
+// robot has already passed, where the trail ends (decayed) or turns away:
+// steering to the best crumb left in reach would then climb d, away from the
+// goal. So the reader remembers the lowest d the robot has reached (come
+// within reach_radius_m of) and gives a hint only if it is lower still. The
+// memory clears on a new goal, once the robot is forget_distance_m from where
+// it last made progress, or after forget_after_s without progress, so that
+// another trail can take over.
+//
+// Setting the trail aside: when the robot reaches a crumb that says the goal
+// is here (d below goal_d_s) but no Event comes, its picture is off, and it
+// explores for search_s without the trail. It does the same when the d of the
+// hints it steers for has not fallen for stuck_after_s (with its frame off by
+// a metre or two, a team-mate's crumb in a corridor can land beyond the wall
+// of the room it is in), and sooner (still_after_s) when it has not even got
+// still_radius_m from where that chase began (a crumb beyond a corridor's side
+// wall turns a robot to face it and back, on the spot). A team-mate's crumb
+// within meeting_radius_m received in the last still_after_s is a meeting,
+// which the still rule waits out: two robots at a junction dance for a while,
+// and a search then sends one the wrong way.
+#include <cstddef>
+#include <optional>
+
+#include "lost/core/geometry.hpp"
+#include "lost/core/trail.hpp"
+
+namespace lost::core {
+
+struct ReadingParams {
+  double reach_radius_m = 0.5;      // a hint crumb this close counts as reached
+  double forget_distance_m = 4.0;   // m from the last progress: forget it
+  double forget_after_s = 60.0;     // s without progress: forget it
+  double goal_d_s = 4.0;            // a reached crumb this near the goal (s) means "the goal is here"
+  double search_s = 30.0;           // s of exploring when the goal is not where the trail says
+  double stuck_after_s = 60.0;      // s of steering for hints whose d does not fall: search
+  double still_after_s = 20.0;      // ... or this long without getting still_radius_m away
+  double still_radius_m = 1.5;
+  double meeting_radius_m = 3.5;    // a team-mate's crumb this near, received within the last
+                                    // still_after_s: a meeting, which the still rule waits out
+};
+
+// Why the last read() answered as it did.
+enum class ReadReason {
+  hint,             // the lowest d in reach, lower than any reached
+  nothing_in_reach, // no crumb of the goal within r
+  no_better,        // nothing in reach lower than the d already reached
+  searching,        // the trail is set aside for now
+  goal_not_here,    // set aside: reached a crumb that says "the goal is here", yet no Event
+  stuck,            // set aside: the hints' d has not fallen for stuck_after_s
+  still,            // set aside: ... nor has the robot got still_radius_m away for still_after_s
+};
+const char* to_string(ReadReason r);
+
+class TrailReader {
+ public:
+  // read_radius_m is II-D's r; the Trail's Events are 0 .. event_count - 1.
+  TrailReader(const ReadingParams& params, double read_radius_m, std::size_t event_count)
+      : params_(params), read_radius_(read_radius_m), event_count_(event_count) {}
+
+  // The crumb to steer for toward `goal`, or none: nothing better in reach,
+  // or the trail set aside. `now` is non-decreasing.
+  std::optional<Hint> read(const Trail& trail, EventId goal, const Vec2& at, double now);
+
+  // The goal changed: what was learnt about the trail to the last one is void.
+  void new_goal();
+
+  ReadReason last_reason() const { return reason_; }
+
+ private:
+  struct Progress {
+    double d;
+    Vec2 at;
+    double time;
+  };
+  std::optional<Hint> search(double now, ReadReason why);
+  std::optional<Hint> none(ReadReason why);
+
+  ReadingParams params_;
+  double read_radius_;
+  std::size_t event_count_;
+  std::optional<Progress> progress_;   // lowest d reached toward the current goal
+  double search_until_ = -1e300;       // exploring without the trail until then
+  std::optional<Progress> chasing_;    // the lowest d of the hints steered for, and since when
+  double chase_roam_ = 0.0;            // how far the robot has got from where that chase began
+  ReadReason reason_ = ReadReason::nothing_in_reach;
+};
+
+}  // namespace lost::core
