@@ -3,7 +3,7 @@
 conditions, two runs at a time, and one table per world family.
 
     bench/suite.py [--seeds N] [--conditions LIST] [--worlds NAME,...] [--duration D]
-                   [--jobs J] [--out DIR] [--sim PATH]
+                   [--jobs J] [--out DIR] [--sim PATH] [--set SECTION.KEY=VALUE ...]
 
 Worlds come from deploy/worlds/make_worlds.py (the suite in
 deploy/worlds/suite.txt unless --worlds names FAMILY-SEED worlds), generated
@@ -13,7 +13,8 @@ into OUT/worlds. Conditions (default paper,drift0,none):
   pess0     every drift 0, pessimistic
   drift10   every drift 10 deg/min, optimistic
   none      every drift 0, policy none (no frame correction: the base behaviour)
-Per run it reads summary.json and trips.csv and reports trips, the hour-3
+--set passes lost-sim's --set to every run (a parameter to try on the whole
+suite, e.g. --set lost.decay_s=720). Per run it reads summary.json and trips.csv and reports trips, the hour-3
 efficiency (optimal trip over mean trip duration, trips ending in the run's
 last hour), idle robots (robots with no trip ending in the last hour) and the
 first trip's time. Every run's row goes to OUT/results.csv, so two builds can
@@ -48,9 +49,9 @@ def seconds(text):
     raise argparse.ArgumentTypeError("'%s' is not a duration (90s, 20min, 3h)" % text)
 
 
-def run_one(sim, scenario, seed, condition, duration, out):
+def run_one(sim, scenario, seed, condition, duration, out, settings):
     cmd = [sim, "--scenario", scenario, "--seed", str(seed), "--duration", "%gs" % duration, "--out", out,
-           "--no-progress"] + CONDITIONS[condition]
+           "--no-progress"] + CONDITIONS[condition] + [a for s in settings for a in ("--set", s)]
     done = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     if done.returncode != 0:
         raise RuntimeError("%s: exit %d: %s" % (" ".join(cmd), done.returncode, done.stderr.strip()[-300:]))
@@ -81,6 +82,8 @@ def main():
     ap.add_argument("--jobs", type=int, default=2, help="runs at a time (default 2)")
     ap.add_argument("--out", help="folder for worlds, runs and results.csv (default: a temporary one)")
     ap.add_argument("--sim", default=os.path.join(ROOT, "build", "bin", "lost-sim"))
+    ap.add_argument("--set", dest="settings", action="append", default=[], metavar="SECTION.KEY=VALUE",
+                    help="lost-sim --set for every run (repeatable)")
     args = ap.parse_args()
     conditions = [c for c in args.conditions.split(",") if c]
     bad = [c for c in conditions if c not in CONDITIONS]
@@ -101,7 +104,8 @@ def main():
     results = {}
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
         futures = {pool.submit(run_one, args.sim, os.path.join(worlds_dir, "scenarios", w + ".yaml"), s, c,
-                               args.duration, os.path.join(out, "runs", "%s.%d.%s" % (w, s, c))): (w, s, c)
+                               args.duration, os.path.join(out, "runs", "%s.%d.%s" % (w, s, c)),
+                               args.settings): (w, s, c)
                    for w, s, c in jobs}
         for k, fut in enumerate(concurrent.futures.as_completed(futures), 1):
             key = futures[fut]

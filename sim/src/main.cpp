@@ -2,6 +2,7 @@
 //
 //   lost-sim --scenario FILE [--robots N] [--duration 3h] [--seed 1] [--drift DEG_PER_MIN]
 //            [--policy optimistic|pessimistic|none] [--loss P] [--out DIR] [--progress|--no-progress]
+//            [--set SECTION.KEY=VALUE ...]
 //            [--trace ROBOT[,ROBOT]]
 //
 // Writes summary.json, trips.csv, crumbs.csv, events.svg, trails.svg and map.svg
@@ -19,7 +20,9 @@
 #include "lost/common/cli.hpp"
 #include "lost/common/log.hpp"
 #include "lost/core/units.hpp"
+#include "lost/sim/params_yaml.hpp"
 #include "lost/sim/scenario.hpp"
+#include "lost/sim/yaml_keys.hpp"
 #include "lost/sim/shortest_path.hpp"
 #include "lost/team/outputs.hpp"
 #include "lost/team/team.hpp"
@@ -38,6 +41,7 @@ struct Args {
   std::string out = "lost-out";
   std::optional<bool> progress;
   std::vector<std::string> trace;
+  std::vector<std::string> settings;   // --set SECTION.KEY=VALUE, over the scenario's sections
 };
 
 int fail(const std::string& message) { return lost::common::usage_error("lost-sim", message); }
@@ -66,6 +70,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"optimistic", "pessimistic", "none"}));
   app.add_option("--loss", a.loss, "probability a trail is lost, per receiver")->check(CLI::Range(0.0, 1.0))->capture_default_str();
   app.add_option("--out", a.out, "output folder")->capture_default_str();
+  app.add_option("--set", a.settings, "SECTION.KEY=VALUE over the scenario's lost, controller or reading section "
+                 "(repeatable), e.g. --set lost.decay_s=720");
   app.add_option("--trace", a.trace, "write OUT/trace.jsonl for these robots, one line per second")->delimiter(',');
   bool progress_on = false, progress_off = false;
   auto* on = app.add_flag("--progress", progress_on, "progress line on stderr even when not a terminal");
@@ -90,6 +96,13 @@ int main(int argc, char** argv) {
   options.lost = scenario->lost;
   options.controller = scenario->controller;
   options.reading = scenario->reading;
+  for (const auto& setting : a.settings) {
+    try {
+      lost::sim::apply_setting(setting, options.lost, options.controller, options.reading);
+    } catch (const lost::sim::yaml::KeyError& e) {
+      return fail("--set " + setting + ": " + e.field + ": " + e.message);
+    }
+  }
   if (a.policy) options.lost.policy = *lost::core::merge_policy_from_string(*a.policy);
   const std::string policy(lost::core::to_string(options.lost.policy));
 

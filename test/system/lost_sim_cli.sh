@@ -56,6 +56,16 @@ lost=$(grep -o '"lost": [0-9]*' "$work/l/summary.json" | grep -o '[0-9]*$')
 ltrips=$(grep -o '"total_trips": [0-9]*' "$work/l/summary.json" | grep -o '[0-9]*$')
 check "loss 0.5 loses trails ($lost) and still makes trips ($ltrips)" "[ '$lost' -gt 0 ] && [ '$ltrips' -gt 0 ]"
 
+# --set: one parameter over the scenario's, checked as the YAML is.
+"$sim" --scenario "$deploy/scenarios/office.yaml" --duration 5min --seed 1 --out "$work/unset" > /dev/null
+"$sim" --scenario "$deploy/scenarios/office.yaml" --duration 5min --seed 1 --set lost.decay_s=30 --set reading.search_s=45 \
+       --out "$work/set" > /dev/null
+check "--set lost.decay_s=30 changes what the robots do (the same seed without it is another run)" \
+      "! cmp -s '$work/set/crumbs.csv' '$work/unset/crumbs.csv' && [ -s '$work/set/crumbs.csv' ]"
+for bad in lost.decay_s=0 lost.nope=1 robot.x=1 decay_s=3; do
+  set +e; "$sim" --scenario "$deploy/scenarios/office.yaml" --duration 10s --set "$bad" --out "$work/bad" > /dev/null 2> "$work/err"; rc=$?; set -e
+  check "--set $bad exits 2 naming it" "[ $rc -eq 2 ] && grep -q -- '--set $bad' '$work/err' && [ \$(wc -l < '$work/err') -eq 1 ]"
+done
 # --trace: one JSON line per traced robot per second, outputs unchanged.
 "$sim" --scenario "$deploy/scenarios/office.yaml" --duration 20min --seed 1 --trace bug,fly --out "$work/t" > /dev/null
 check "--trace writes trace.jsonl, one parsable line per robot per second of its life (bug 1170 from 31 s, fly 1140 from 61 s, of 1200 s)" \

@@ -131,4 +131,24 @@ core::ReadingParams read_reading_params(const YAML::Node& node, core::ReadingPar
   return p;
 }
 
+void apply_setting(const std::string& setting, core::LostParams& lost, core::ControllerParams& controller,
+                   core::ReadingParams& reading) {
+  const auto eq = setting.find('=');
+  const auto dot = setting.find('.');
+  if (eq == std::string::npos || dot == std::string::npos || dot > eq || dot == 0 || eq == dot + 1)
+    throw yaml::KeyError{setting, "expected SECTION.KEY=VALUE, e.g. lost.decay_s=720"};
+  const std::string section = setting.substr(0, dot), key = setting.substr(dot + 1, eq - dot - 1);
+  YAML::Node node;
+  try {
+    node[key] = YAML::Load(setting.substr(eq + 1));
+  } catch (const YAML::Exception&) {
+    throw yaml::KeyError{setting, "the value is not a YAML scalar"};
+  }
+  if (!node[key].IsScalar()) throw yaml::KeyError{setting, "the value is not a YAML scalar"};
+  if (section == "lost") lost = read_lost_params(node, lost);
+  else if (section == "controller") controller = read_controller_params(node, controller);
+  else if (section == "reading") reading = read_reading_params(node, reading);
+  else throw yaml::KeyError{section, "unknown section (lost, controller or reading)"};
+}
+
 }  // namespace lost::sim

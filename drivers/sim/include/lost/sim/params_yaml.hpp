@@ -10,6 +10,8 @@
 // Throws yaml::KeyError naming the key ("controller.keep_right").
 #include <yaml-cpp/yaml.h>
 
+#include <string>
+
 #include "lost/core/agent.hpp"
 
 namespace lost::sim {
@@ -17,5 +19,11 @@ namespace lost::sim {
 core::LostParams read_lost_params(const YAML::Node& section, core::LostParams base = {});
 core::ControllerParams read_controller_params(const YAML::Node& section, core::ControllerParams base = {});
 core::ReadingParams read_reading_params(const YAML::Node& section, core::ReadingParams base = {});
+
+// One key of one section from a command line, "lost.decay_s=720", set as
+// the YAML `lost: {decay_s: 720}` would set it over what the params hold.
+// Throws yaml::KeyError naming the setting.
+void apply_setting(const std::string& setting, core::LostParams& lost, core::ControllerParams& controller,
+                   core::ReadingParams& reading);
 
 }  // namespace lost::sim
