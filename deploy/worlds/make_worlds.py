@@ -29,6 +29,9 @@ and some corridors are pinched by door frames to gaps of 0.8 to 1.0):
                 stand: each at its own spot and heading, knowing no Event
                 (start_event ""), so their frames are unrelated; the team
                 runs the pessimistic policy
+  real          SLAM maps of real buildings, checked in under real/ with
+                their scenarios (real/LICENSES.md), copied as they are:
+                real-N is real/scenarios/real-N.yaml
 
 Every world is checked before it is written: each leg of its task is 30 to
 120 m long by the shortest path for a robot of radius 0.3 m, or the family
@@ -399,7 +402,7 @@ def scatter(rng, w):
 
 
 FAMILIES = {"corridors": corridors, "loop": loop, "warehouse": warehouse, "hall": hall, "deadend": deadend,
-            "three_places": three_places, "strangers": strangers}
+            "three_places": three_places, "strangers": strangers, "real": None}
 
 
 # ---- checking routes --------------------------------------------------------
@@ -535,7 +538,26 @@ def generate(family, seed):
                      % (family, seed, ROUTE_MIN, ROUTE_MAX))
 
 
+def copy_real(out, seed):
+    """A real building: its scenario and map files as checked in; legs from the scenario's first line."""
+    name = "real-%d" % seed
+    src = os.path.join(HERE, "real", "scenarios", name + ".yaml")
+    if not os.path.exists(src):
+        raise SystemExit("make_worlds: %s: no such real building (%s)" % (name, src))
+    text = open(src).read()
+    legs = [float(x) for x in text.split("legs ", 1)[1].split(" m", 1)[0].split()]
+    mapname = text.split("map: ../maps/", 1)[1].split(".yaml", 1)[0]
+    for f in (mapname + ".yaml", mapname + ".pgm"):
+        with open(os.path.join(HERE, "real", "maps", f), "rb") as a, open(os.path.join(out, "maps", f), "wb") as b:
+            b.write(a.read())
+    with open(os.path.join(out, "scenarios", name + ".yaml"), "w") as f:
+        f.write(text)
+    return name, legs
+
+
 def write_world(out, family, seed):
+    if family == "real":
+        return copy_real(out, seed)
     w, route = generate(family, seed)
     name = "%s-%d" % (family, seed)
     comment = "%s, seed %d: %.1f x %.1f m, legs %s m" % (family, seed, w.width, w.height,
