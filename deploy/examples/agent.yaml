@@ -11,7 +11,7 @@ driver:
   scenario: /usr/share/lost/scenarios/office.yaml
   robot: bug
   time_scale: 1.0
-lost: {crumb_period_s: 4, decay_s: 240, read_radius_m: 1.5, policy: optimistic}
+lost: {crumb_period_s: 4, decay_s: 720, read_radius_m: 1.5, policy: optimistic}
 dds:
   profiles: /usr/share/lost/dds/profiles.xml
   participant_profile: lost_participant

@@ -32,7 +32,11 @@ struct TrailLimits {
 
 struct LostParams {
   double crumb_period_s = 4.0;      // S: one temporary trail every S seconds while moving
-  double decay_s = 240.0;           // a: crumbs older than this (since received) are destroyed
+  double decay_s = 720.0;           // a: crumbs older than this (since received) are destroyed. The paper's
+                                    // 240 s was chosen for a 2-minute trip; a trail is whole only while its
+                                    // first crumb outlives a trip, and trips in larger buildings take 5 to
+                                    // 10 minutes. With drift taken out of frames, older crumbs stay good
+                                    // (docs/experiments.md: the suite and the office at 10 deg/min)
   double read_radius_m = 1.5;       // r: a little more than S x cruise speed (1 m), so the trail is continuous
   double min_move_m = 0.2;          // "while moving": odometric travel since the last crumb
   bool crumb_per_event = false;     // the paper's future work: one crumb per known Event, not only the last

@@ -15,7 +15,7 @@
 //     epoch: 0                   sim: shared wall-clock epoch (s since 1970) of the team's clock; 0 = now
 //   lost:                        core::LostParams (core/params.hpp says what each does)
 //     crumb_period_s: 4          S, 0.1-3600
-//     decay_s: 240               a, 1-86400
+//     decay_s: 720               a, 1-86400 (the paper's 240 s suits only short trips)
 //     read_radius_m: 1.5         r, 0.1-100
 //     min_move_m: 0.2            odometric travel since the last crumb that counts as moving, 0-100
 //     crumb_per_event: false     one crumb per known Event, not only the last
