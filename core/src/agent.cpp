@@ -77,11 +77,12 @@ Agent::Agent(const AgentConfig& config, double start_time)
 std::uint16_t Agent::sender_id(const std::string& name) {
   // Only traces read it; a hostile network must not grow the table without bound.
   constexpr std::size_t kMaxSenders = 256;
-  const auto it = std::find(senders_.begin(), senders_.end(), name);
-  if (it != senders_.end()) return static_cast<std::uint16_t>(it - senders_.begin() + 1);
+  if (const auto it = sender_ids_.find(name); it != sender_ids_.end()) return it->second;
   if (senders_.size() >= kMaxSenders) return kUnknownSender;
   senders_.push_back(name);
-  return static_cast<std::uint16_t>(senders_.size());
+  const auto id = static_cast<std::uint16_t>(senders_.size());
+  sender_ids_.emplace(name, id);
+  return id;
 }
 
 std::string_view Agent::sender_name(std::uint16_t id) const {
