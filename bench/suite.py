@@ -2,7 +2,7 @@
 """The world-suite benchmark: lost-sim over the suite's worlds x seeds x
 conditions, two runs at a time, and one table per world family.
 
-    bench/suite.py [--seeds N] [--conditions LIST] [--worlds NAME,...] [--duration D]
+    bench/suite.py [--seeds N] [--first-seed S] [--conditions LIST] [--worlds NAME,...] [--duration D]
                    [--jobs J] [--out DIR] [--sim PATH] [--set SECTION.KEY=VALUE ...]
 
 Worlds come from deploy/worlds/make_worlds.py (the suite in
@@ -75,7 +75,8 @@ def run_one(sim, scenario, seed, condition, duration, out, settings):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--seeds", type=int, default=4, help="seeds 1..N per world (default 4)")
+    ap.add_argument("--seeds", type=int, default=4, help="N seeds per world (default 4)")
+    ap.add_argument("--first-seed", type=int, default=1, help="the first of them (default 1): held-out seeds")
     ap.add_argument("--conditions", default="paper,drift0,none", help="comma-separated, of " + ",".join(CONDITIONS))
     ap.add_argument("--worlds", default="", help="FAMILY-SEED,... instead of the suite")
     ap.add_argument("--duration", type=seconds, default=seconds("3h"), help="simulated time per run (default 3h)")
@@ -89,8 +90,8 @@ def main():
     bad = [c for c in conditions if c not in CONDITIONS]
     if bad or not conditions:
         ap.error("--conditions: '%s' is not one of %s" % (",".join(bad), ",".join(CONDITIONS)))
-    if not 1 <= args.seeds <= 1000 or not 1 <= args.jobs <= 64:
-        ap.error("--seeds must be 1-1000 and --jobs 1-64")
+    if not 1 <= args.seeds <= 1000 or not 1 <= args.first_seed <= 100000 or not 1 <= args.jobs <= 64:
+        ap.error("--seeds must be 1-1000, --first-seed 1-100000 and --jobs 1-64")
     if not os.access(args.sim, os.X_OK):
         ap.error("no lost-sim at %s (make build, or --sim PATH)" % args.sim)
     out = args.out or tempfile.mkdtemp(prefix="lost-suite-")
@@ -100,7 +101,8 @@ def main():
     listing = subprocess.run(gen, check=True, stdout=subprocess.PIPE, text=True).stdout.split("\n")
     worlds = [line.split()[0] for line in listing if line.strip()]
 
-    jobs = [(w, s, c) for w in worlds for s in range(1, args.seeds + 1) for c in conditions]
+    seeds = range(args.first_seed, args.first_seed + args.seeds)
+    jobs = [(w, s, c) for w in worlds for s in seeds for c in conditions]
     results = {}
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
         futures = {pool.submit(run_one, args.sim, os.path.join(worlds_dir, "scenarios", w + ".yaml"), s, c,
@@ -124,17 +126,17 @@ def main():
     family = lambda w: w.rpartition("-")[0]
     families = sorted({family(w) for w in worlds})
     mean = lambda xs: sum(xs) / len(xs) if xs else 0.0
-    print("world suite: %d worlds, seeds 1-%d, %g s each; means per run" % (len(worlds), args.seeds, args.duration))
+    print("world suite: %d worlds, seeds %d-%d, %g s each; means per run" % (len(worlds), seeds[0], seeds[-1], args.duration))
     print("%-14s %-8s %8s %9s %9s %8s %8s" % ("family", "cond", "trips", "hour3", "worst", "idle", "first_s"))
     for group in families + ["all"]:
         for c in conditions:
-            rows = [results[(w, s, c)] for w in worlds for s in range(1, args.seeds + 1)
+            rows = [results[(w, s, c)] for w in worlds for s in seeds
                     if group == "all" or family(w) == group]
             # "worst" is the worst world's mean hour-3 efficiency in the group.
             per_world = {}
             for w in worlds:
                 if group == "all" or family(w) == group:
-                    per_world[w] = mean([results[(w, s, c)]["hour3_eff"] for s in range(1, args.seeds + 1)])
+                    per_world[w] = mean([results[(w, s, c)]["hour3_eff"] for s in seeds])
             print("%-14s %-8s %8.1f %8.1f%% %8.1f%% %8.2f %8.0f" % (
                 group, c, mean([r["trips"] for r in rows]), 100 * mean([r["hour3_eff"] for r in rows]),
                 100 * min(per_world.values()), mean([r["idle"] for r in rows]),

@@ -9,6 +9,7 @@ add_library(lost_core STATIC
   src/odometry.cpp
   src/path_history.cpp
   src/reading.cpp
+  src/sight.cpp
   src/params.cpp
   src/report.cpp
   src/task_cycle.cpp

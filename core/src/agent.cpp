@@ -249,7 +249,8 @@ StepOutput Agent::step(const StepInput& in) {
   for (const TrailPacket* packet : in.received) receive(*packet, now);   // II-C.2
   counters_.crumbs_decayed += trail_.decay(now);                          // II-B
 
-  last_hint_ = reader_.read(trail_, task_.goal(), pose.position, now);   // II-D
+  const LineOfSight sight(in.scan, pose, config_.reading.sight_tolerance_m);
+  last_hint_ = reader_.read(trail_, task_.goal(), pose.position, now, &sight);   // II-D
   ControlInput control;
   control.now = now;
   control.heading = pose.theta;

@@ -1,14 +1,18 @@
 #include "lost/core/reading.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 
 namespace lost::core {
 
 const char* to_string(ReadReason r) {
   switch (r) {
     case ReadReason::hint: return "hint";
+    case ReadReason::home_in: return "home_in";
     case ReadReason::nothing_in_reach: return "nothing_in_reach";
     case ReadReason::no_better: return "no_better";
+    case ReadReason::circling: return "circling";
     case ReadReason::searching: return "searching";
     case ReadReason::goal_not_here: return "goal_not_here";
     case ReadReason::stuck: return "stuck";
@@ -18,16 +22,42 @@ const char* to_string(ReadReason r) {
 }
 
 void TrailReader::new_goal() {
+  homing_failed_ = false;
+  circle_.reset();
   progress_.reset();
   chasing_.reset();
   search_until_ = -1e300;
 }
 
-std::optional<Hint> TrailReader::search(double now, ReadReason why) {
+std::optional<Hint> TrailReader::search(double now, ReadReason why, std::optional<Vec2> where) {
   search_until_ = now + params_.search_s;
   progress_.reset();
   chasing_.reset();
+  if (where && params_.circle_radius_m > 0.0) circle_ = Circle{*where, 0.0, -1, now};
   return none(why);
+}
+
+std::optional<Hint> TrailReader::circle(const Vec2& at, double now, const LineOfSight* sight) {
+  constexpr int kPoints = 8;
+  Circle& c = *circle_;
+  if (c.point < 0) {   // start on the robot's side of the centre
+    const Vec2 out = at - c.centre;
+    c.start_angle = out.squaredNorm() > 1e-12 ? std::atan2(out.y(), out.x()) : 0.0;
+    c.point = 0;
+    c.point_since = now;
+  }
+  for (; c.point < kPoints; ++c.point, c.point_since = now) {
+    const double a = c.start_angle + 2.0 * std::numbers::pi * c.point / kPoints;
+    const Vec2 target = c.centre + params_.circle_radius_m * Vec2{std::cos(a), std::sin(a)};
+    const Vec2 to = target - at;
+    if (to.norm() <= params_.reach_radius_m || now - c.point_since > params_.circle_leg_s) continue;
+    if (sight && !sight->clear_to(target)) continue;
+    reason_ = ReadReason::circling;
+    return Hint{0.0, target, std::atan2(to.y(), to.x()), to.norm(), 0};
+  }
+  circle_.reset();
+  search_until_ = now + params_.search_s;   // exploring starts when the circle ends
+  return std::nullopt;
 }
 
 std::optional<Hint> TrailReader::none(ReadReason why) {
@@ -35,10 +65,31 @@ std::optional<Hint> TrailReader::none(ReadReason why) {
   return std::nullopt;
 }
 
-std::optional<Hint> TrailReader::read(const Trail& trail, EventId goal, const Vec2& at, double now) {
+std::optional<Hint> TrailReader::home_in(const Trail& trail, EventId goal, const Vec2& at, const LineOfSight* sight) {
+  const Place* place = trail.place(goal);
+  if (homing_failed_ || !place || params_.home_in_m <= 0.0) return std::nullopt;
+  const Vec2 to = place->location - at;
+  const double distance = to.norm();
+  if (distance > params_.home_in_m || (sight && !sight->clear_to(place->location))) return std::nullopt;
+  if (distance <= params_.reach_radius_m) {   // here, by this frame, and no Event: the Place is off
+    homing_failed_ = true;
+    return std::nullopt;
+  }
+  reason_ = ReadReason::home_in;
+  return Hint{0.0, place->location, std::atan2(to.y(), to.x()), distance, 0};
+}
+
+std::optional<Hint> TrailReader::read(const Trail& trail, EventId goal, const Vec2& at, double now,
+                                      const LineOfSight* sight) {
   const ReadingParams& p = params_;
   if (progress_ && ((at - progress_->at).norm() > p.forget_distance_m || now - progress_->time > p.forget_after_s))
     progress_.reset();
+  const bool homing_had_failed = homing_failed_;
+  if (auto home = home_in(trail, goal, at, sight)) return home;
+  if (homing_failed_ && !homing_had_failed && p.circle_radius_m > 0.0)
+    return search(now, ReadReason::goal_not_here, trail.place(goal)->location);
+  if (circle_)
+    if (auto point = circle(at, now, sight)) return point;
   if (now < search_until_) return none(ReadReason::searching);
   auto hint = trail.best_crumb_near(goal, at, read_radius_);
   if (!hint || (progress_ && hint->d >= progress_->d)) {   // nothing (better) in reach: no information
@@ -47,7 +98,11 @@ std::optional<Hint> TrailReader::read(const Trail& trail, EventId goal, const Ve
   }
   if (hint->distance <= p.reach_radius_m) {
     progress_ = Progress{hint->d, at, now};
-    if (hint->d < p.goal_d_s) return search(now, ReadReason::goal_not_here);   // the trail says "here", yet no Event
+    if (hint->d < p.goal_d_s) {   // the trail says "here", yet no Event
+      const Place* place = trail.place(goal);
+      const bool place_near = place && (place->location - hint->target).norm() <= p.circle_radius_m + 1.0;
+      return search(now, ReadReason::goal_not_here, place_near ? place->location : hint->target);
+    }
   }
   if (!chasing_ || hint->d < chasing_->d) {
     chasing_ = Progress{hint->d, at, now};

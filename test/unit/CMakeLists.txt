@@ -9,6 +9,7 @@ lost_unit_test(test_core
   core/test_frames.cpp
   core/test_path_history.cpp
   core/test_reading.cpp
+  core/test_sight.cpp
   core/test_drift.cpp
   core/test_team_mates.cpp)
 target_link_libraries(test_core PRIVATE lost::core)

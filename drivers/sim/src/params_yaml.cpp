@@ -126,6 +126,10 @@ core::ReadingParams read_reading_params(const YAML::Node& node, core::ReadingPar
       num("still_after_s", &R::still_after_s, 1.0, 3600.0),
       num("still_radius_m", &R::still_radius_m, 0.1, 50.0),
       num("meeting_radius_m", &R::meeting_radius_m, 0.0, 50.0),
+      num("circle_radius_m", &R::circle_radius_m, 0.0, 20.0),
+      num("circle_leg_s", &R::circle_leg_s, 1.0, 600.0),
+      num("home_in_m", &R::home_in_m, 0.0, 50.0),
+      num("sight_tolerance_m", &R::sight_tolerance_m, 0.0, 10.0),
   };
   read_fields(node, "reading", fields, p);
   return p;

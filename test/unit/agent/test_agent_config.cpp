@@ -98,7 +98,7 @@ TEST(AgentConfigFile, ReadsTheInterfacesByNameOrAddress) {
 TEST(AgentConfigFile, ReadsControllerAndReadingKeysAndLeavesTheRestAtTheirDefaults) {
   ConfigFile f("name: bug\ndriver: {scenario: s.yaml}\n"
                "controller: {cruise_speed: 0.4, stop_bearing_deg: 90, explore_by_memory: true, keep_right: 0}\n"
-               "reading: {search_s: 45, meeting_radius_m: 2}\n");
+               "reading: {search_s: 45, meeting_radius_m: 2, home_in_m: 2.5, sight_tolerance_m: 0.5}\n");
   auto c = load_agent_config(f.path);
   ASSERT_TRUE(c) << c.error().code.what();
   const lost::core::ControllerParams dc;
@@ -111,7 +111,10 @@ TEST(AgentConfigFile, ReadsControllerAndReadingKeysAndLeavesTheRestAtTheirDefaul
   EXPECT_DOUBLE_EQ(c->controller.full_speed_bearing, dc.full_speed_bearing);
   EXPECT_DOUBLE_EQ(c->reading.search_s, 45.0);
   EXPECT_DOUBLE_EQ(c->reading.meeting_radius_m, 2.0);
+  EXPECT_DOUBLE_EQ(c->reading.home_in_m, 2.5);
+  EXPECT_DOUBLE_EQ(c->reading.sight_tolerance_m, 0.5);
   EXPECT_DOUBLE_EQ(c->reading.stuck_after_s, dr.stuck_after_s);
+  EXPECT_DOUBLE_EQ(c->reading.circle_radius_m, dr.circle_radius_m);
 }
 
 TEST(AgentConfigFile, FlagsOverrideTheFile) {
@@ -173,6 +176,10 @@ INSTANTIATE_TEST_SUITE_P(
                                 "controller.stop_bearing_deg"},
                       BadConfig{"word_for_reading", "name: a\ndriver: {scenario: s.yaml}\nreading: {search_s: long}\n",
                                 "reading.search_s"},
+                      BadConfig{"sight_a_word", "name: a\ndriver: {scenario: s.yaml}\nreading: {sight_tolerance_m: far}\n",
+                                "reading.sight_tolerance_m"},
+                      BadConfig{"negative_circle", "name: a\ndriver: {scenario: s.yaml}\nreading: {circle_radius_m: -1}\n",
+                                "reading.circle_radius_m"},
                       BadConfig{"reading_not_a_map", "name: a\ndriver: {scenario: s.yaml}\nreading: 3\n", "reading"},
                       BadConfig{"interface_a_map", "name: a\ndriver: {scenario: s.yaml}\ndds: {interfaces: [{name: wlan0}]}\n",
                                 "dds.interfaces[0]"}),

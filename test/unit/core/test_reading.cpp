@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <numbers>
+#include <vector>
+
 #include "lost/core/reading.hpp"
 
 using namespace lost::core;
@@ -55,4 +58,110 @@ TEST(TrailReader, ANewGoalForgetsTheSearchAndTheProgress) {
   EXPECT_FALSE(s.reader.read(s.trail, 0, {25.1, 0.0}, 10.0));   // searching now
   s.reader.new_goal();
   EXPECT_TRUE(s.reader.read(s.trail, 0, {20.0, 0.0}, 11.0));
+}
+
+namespace {
+// TrailAlongX with the goal's own Place at (21, 0), where its trail ends.
+struct TrailToAPlace : TrailAlongX {
+  explicit TrailToAPlace(ReadingParams params) {
+    trail.experience(0, {21.0, 0.0}, 0.0);
+    reader = TrailReader(params, 1.5, 1);
+  }
+};
+ReadingParams homing(double home_in_m, double circle_radius_m) {
+  ReadingParams p;
+  p.home_in_m = home_in_m;
+  p.circle_radius_m = circle_radius_m;
+  return p;
+}
+}  // namespace
+
+TEST(TrailReader, HomesInOnTheGoalsOwnPlaceWhenNear) {
+  TrailToAPlace s(homing(2.5, 0.0));
+  const auto far = s.reader.read(s.trail, 0, {15.0, 0.0}, 1.0);
+  ASSERT_TRUE(far);
+  EXPECT_EQ(s.reader.last_reason(), ReadReason::hint) << "6 m off: the trail leads";
+  const auto near = s.reader.read(s.trail, 0, {19.0, 0.9}, 2.0);
+  ASSERT_TRUE(near);
+  EXPECT_EQ(s.reader.last_reason(), ReadReason::home_in);
+  EXPECT_DOUBLE_EQ(near->d, 0.0);
+  EXPECT_NEAR((near->target - Vec2{21.0, 0.0}).norm(), 0.0, 1e-12);
+  TrailToAPlace off(homing(0.0, 0.0));
+  off.reader.read(off.trail, 0, {19.0, 0.9}, 2.0);
+  EXPECT_EQ(off.reader.last_reason(), ReadReason::hint) << "home_in_m 0: the crumbs alone";
+}
+
+TEST(TrailReader, DoesNotHomeInOnAPlaceTheLaserShowsBeyondAWall) {
+  TrailToAPlace s(homing(2.5, 0.0));
+  std::vector<float> ranges(181, 8.0f);
+  for (int i = 60; i <= 120; ++i) ranges[i] = 0.8f;   // a wall 0.8 m ahead, across 60 degrees
+  const ScanView scan{-std::numbers::pi / 2, deg_to_rad(1.0), 8.0, ranges};
+  const LineOfSight sight(scan, Pose2{{19.0, 0.0}, 0.0}, ReadingParams{}.sight_tolerance_m);   // facing the Place, 2 m off
+  s.reader.read(s.trail, 0, {19.0, 0.0}, 1.0, &sight);
+  EXPECT_EQ(s.reader.last_reason(), ReadReason::hint);
+  s.reader.read(s.trail, 0, {19.0, 0.0}, 2.0);
+  EXPECT_EQ(s.reader.last_reason(), ReadReason::home_in) << "no scan: nothing hides it";
+}
+
+TEST(TrailReader, StopsHomingOnAPlaceThatProvesOffUntilTheNextGoal) {
+  TrailToAPlace s(homing(2.5, 0.0));
+  s.reader.read(s.trail, 0, {19.5, 0.0}, 1.0);
+  ASSERT_EQ(s.reader.last_reason(), ReadReason::home_in);
+  // At the Place by this frame, and no Event came: the trail leads again.
+  s.reader.read(s.trail, 0, {20.8, 0.1}, 2.0);
+  EXPECT_EQ(s.reader.last_reason(), ReadReason::hint);
+  s.reader.read(s.trail, 0, {19.5, 0.0}, 3.0);
+  EXPECT_EQ(s.reader.last_reason(), ReadReason::hint);
+  s.reader.new_goal();
+  s.reader.read(s.trail, 0, {19.5, 0.0}, 4.0);
+  EXPECT_EQ(s.reader.last_reason(), ReadReason::home_in);
+  // With circling on, a Place that proves off is circled.
+  TrailToAPlace c(homing(2.5, 1.5));
+  c.reader.read(c.trail, 0, {19.5, 0.0}, 1.0);
+  EXPECT_FALSE(c.reader.read(c.trail, 0, {20.8, 0.1}, 2.0));
+  EXPECT_EQ(c.reader.last_reason(), ReadReason::goal_not_here);
+  ASSERT_TRUE(c.reader.read(c.trail, 0, {20.8, 0.1}, 3.0));
+  EXPECT_EQ(c.reader.last_reason(), ReadReason::circling);
+}
+
+TEST(TrailReader, CirclesWhereTheGoalShouldBeBeforeExploring) {
+  // The trail's end says "here" (d 2 at x = 21, the Place), and no Event comes.
+  const double radius = 1.5;
+  TrailToAPlace s(homing(0.0, radius));
+  s.trail.add_crumb(Crumb{0, {21.0, 0.0}, 2.0, 0.0, 0.0, false});
+  EXPECT_FALSE(s.reader.read(s.trail, 0, {20.9, 0.0}, 10.0));
+  EXPECT_EQ(s.reader.last_reason(), ReadReason::goal_not_here);
+  // Eight points round the Place in turn, the first on the robot's side; each
+  // is the hint until the robot reaches it.
+  Vec2 at{20.9, 0.0};
+  std::vector<Vec2> visited;
+  double now = 10.0;
+  for (int step = 0; step < 100; ++step) {
+    const auto hint = s.reader.read(s.trail, 0, at, now += 1.0);
+    if (!hint) break;
+    ASSERT_EQ(s.reader.last_reason(), ReadReason::circling);
+    EXPECT_NEAR((hint->target - Vec2{21.0, 0.0}).norm(), radius, 1e-9);
+    if (visited.empty() || (visited.back() - hint->target).norm() > 1e-9) visited.push_back(hint->target);
+    at = hint->target;   // got there
+  }
+  ASSERT_EQ(visited.size(), 8u);
+  EXPECT_NEAR((visited.front() - Vec2{21.0 - radius, 0.0}).norm(), 0.0, 1e-9);
+  EXPECT_EQ(s.reader.last_reason(), ReadReason::searching) << "then it explores for search_s";
+  EXPECT_FALSE(s.reader.read(s.trail, 0, at, now + ReadingParams{}.search_s - 1.0));
+  EXPECT_TRUE(s.reader.read(s.trail, 0, {15.0, 0.0}, now + ReadingParams{}.search_s + 1.0));
+}
+
+TEST(TrailReader, SkipsAPointOfTheCircleItCannotReach) {
+  const ReadingParams p = homing(0.0, 1.5);
+  TrailToAPlace s(p);
+  s.trail.add_crumb(Crumb{0, {21.0, 0.0}, 2.0, 0.0, 0.0, false});
+  s.reader.read(s.trail, 0, {20.9, 0.0}, 10.0);
+  const auto first = s.reader.read(s.trail, 0, {20.9, 0.0}, 11.0);
+  ASSERT_TRUE(first);
+  const auto held = s.reader.read(s.trail, 0, {20.9, 0.0}, 11.0 + p.circle_leg_s - 1.0);
+  ASSERT_TRUE(held);
+  EXPECT_NEAR((held->target - first->target).norm(), 0.0, 1e-12);
+  const auto next = s.reader.read(s.trail, 0, {20.9, 0.0}, 11.0 + p.circle_leg_s + 1.0);
+  ASSERT_TRUE(next);
+  EXPECT_GT((next->target - first->target).norm(), 1.0);
 }

@@ -56,7 +56,6 @@
 // Reading the trail (II-D, with memory of progress and rules for setting it
 // aside): TrailReader, reading.hpp.
 #include <cstdint>
-#include <map>
 #include <optional>
 #include <span>
 #include <string>

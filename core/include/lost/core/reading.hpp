@@ -2,7 +2,7 @@
 // TrailReader: how a robot reads the Trail for its goal (II-D), with memory.
 // The host calls, each control step:
 //
-//   std::optional<Hint> hint = reader.read(trail, goal, position, now);
+//   std::optional<Hint> hint = reader.read(trail, goal, position, now, &sight);
 //   ... and reader.new_goal() whenever the goal changes.
 //
 // II-D's rule is the lowest-d crumb within r. Alone, it can pick a crumb the
@@ -25,10 +25,31 @@
 // within meeting_radius_m received in the last still_after_s is a meeting,
 // which the still rule waits out: two robots at a junction dance for a while,
 // and a search then sends one the wrong way.
+//
+// Circling (circle_radius_m): a search that starts where the goal should be
+// (a "goal is here" crumb reached, or the goal's own Place reached, with no
+// Event) first circles that point: eight points on a circle of
+// circle_radius_m round it, from the robot's side, each steered for in turn
+// (skipped when hidden, or not reached within circle_leg_s). A Place off by
+// up to the radius plus the Event's own radius is then met; exploring at
+// once sends the robot off down whichever corridor it faces. Exploring for
+// search_s follows the circle.
+//
+// Homing in (home_in_m): within home_in_m of where its own Place of the goal
+// lies, and with the Place in view, the robot steers for the Place itself.
+// The crumbs nearest a Place lie up to a crumb period's travel from its
+// middle, and a robot that keeps right of them can pass just outside the
+// Event's radius, meet "the goal is here" and search away from it. If it
+// gets within reach_radius_m of the Place and no Event comes, the Place is
+// off in its frame: homing stops until the next goal, and the trail leads
+// (or, with circling on, the robot circles the Place). Both are off by
+// default: they help where Places lie in open floor, and cost time where a
+// Place lies in a corridor, most of a circle round it being wall.
 #include <cstddef>
 #include <optional>
 
 #include "lost/core/geometry.hpp"
+#include "lost/core/sight.hpp"
 #include "lost/core/trail.hpp"
 
 namespace lost::core {
@@ -44,13 +65,19 @@ struct ReadingParams {
   double still_radius_m = 1.5;
   double meeting_radius_m = 3.5;    // a team-mate's crumb this near, received within the last
                                     // still_after_s: a meeting, which the still rule waits out
+  double circle_radius_m = 0.0;     // m: a search where the goal should be first circles it at this radius (0: off)
+  double circle_leg_s = 15.0;       // s: a point of the circle not reached in this long is skipped
+  double home_in_m = 0.0;           // m: this near its own Place of the goal, in view, the robot steers for it (0: off)
+  double sight_tolerance_m = 0.3;   // m: a laser return this much short of a point hides it (sight.hpp)
 };
 
 // Why the last read() answered as it did.
 enum class ReadReason {
   hint,             // the lowest d in reach, lower than any reached
+  home_in,          // the goal's own Place, near and in view
   nothing_in_reach, // no crumb of the goal within r
   no_better,        // nothing in reach lower than the d already reached
+  circling,         // searching round where the goal should be
   searching,        // the trail is set aside for now
   goal_not_here,    // set aside: reached a crumb that says "the goal is here", yet no Event
   stuck,            // set aside: the hints' d has not fallen for stuck_after_s
@@ -65,8 +92,10 @@ class TrailReader {
       : params_(params), read_radius_(read_radius_m), event_count_(event_count) {}
 
   // The crumb to steer for toward `goal`, or none: nothing better in reach,
-  // or the trail set aside. `now` is non-decreasing.
-  std::optional<Hint> read(const Trail& trail, EventId goal, const Vec2& at, double now);
+  // or the trail set aside. `now` is non-decreasing. `sight`, if given, is
+  // the robot's view from `at`: a Place or a point of a circle it hides is not steered for.
+  std::optional<Hint> read(const Trail& trail, EventId goal, const Vec2& at, double now,
+                           const LineOfSight* sight = nullptr);
 
   // The goal changed: what was learnt about the trail to the last one is void.
   void new_goal();
@@ -79,13 +108,24 @@ class TrailReader {
     Vec2 at;
     double time;
   };
-  std::optional<Hint> search(double now, ReadReason why);
+  std::optional<Hint> search(double now, ReadReason why, std::optional<Vec2> where = std::nullopt);
+  std::optional<Hint> circle(const Vec2& at, double now, const LineOfSight* sight);
   std::optional<Hint> none(ReadReason why);
 
   ReadingParams params_;
   double read_radius_;
   std::size_t event_count_;
+  std::optional<Hint> home_in(const Trail& trail, EventId goal, const Vec2& at, const LineOfSight* sight);
+
   std::optional<Progress> progress_;   // lowest d reached toward the current goal
+  bool homing_failed_ = false;         // reached the goal's own Place without its Event: off in this frame
+  struct Circle {
+    Vec2 centre;
+    double start_angle;
+    int point;          // 0 .. 7: the one steered for
+    double point_since;
+  };
+  std::optional<Circle> circle_;       // circling before the search explores
   double search_until_ = -1e300;       // exploring without the trail until then
   std::optional<Progress> chasing_;    // the lowest d of the hints steered for, and since when
   double chase_roam_ = 0.0;            // how far the robot has got from where that chase began
