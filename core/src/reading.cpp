@@ -29,6 +29,14 @@ void TrailReader::new_goal() {
   search_until_ = -1e300;
 }
 
+namespace {
+// A hint toward a point that is not a crumb (a Place, a point of a circle): d 0, from this robot.
+Hint hint_toward(const Vec2& target, const Vec2& at) {
+  const Vec2 to = target - at;
+  return Hint{0.0, target, std::atan2(to.y(), to.x()), to.norm(), 0};
+}
+}  // namespace
+
 std::optional<Hint> TrailReader::search(double now, ReadReason why, std::optional<Vec2> where) {
   search_until_ = now + params_.search_s;
   progress_.reset();
@@ -49,11 +57,10 @@ std::optional<Hint> TrailReader::circle(const Vec2& at, double now, const LineOf
   for (; c.point < kPoints; ++c.point, c.point_since = now) {
     const double a = c.start_angle + 2.0 * std::numbers::pi * c.point / kPoints;
     const Vec2 target = c.centre + params_.circle_radius_m * Vec2{std::cos(a), std::sin(a)};
-    const Vec2 to = target - at;
-    if (to.norm() <= params_.reach_radius_m || now - c.point_since > params_.circle_leg_s) continue;
+    if ((target - at).norm() <= params_.reach_radius_m || now - c.point_since > params_.circle_leg_s) continue;
     if (sight && !sight->clear_to(target)) continue;
     reason_ = ReadReason::circling;
-    return Hint{0.0, target, std::atan2(to.y(), to.x()), to.norm(), 0};
+    return hint_toward(target, at);
   }
   circle_.reset();
   search_until_ = now + params_.search_s;   // exploring starts when the circle ends
@@ -66,17 +73,17 @@ std::optional<Hint> TrailReader::none(ReadReason why) {
 }
 
 std::optional<Hint> TrailReader::home_in(const Trail& trail, EventId goal, const Vec2& at, const LineOfSight* sight) {
+  if (params_.home_in_m <= 0.0 || homing_failed_) return std::nullopt;   // off: no work in the step
   const Place* place = trail.place(goal);
-  if (homing_failed_ || !place || params_.home_in_m <= 0.0) return std::nullopt;
-  const Vec2 to = place->location - at;
-  const double distance = to.norm();
+  if (!place) return std::nullopt;
+  const double distance = (place->location - at).norm();
   if (distance > params_.home_in_m || (sight && !sight->clear_to(place->location))) return std::nullopt;
   if (distance <= params_.reach_radius_m) {   // here, by this frame, and no Event: the Place is off
     homing_failed_ = true;
     return std::nullopt;
   }
   reason_ = ReadReason::home_in;
-  return Hint{0.0, place->location, std::atan2(to.y(), to.x()), distance, 0};
+  return hint_toward(place->location, at);
 }
 
 std::optional<Hint> TrailReader::read(const Trail& trail, EventId goal, const Vec2& at, double now,
