@@ -35,6 +35,7 @@ add_subdirectory(drivers)
 add_subdirectory(sim)
 add_subdirectory(dds)
 add_subdirectory(robot_agent)
+add_subdirectory(rosbot)
 add_subdirectory(monitor)
 
 include(cmake/Install.cmake)

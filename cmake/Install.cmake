@@ -1,14 +1,14 @@
 # `cmake --install` in FHS places (with --prefix /usr, as the package does):
-#   /usr/bin                      lost-agent, lost-monitor, lost-ctl, lost-sim, lost-team
+#   /usr/bin                      lost-agent, lost-monitor, lost-ctl, lost-sim, lost-rosbot, lost-team
 #   /usr/lib/systemd/system       lost-agent@.service, lost-monitor.service
 #   /usr/share/lost/dds           profiles.xml (the units point FASTRTPS_DEFAULT_PROFILES_FILE here)
 #   /usr/share/lost/{maps,scenarios}
-#   /usr/share/doc/lost           README.md, examples/ (an agent config, /etc/default/lost-monitor)
+#   /usr/share/doc/lost           README.md, examples/ (an agent config, /etc/default/lost-monitor, ros2/: ROS 2 robots)
 #   /etc/lost/agents              one NAME.yaml per robot of this host (empty: enable nothing)
 # (The default prefix, /usr, is set at the top of CMakeLists.txt.)
 include(GNUInstallDirs)   # with /usr, SYSCONFDIR is /etc
 
-install(TARGETS lost-agent lost-monitor lost-ctl lost-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS lost-agent lost-monitor lost-ctl lost-sim lost-rosbot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS deploy/lost-team DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES deploy/systemd/lost-agent@.service deploy/systemd/lost-monitor.service
         DESTINATION lib/systemd/system)
@@ -18,6 +18,8 @@ install(FILES deploy/maps/office.yaml deploy/maps/office.pgm deploy/maps/campus.
 install(FILES deploy/scenarios/office.yaml deploy/scenarios/office_late.yaml deploy/scenarios/campus.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/lost/scenarios)
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(FILES deploy/examples/agent.yaml deploy/examples/lost-monitor.default DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
+install(FILES deploy/examples/ros2/turtlebot4-jazzy.yaml deploy/examples/ros2/turtlebot3-humble.yaml
+              deploy/examples/ros2/gazebo-diff-drive.yaml DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples/ros2)
 install(DIRECTORY DESTINATION ${CMAKE_INSTALL_FULL_SYSCONFDIR}/lost/agents)
 
 # CPack: a .deb that depends on Debian's runtime packages (dpkg-shlibdeps

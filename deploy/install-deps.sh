@@ -14,6 +14,7 @@ packages=(
   iproute2 nftables                           # multi-host tests: netns hosts and packet loss
   tcpdump                                     # the off-host guard (test/system/offhost_guard.sh)
   python3 python3-yaml time                   # deploy/lost-team, bench/ scripts (and /usr/bin/time), make_maps.py
+  cyclonedds-dev cyclonedds-tools             # a second DDS (and its idlc): the ROS 2 wire types are tested against it
 )
 
 missing=()

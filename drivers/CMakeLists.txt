@@ -17,3 +17,17 @@ add_library(lost::sim_world ALIAS lost_sim_world)
 target_include_directories(lost_sim_world PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/sim/include>)
 target_link_libraries(lost_sim_world PUBLIC lost::drivers lost::core PRIVATE yaml-cpp $<BUILD_INTERFACE:lost::warnings>)
 set_target_properties(lost_sim_world PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# ros2/: a ROS 2 base over Fast DDS, with ROS 2's conventions and its own
+# copy of the messages (idl/ros2); no ROS installed.
+add_library(lost_ros2_driver STATIC
+  ros2/src/convert.cpp
+  ros2/src/odometry_increments.cpp
+  ros2/src/ros2_driver.cpp
+  ros2/src/ros2_node.cpp
+  ros2/src/ros2_params.cpp
+  ros2/src/safety_stop.cpp
+  ros2/src/scan_adapter.cpp)
+add_library(lost::ros2_driver ALIAS lost_ros2_driver)
+target_include_directories(lost_ros2_driver PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/ros2/include>)
+target_link_libraries(lost_ros2_driver PUBLIC lost::drivers lost::core lost::ros2_idl PRIVATE spdlog::spdlog $<BUILD_INTERFACE:lost::warnings>)

@@ -22,3 +22,28 @@ add_library(lost::idl ALIAS lost_idl)
 target_include_directories(lost_idl SYSTEM PUBLIC $<BUILD_INTERFACE:${gen_dir}> $<BUILD_INTERFACE:${gen_dir}/lost/msg>)
 target_link_libraries(lost_idl PUBLIC fastrtps fastcdr)
 set_target_properties(lost_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# ROS 2 messages for drivers/ros2 (idl/ros2/*.idl, rmw_fastrtps's type names),
+# generated the same way into their own folder.
+set(ros2_idls builtin_interfaces std_msgs geometry_msgs nav_msgs sensor_msgs rosgraph_msgs)
+set(ros2_dir ${gen_dir}/lost/ros2)
+set(ros2_sources)
+set(ros2_inputs)
+foreach(name IN LISTS ros2_idls)
+  list(APPEND ros2_sources ${ros2_dir}/${name}.cxx ${ros2_dir}/${name}PubSubTypes.cxx)
+  list(APPEND ros2_headers ${ros2_dir}/${name}.h ${ros2_dir}/${name}PubSubTypes.h)
+  list(APPEND ros2_inputs ${CMAKE_CURRENT_SOURCE_DIR}/ros2/${name}.idl)
+endforeach()
+add_custom_command(
+  OUTPUT ${ros2_sources} ${ros2_headers}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${ros2_dir}
+  COMMAND ${FASTDDSGEN} -replace -d ${ros2_dir} -I ${CMAKE_CURRENT_SOURCE_DIR}/ros2 ${ros2_inputs}
+  DEPENDS ${ros2_inputs}
+  COMMENT "fastddsgen idl/ros2"
+  VERBATIM)
+add_library(lost_ros2_idl STATIC ${ros2_sources} ${ros2_headers})
+add_library(lost::ros2_idl ALIAS lost_ros2_idl)
+# Included as "lost/ros2/nav_msgs.h"; the generated files include each other by bare name.
+target_include_directories(lost_ros2_idl SYSTEM PUBLIC $<BUILD_INTERFACE:${gen_dir}> $<BUILD_INTERFACE:${ros2_dir}>)
+target_link_libraries(lost_ros2_idl PUBLIC fastrtps fastcdr)
+set_target_properties(lost_ros2_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)

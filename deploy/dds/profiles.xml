@@ -243,5 +243,115 @@
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>
+
+    <!-- The robot's ROS 2 graph (drivers/ros2 and lost-rosbot), on its own
+         participant in ROS_DOMAIN_ID. No partitions: ROS 2 uses none. UDP
+         only, as for the team: shared memory does not work across Fast DDS
+         versions, and a ROS 2 robot's Fast DDS is not ours. ROS messages hold
+         unbounded sequences (a scan's ranges, a path's poses), so every
+         ROS 2 endpoint lets its payloads grow (PREALLOCATED_WITH_REALLOC). -->
+    <participant profile_name="ros2_participant">
+      <rtps>
+        <name>lost_ros2</name>
+        <userTransports>
+          <transport_id>lost_udp</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+      </rtps>
+    </participant>
+    <!-- ros2_participant on loopback only: lost-rosbot beside its agent, tests. -->
+    <participant profile_name="ros2_participant_local">
+      <rtps>
+        <name>lost_ros2</name>
+        <userTransports>
+          <transport_id>lost_udp_local</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+      </rtps>
+    </participant>
+    <!-- odom, scan and clock: best-effort, so that it matches any writer (a base's reliable odometry, a laser's best-effort sensor QoS). -->
+    <data_reader profile_name="ros2_sensor_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>20</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
+    <!-- lost-rosbot's odom, scan, clock: reliable, so that any reader matches (RViz subscribes reliable). -->
+    <data_writer profile_name="ros2_sensor_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>5</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+    <!-- cmd_vel: reliable and volatile; only the latest command matters. -->
+    <data_writer profile_name="ros2_command_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+    <!-- lost-rosbot's cmd_vel: best-effort, so that any teleop or agent matches. -->
+    <data_reader profile_name="ros2_command_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
+    <!-- <ns>/lost/event (std_msgs/String): reliable, so that no Event is lost. -->
+    <data_reader profile_name="ros2_event_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
+    <!-- lost-rosbot's Events at Places. -->
+    <data_writer profile_name="ros2_event_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+    <!-- <ns>/lost/trail and <ns>/lost/hint for RViz and Foxglove. -->
+    <data_writer profile_name="ros2_view_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
   </profiles>
 </dds>

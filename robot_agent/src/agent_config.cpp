@@ -16,6 +16,8 @@ namespace {
 using sim::yaml::KeyError;
 using sim::yaml::bounded;
 using sim::yaml::only_keys;
+using sim::yaml::plain_name;
+using sim::yaml::whole;
 using sim::yaml::value;
 
 std::filesystem::path relative_to(const std::filesystem::path& file, const std::string& p) {
@@ -43,6 +45,34 @@ std::vector<std::string> interface_list(const YAML::Node& node) {
   }
   return out;
 }
+// driver: with kind ros2: ros2::Ros2Params, each key by its name (README).
+ros2::Ros2Params ros2_params(const YAML::Node& d) {
+  ros2::Ros2Params p;
+  p.ros_domain = static_cast<int>(whole(d, "ros_domain", "driver", 0, 0, 232));
+  p.ns = value<std::string>(d, "namespace", "driver", p.ns);
+  p.cmd_vel = value<std::string>(d, "cmd_vel", "driver", p.cmd_vel);
+  p.stamped = value<bool>(d, "stamped", "driver", p.stamped);
+  p.odom = value<std::string>(d, "odom", "driver", p.odom);
+  p.scan = value<std::string>(d, "scan", "driver", p.scan);
+  p.events = value<std::string>(d, "events", "driver", p.events);
+  p.use_sim_time = value<bool>(d, "use_sim_time", "driver", p.use_sim_time);
+  p.stale_after_s = bounded(d, "stale_after_s", "driver", p.stale_after_s, 0.05, 60.0);
+  p.max_speed_m_s = bounded(d, "max_speed_m_s", "driver", p.max_speed_m_s, 0.01, 10.0);
+  p.max_turn_rad_s = bounded(d, "max_turn_rad_s", "driver", p.max_turn_rad_s, 0.01, 20.0);
+  if (auto e = ros2::check(p)) throw KeyError{"driver." + e->key, e->message};
+  return p;
+}
+std::vector<std::string> task_list(const YAML::Node& doc) {
+  const YAML::Node t = doc["task"];
+  if (!t.IsSequence() || t.size() == 0 || t.size() > 16) throw KeyError{"task", "expected a list of 1 to 16 Events"};
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (!t[i].IsScalar() || !core::is_plain_name(t[i].as<std::string>()))
+      throw KeyError{"task[" + std::to_string(i) + "]", "must be an Event: 1 to 32 letters, digits, '_', '-' or '.'"};
+    out.push_back(t[i].as<std::string>());
+  }
+  return out;
+}
 }  // namespace
 
 core::Expected<AgentFileConfig, sim::FileError> load_agent_config(const std::filesystem::path& path,
@@ -61,30 +91,45 @@ core::Expected<AgentFileConfig, sim::FileError> load_agent_config(const std::fil
   AgentFileConfig c;
   c.file = path;
   try {
-    only_keys(doc, "", {"name", "team", "domain", "driver", "lost", "controller", "reading", "dds", "log",
-                        "max_trails_per_s", "state_dir"});
+    only_keys(doc, "", {"name", "team", "domain", "task", "start_event", "driver", "lost", "controller", "reading", "dds",
+                        "log", "max_trails_per_s", "state_dir"});
     c.name = value<std::string>(doc, "name", "", "");
     c.team = value<std::string>(doc, "team", "", c.team);
     c.domain = static_cast<int>(bounded(doc, "domain", "", 0, 0, 232));
     c.max_trails_per_s = bounded(doc, "max_trails_per_s", "", c.max_trails_per_s, 0.01, 1000);
+    if (doc["task"]) c.task = task_list(doc);
+    if (doc["start_event"]) {
+      c.start_event = plain_name(doc, "start_event", "", std::nullopt, true);
+      if (c.task && !c.start_event->empty() && std::find(c.task->begin(), c.task->end(), *c.start_event) == c.task->end())
+        throw KeyError{"start_event", "'" + *c.start_event + "' is not in the task"};
+    }
     if (doc["state_dir"]) c.state_dir = relative_to(path, value<std::string>(doc, "state_dir", "", ""));
     if (const YAML::Node d = doc["driver"]) {
-      only_keys(d, "driver", {"kind", "scenario", "robot", "time_scale", "epoch"});
+      if (!d.IsMap()) throw KeyError{"driver", "expected a mapping"};
       c.driver_kind = value<std::string>(d, "kind", "driver", c.driver_kind);
-      if (c.driver_kind != "sim") throw KeyError{"driver.kind", "'" + c.driver_kind + "' is not a driver (sim)"};
-      if (d["scenario"]) c.scenario = relative_to(path, value<std::string>(d, "scenario", "driver", ""));
-      c.robot = value<std::string>(d, "robot", "driver", "");
-      c.time_scale = bounded(d, "time_scale", "driver", 1.0, 0.01, 1000.0);
-      c.epoch = bounded(d, "epoch", "driver", 0.0, 0.0, 1e11);
+      if (c.driver_kind == "sim") {
+        only_keys(d, "driver", {"kind", "scenario", "robot", "time_scale", "epoch"});
+        if (d["scenario"]) c.scenario = relative_to(path, value<std::string>(d, "scenario", "driver", ""));
+        c.robot = value<std::string>(d, "robot", "driver", "");
+        c.time_scale = bounded(d, "time_scale", "driver", 1.0, 0.01, 1000.0);
+        c.epoch = bounded(d, "epoch", "driver", 0.0, 0.0, 1e11);
+      } else if (c.driver_kind == "ros2") {
+        only_keys(d, "driver", {"kind", "ros_domain", "namespace", "cmd_vel", "stamped", "odom", "scan", "events",
+                                "use_sim_time", "stale_after_s", "max_speed_m_s", "max_turn_rad_s"});
+        c.ros2 = ros2_params(d);
+      } else {
+        throw KeyError{"driver.kind", "'" + c.driver_kind + "' is not a driver (sim, ros2)"};
+      }
     }
     if (c.driver_kind == "sim" && c.scenario.empty()) throw KeyError{"driver.scenario", "missing (the sim driver needs a scenario)"};
     if (const YAML::Node l = doc["lost"]) c.lost = sim::read_lost_params(l);
     if (const YAML::Node n = doc["controller"]) c.controller = sim::read_controller_params(n);
     if (const YAML::Node n = doc["reading"]) c.reading = sim::read_reading_params(n);
     if (const YAML::Node d = doc["dds"]) {
-      only_keys(d, "dds", {"profiles", "participant_profile", "discovery_server", "interfaces"});
+      only_keys(d, "dds", {"profiles", "participant_profile", "ros2_participant_profile", "discovery_server", "interfaces"});
       if (d["profiles"]) c.profiles = relative_to(path, value<std::string>(d, "profiles", "dds", ""));
       c.participant_profile = value<std::string>(d, "participant_profile", "dds", c.participant_profile);
+      c.ros2_participant_profile = value<std::string>(d, "ros2_participant_profile", "dds", c.ros2_participant_profile);
       c.discovery_server = value<std::string>(d, "discovery_server", "dds", "");
       if (!c.discovery_server.empty() && !valid_server_address(c.discovery_server))
         throw KeyError{"dds.discovery_server", "'" + c.discovery_server + "' is not IPV4:PORT"};

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "lost/dds/convert.hpp"
+#include "lost/ros2/ros2_driver.hpp"
 #include "lost/sim/solo_sim_driver.hpp"
 
 namespace lost::agent {
@@ -39,21 +40,39 @@ AgentNode::AgentNode(const AgentFileConfig& config)
   wall_start_ = std::chrono::steady_clock::now();
   clock_offset_ = config_.time_scale * (wall_seconds_since_epoch() - epoch);
 
-  auto scenario = sim::load_scenario(config_.scenario);
-  if (!scenario) throw std::runtime_error(scenario.error().code.what());
-  scenario_ = std::move(scenario).value();
-  driver_ = std::make_unique<sim::SoloSimDriver>(scenario_, config_.robot, [this] { return robot_time(); },
-                                                  std::hash<std::string>{}(config_.name));
-  if (auto e = driver_->configure()) throw std::runtime_error(config_.file.string() + ": driver: " + e->message);
-
   core::AgentConfig ac;
   ac.name = config_.name;
-  ac.task = scenario_.task;
-  ac.start_event = scenario_.start_event;
-  for (const auto& r : scenario_.robots)   // the driver has checked that the scenario lists it
-    if (r.name == config_.robot) ac.start_event = r.start_event;
+  if (config_.driver_kind == "sim") {
+    auto scenario = sim::load_scenario(config_.scenario);
+    if (!scenario) throw std::runtime_error(scenario.error().code.what());
+    scenario_ = std::move(scenario).value();
+    driver_ = std::make_unique<sim::SoloSimDriver>(scenario_, config_.robot, [this] { return scaled_wall_time(); },
+                                                    std::hash<std::string>{}(config_.name));
+    ac.task = scenario_.task;
+    ac.start_event = scenario_.start_event;
+    for (const auto& r : scenario_.robots)   // the driver checks that the scenario lists it
+      if (r.name == config_.robot) ac.start_event = r.start_event;
+  } else {
+    ac.task = {"source", "home"};
+    driver_ = std::make_unique<ros2::Ros2Driver>(
+        config_.ros2,
+        ros2::NodeConfig{config_.ros2.ros_domain, config_.profiles.string(), config_.ros2_participant_profile, config_.name},
+        ac.wheel_base_m);
+    // The controller stays within the base's limits.
+    ac.controller.cruise_speed = std::min(config_.controller.cruise_speed, config_.ros2.max_speed_m_s);
+    ac.controller.max_turn_rate = std::min(config_.controller.max_turn_rate, config_.ros2.max_turn_rad_s);
+  }
+  if (auto e = driver_->configure()) throw std::runtime_error(config_.file.string() + ": driver: " + e->message);
+  if (config_.task) ac.task = *config_.task;
+  if (config_.start_event) ac.start_event = *config_.start_event;
+  else if (config_.task || config_.driver_kind != "sim") ac.start_event = ac.task.back();
   ac.lost = config_.lost;
+  const double cruise = ac.controller.cruise_speed, turn = ac.controller.max_turn_rate;
   ac.controller = config_.controller;
+  if (config_.driver_kind != "sim") {
+    ac.controller.cruise_speed = cruise;
+    ac.controller.max_turn_rate = turn;
+  }
   ac.reading = config_.reading;
   ac.seed = static_cast<std::uint32_t>(std::hash<std::string>{}(config_.name));
   if (auto e = core::check_config(ac)) throw std::runtime_error(config_.file.string() + ": " + e->message);
@@ -75,8 +94,12 @@ AgentNode::AgentNode(const AgentFileConfig& config)
 
   if (auto e = driver_->activate()) throw std::runtime_error("driver: " + e->message);
   agent_ = std::make_unique<core::Agent>(ac, robot_time());
-  spdlog::info("agent {} on team {} domain {}: driver sim ({}), time scale {}", config_.name, config_.team,
-               config_.domain, config_.scenario.string(), config_.time_scale);
+  if (config_.driver_kind == "sim")
+    spdlog::info("agent {} on team {} domain {}: driver sim ({}), time scale {}", config_.name, config_.team,
+                 config_.domain, config_.scenario.string(), config_.time_scale);
+  else
+    spdlog::info("agent {} on team {} domain {}: driver ros2, ROS domain {}, namespace '{}'{}", config_.name, config_.team,
+                 config_.domain, config_.ros2.ros_domain, config_.ros2.ns, config_.ros2.use_sim_time ? ", sim time" : "");
 }
 
 AgentNode::~AgentNode() {
@@ -85,7 +108,9 @@ AgentNode::~AgentNode() {
   if (driver_) driver_->deactivate();
 }
 
-double AgentNode::robot_time() const {
+double AgentNode::robot_time() const { return driver_->time(); }
+
+double AgentNode::scaled_wall_time() const {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
   return clock_offset_ + config_.time_scale * wall;
 }
@@ -114,7 +139,46 @@ void AgentNode::read_network() {
   }
 }
 
-void AgentNode::publish_status(double now) { dds_->write(dds::status_msg(*agent_, now, throttled_)); }
+void AgentNode::publish_status(double now) {
+  msg::AgentStatus status = dds::status_msg(*agent_, now, throttled_);
+  const drivers::BodyHealth health = driver_->health();
+  if (!health.stop_reason.empty()) status.state("safety_stop");
+  for (const auto& [name, count] : health.faults) {
+    msg::RejectCount fault;
+    fault.reason(name);
+    fault.count(static_cast<std::uint32_t>(std::min<std::uint64_t>(count, UINT32_MAX)));
+    if (status.body_faults().size() < 16) status.body_faults().push_back(fault);
+  }
+  dds_->write(status);
+}
+
+void AgentNode::show_mind() {
+  drivers::MindView view;
+  view.pose = agent_->pose();
+  if (const auto& hint = agent_->last_hint()) view.hint = hint->target;
+  view.trail = agent_->trail().descend(agent_->task().goal(), agent_->pose().position, config_.lost.read_radius_m, 200);
+  driver_->show(view);
+}
+
+void AgentNode::wait_for_robot_time(double t) {
+  // 10 Hz of the body's clock. The sim driver's runs time_scale times faster
+  // than the wall, exactly; a ROS clock (use_sim_time) runs at whatever rate
+  // its simulation keeps, so it is polled in short slices. A clock that stops
+  // (its simulation died) still gets a step every kFrozen of wall time, so
+  // that the driver's safety stop and the status go on.
+  constexpr auto kSlice = std::chrono::milliseconds(5);
+  constexpr auto kFrozen = std::chrono::milliseconds(100);
+  const double rate = config_.driver_kind == "sim" ? config_.time_scale : 1.0;
+  const auto give_up = std::chrono::steady_clock::now() + kFrozen;
+  std::unique_lock lock(stop_mutex_);
+  while (running_) {
+    const double ahead = t - robot_time();
+    if (ahead <= 0.0 || std::chrono::steady_clock::now() >= give_up) return;
+    auto wait = std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(ahead / rate));
+    if (config_.driver_kind != "sim") wait = std::min<std::chrono::steady_clock::duration>(wait, kSlice);
+    stop_cv_.wait_for(lock, wait, [this] { return !running_.load(); });
+  }
+}
 
 void AgentNode::run() {
   running_ = true;
@@ -122,7 +186,7 @@ void AgentNode::run() {
   sd_notify(0, "READY=1");
   const double period = 0.1;   // s of robot time
   double next_status = robot_time();
-  auto next_wake = std::chrono::steady_clock::now();
+  double next_step = robot_time();
   while (running_) {
     drivers::BodyReading reading = driver_->read();
     for (auto& e : events_.drain()) reading.events.push_back(std::move(e));
@@ -154,16 +218,13 @@ void AgentNode::run() {
     }
     if (reading.time >= next_status) {
       publish_status(reading.time);
+      show_mind();
       next_status = reading.time + 1.0;
     }
     sd_notify(0, "WATCHDOG=1");
 
-    // 10 Hz of robot time: the wall period shrinks with the time scale.
-    next_wake += std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-        std::chrono::duration<double>(period / config_.time_scale));
-    if (next_wake < std::chrono::steady_clock::now()) next_wake = std::chrono::steady_clock::now();   // fell behind: no burst
-    std::unique_lock lock(stop_mutex_);
-    stop_cv_.wait_until(lock, next_wake, [this] { return !running_.load(); });
+    wait_for_robot_time(next_step += period);
+    next_step = std::max(next_step, robot_time());   // fell behind: no burst
   }
   if (reader_.joinable()) reader_.join();
   driver_->deactivate();

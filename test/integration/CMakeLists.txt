@@ -13,3 +13,35 @@ add_executable(test_monitor_node test_monitor_node.cpp)
 target_link_libraries(test_monitor_node PRIVATE lost::monitor GTest::gtest GTest::gtest_main lost::warnings)
 target_compile_definitions(test_monitor_node PRIVATE LOST_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml")
 gtest_discover_tests(test_monitor_node PROPERTIES LABELS integration TIMEOUT 120 DISCOVERY_TIMEOUT 60)
+
+# ROS 2 wire types against a second DDS implementation: a Cyclone DDS peer
+# whose types come from Cyclone's own IDL compiler (idlc) and its own IDL.
+# ROS 2 tests use domains 80 to 89.
+enable_language(C)
+find_package(CycloneDDS REQUIRED)
+find_program(IDLC idlc REQUIRED)
+set(cyclone_gen ${CMAKE_CURRENT_BINARY_DIR}/cyclone)
+add_custom_command(
+  OUTPUT ${cyclone_gen}/ros2_msgs.c ${cyclone_gen}/ros2_msgs.h
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${cyclone_gen}
+  COMMAND ${IDLC} -x final -o ${cyclone_gen} ${CMAKE_CURRENT_SOURCE_DIR}/cyclone/ros2_msgs.idl
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cyclone/ros2_msgs.idl
+  COMMENT "idlc cyclone/ros2_msgs.idl"
+  VERBATIM)
+add_executable(ros2_cyclone_peer cyclone/cyclone_peer.c ${cyclone_gen}/ros2_msgs.c)
+target_include_directories(ros2_cyclone_peer PRIVATE ${cyclone_gen} ${CMAKE_CURRENT_SOURCE_DIR}/cyclone)
+target_link_libraries(ros2_cyclone_peer PRIVATE CycloneDDS::ddsc)
+set_target_properties(ros2_cyclone_peer PROPERTIES C_STANDARD 11)
+
+add_executable(test_ros2_interop test_ros2_interop.cpp)
+target_include_directories(test_ros2_interop PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_ros2_interop PRIVATE lost::ros2_driver GTest::gtest GTest::gtest_main lost::warnings)
+target_compile_definitions(test_ros2_interop PRIVATE LOST_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml"
+                                                     LOST_CYCLONE_PEER="$<TARGET_FILE:ros2_cyclone_peer>")
+add_dependencies(test_ros2_interop ros2_cyclone_peer)
+gtest_discover_tests(test_ros2_interop PROPERTIES LABELS integration TIMEOUT 120 DISCOVERY_TIMEOUT 60)
+
+add_executable(test_ros2_driver test_ros2_driver.cpp)
+target_link_libraries(test_ros2_driver PRIVATE lost::ros2_driver GTest::gtest GTest::gtest_main lost::warnings)
+target_compile_definitions(test_ros2_driver PRIVATE LOST_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml")
+gtest_discover_tests(test_ros2_driver PROPERTIES LABELS integration TIMEOUT 120 DISCOVERY_TIMEOUT 60)

@@ -48,3 +48,9 @@ add_test(NAME system.netns_interfaces
                  ${PROJECT_SOURCE_DIR}/deploy 78)
 set_tests_properties(system.netns_team system.netns_discovery system.netns_interfaces PROPERTIES
                      LABELS "system;netns" TIMEOUT 1800 SKIP_RETURN_CODE 77)
+
+# The ROS 2 path: lost-agents with the ROS 2 driver drive lost-rosbots (team domain 85, ROS domain 86).
+add_test(NAME system.ros2_team
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros2_team.sh $<TARGET_FILE:lost-agent> $<TARGET_FILE:lost-rosbot>
+                 $<TARGET_FILE:lost-monitor> ${PROJECT_SOURCE_DIR}/deploy 85 86)
+set_tests_properties(system.ros2_team PROPERTIES LABELS system TIMEOUT 900)

@@ -21,10 +21,10 @@ check "Package: lost" "grep -qx 'Package: lost' '$work/control'"
 for dep in libfastrtps2.9 libfastcdr1 libyaml-cpp0.7 libspdlog1.10 libsystemd0 adduser python3-yaml; do
   check "Depends names $dep" "grep '^Depends:' '$work/control' | grep -q '$dep'"
 done
-for f in /usr/bin/lost-agent /usr/bin/lost-monitor /usr/bin/lost-ctl /usr/bin/lost-sim /usr/bin/lost-team \
+for f in /usr/bin/lost-agent /usr/bin/lost-monitor /usr/bin/lost-ctl /usr/bin/lost-sim /usr/bin/lost-team /usr/bin/lost-rosbot \
          /usr/lib/systemd/system/lost-agent@.service /usr/lib/systemd/system/lost-monitor.service \
          /usr/share/lost/dds/profiles.xml /usr/share/lost/scenarios/office.yaml /usr/share/lost/maps/office.pgm \
-         /usr/share/doc/lost/examples/agent.yaml /etc/lost/agents/; do
+         /usr/share/doc/lost/examples/agent.yaml /usr/share/doc/lost/examples/ros2/turtlebot4-jazzy.yaml /etc/lost/agents/; do
   check "holds $f" "grep -qx '$f' '$work/contents'"
 done
 check "holds nothing under /usr/local" "! grep -q '^/usr/local' '$work/contents'"

@@ -31,3 +31,10 @@ target_link_libraries(test_monitor PRIVATE lost::monitor)
 
 lost_unit_test(test_dds_edge dds/test_interfaces.cpp)
 target_link_libraries(test_dds_edge PRIVATE lost::dds)
+
+lost_unit_test(test_ros2
+  ros2/test_odometry_increments.cpp
+  ros2/test_scan_adapter.cpp
+  ros2/test_ros2_params.cpp
+  ros2/test_real_lasers.cpp)
+target_link_libraries(test_ros2 PRIVATE lost::ros2_driver lost::sim_world)

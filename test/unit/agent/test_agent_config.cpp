@@ -117,6 +117,54 @@ TEST(AgentConfigFile, ReadsControllerAndReadingKeysAndLeavesTheRestAtTheirDefaul
   EXPECT_DOUBLE_EQ(c->reading.circle_radius_m, dr.circle_radius_m);
 }
 
+TEST(AgentConfigFile, ReadsEveryRos2DriverKeyAndTheTask) {
+  ConfigFile f(
+      "name: tanis\ntask: [source1, home, source2, home]\nstart_event: \"\"\n"
+      "driver: {kind: ros2, ros_domain: 30, namespace: /fleet/tanis, cmd_vel: base/cmd_vel, stamped: true, odom: odometry,\n"
+      "         scan: front/scan, events: dock/event, use_sim_time: true, stale_after_s: 0.25, max_speed_m_s: 0.3,\n"
+      "         max_turn_rad_s: 2}\n"
+      "dds: {ros2_participant_profile: ros2_participant_local}\n");
+  auto c = load_agent_config(f.path);
+  ASSERT_TRUE(c) << c.error().code.what();
+  EXPECT_EQ(c->driver_kind, "ros2");
+  EXPECT_EQ(c->ros2.ros_domain, 30);
+  EXPECT_EQ(c->ros2.ns, "/fleet/tanis");
+  EXPECT_EQ(c->ros2.cmd_vel, "base/cmd_vel");
+  EXPECT_TRUE(c->ros2.stamped);
+  EXPECT_EQ(c->ros2.odom, "odometry");
+  EXPECT_EQ(c->ros2.scan, "front/scan");
+  EXPECT_EQ(c->ros2.events, "dock/event");
+  EXPECT_TRUE(c->ros2.use_sim_time);
+  EXPECT_DOUBLE_EQ(c->ros2.stale_after_s, 0.25);
+  EXPECT_DOUBLE_EQ(c->ros2.max_speed_m_s, 0.3);
+  EXPECT_DOUBLE_EQ(c->ros2.max_turn_rad_s, 2.0);
+  EXPECT_EQ(c->ros2_participant_profile, "ros2_participant_local");
+  ASSERT_TRUE(c->task);
+  EXPECT_EQ(*c->task, (std::vector<std::string>{"source1", "home", "source2", "home"}));
+  EXPECT_EQ(c->start_event, std::optional<std::string>(""));
+  EXPECT_TRUE(c->scenario.empty());   // a ROS 2 base needs no scenario
+}
+
+TEST(AgentConfigFile, Ros2DefaultsAreTheDocumentedOnes) {
+  ConfigFile f("name: tanis\ndriver: {kind: ros2}\n");
+  auto c = load_agent_config(f.path);
+  ASSERT_TRUE(c) << c.error().code.what();
+  const lost::ros2::Ros2Params d;
+  EXPECT_EQ(c->ros2.ros_domain, 0);
+  EXPECT_EQ(c->ros2.ns, "");
+  EXPECT_EQ(c->ros2.cmd_vel, "cmd_vel");
+  EXPECT_FALSE(c->ros2.stamped);
+  EXPECT_EQ(c->ros2.odom, "odom");
+  EXPECT_EQ(c->ros2.scan, "scan");
+  EXPECT_EQ(c->ros2.events, "lost/event");
+  EXPECT_FALSE(c->ros2.use_sim_time);
+  EXPECT_DOUBLE_EQ(c->ros2.stale_after_s, 0.5);
+  EXPECT_DOUBLE_EQ(c->ros2.max_speed_m_s, 0.5);
+  EXPECT_DOUBLE_EQ(c->ros2.max_turn_rad_s, 1.5);
+  EXPECT_EQ(c->ros2_participant_profile, "ros2_participant");
+  EXPECT_FALSE(c->task);
+}
+
 TEST(AgentConfigFile, FlagsOverrideTheFile) {
   ConfigFile f(kGood);
   auto c = load_agent_config(f.path, Overrides{std::string("ant"), 9, std::string("debug")});
@@ -180,6 +228,18 @@ INSTANTIATE_TEST_SUITE_P(
                                 "reading.sight_tolerance_m"},
                       BadConfig{"negative_circle", "name: a\ndriver: {scenario: s.yaml}\nreading: {circle_radius_m: -1}\n",
                                 "reading.circle_radius_m"},
+                      BadConfig{"ros2_sim_key", "name: a\ndriver: {kind: ros2, scenario: s.yaml}\n", "driver.scenario"},
+                      BadConfig{"ros2_namespace", "name: a\ndriver: {kind: ros2, namespace: tanis}\n", "driver.namespace"},
+                      BadConfig{"ros2_topic", "name: a\ndriver: {kind: ros2, cmd_vel: /cmd_vel}\n", "driver.cmd_vel"},
+                      BadConfig{"ros2_domain", "name: a\ndriver: {kind: ros2, ros_domain: 1.5}\n", "driver.ros_domain"},
+                      BadConfig{"ros2_stale", "name: a\ndriver: {kind: ros2, stale_after_s: 0}\n", "driver.stale_after_s"},
+                      BadConfig{"ros2_speed", "name: a\ndriver: {kind: ros2, max_speed_m_s: fast}\n", "driver.max_speed_m_s"},
+                      BadConfig{"ros2_stamped", "name: a\ndriver: {kind: ros2, stamped: sometimes}\n", "driver.stamped"},
+                      BadConfig{"sim_ros2_key", "name: a\ndriver: {scenario: s.yaml, use_sim_time: true}\n", "driver.use_sim_time"},
+                      BadConfig{"empty_task", "name: a\ntask: []\ndriver: {kind: ros2}\n", "task"},
+                      BadConfig{"task_not_names", "name: a\ntask: [home, 'x y']\ndriver: {kind: ros2}\n", "task[1]"},
+                      BadConfig{"start_not_in_task", "name: a\ntask: [home, source]\nstart_event: dock\ndriver: {kind: ros2}\n",
+                                "start_event"},
                       BadConfig{"reading_not_a_map", "name: a\ndriver: {scenario: s.yaml}\nreading: 3\n", "reading"},
                       BadConfig{"interface_a_map", "name: a\ndriver: {scenario: s.yaml}\ndds: {interfaces: [{name: wlan0}]}\n",
                                 "dds.interfaces[0]"}),

@@ -180,3 +180,17 @@ TEST(TrailCapacity, OldestCrumbsGoFirstWhenFull) {
   trail.for_each_crumb([&](const Crumb& c) { ds.push_back(c.d); });
   EXPECT_EQ(ds, (std::vector<double>{2.0, 3.0, 4.0}));
 }
+
+TEST(TrailDescend, FollowsFallingDistanceAndStopsWhereItNoLongerFalls) {
+  Trail trail(1.5, 240.0, 1000);
+  // A trail to A along the x axis, d falling eastward; a crumb of B on the way is not A's.
+  for (int i = 0; i <= 10; ++i) trail.add_crumb(crumb(A, {1.0 * i, 0.0}, 100.0 - 8.0 * i));
+  trail.add_crumb(crumb(B, {3.0, 0.5}, 1.0));
+  trail.add_crumb(crumb(A, {10.5, 3.0}, 90.0));   // beyond the end, d rises again: not followed
+  const auto path = trail.descend(A, {0.2, 0.0}, 1.5, 100);
+  ASSERT_GE(path.size(), 5u);
+  for (std::size_t k = 1; k < path.size(); ++k) EXPECT_GT(path[k].x(), path[k - 1].x());   // onward, never back
+  EXPECT_EQ(path.back(), Vec2(10.0, 0.0));
+  EXPECT_EQ(trail.descend(A, {0.2, 0.0}, 1.5, 3).size(), 3u);   // bounded
+  EXPECT_TRUE(trail.descend(A, {0.0, 20.0}, 1.5, 100).empty());   // nothing within reach
+}

@@ -69,6 +69,11 @@ class Trail {
   // and benchmarked against.
   std::optional<Hint> best_crumb_near_linear(EventId goal, const Vec2& at, double radius) const;
 
+  // The trail toward `goal` as a robot at `from` would follow it: from the best
+  // crumb within `radius`, the best within `radius` of that, while d falls,
+  // up to `max_points`. For showing the trail (RViz); steering uses one hint.
+  std::vector<Vec2> descend(EventId goal, const Vec2& from, double radius, std::size_t max_points) const;
+
   // The location of the crumb of Event `e` nearest `at`, at any distance (ties
   // break by age, then by position): where a trail to `e` comes closest.
   std::optional<Vec2> nearest_crumb(EventId e, const Vec2& at) const;

@@ -12,6 +12,8 @@
 //     write(cmd, goal)  the command for the coming period, computed from that reading.
 //   deactivate()   once: stops the motors (zero command) and releases devices.
 // read() outside activate()..deactivate() returns an empty reading, and write() does nothing.
+// time(), health() and show() may be called at any time after configure().
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -39,6 +41,19 @@ struct BodyReading {
   std::vector<std::string> events;    // "resource given/taken" and the like, since the previous step
 };
 
+// Whether the body moves as commanded, and the faults it counted in its inputs.
+struct BodyHealth {
+  std::string stop_reason;   // empty: moving as commanded; else why it holds the base still (a safety stop)
+  std::vector<std::pair<std::string, std::uint64_t>> faults;   // by name, e.g. {"odom_jump", 2}
+};
+
+// What the agent believes, for a body that can show it (to RViz, say).
+struct MindView {
+  core::Pose2 pose;                    // believed pose, in the agent's own frame
+  std::optional<core::Vec2> hint;      // the point it steers for
+  std::vector<core::Vec2> trail;       // the trail toward its goal, nearest crumb first
+};
+
 enum class DriverError { bad_config, device, lifecycle };
 
 struct DriverFailure {
@@ -59,6 +74,10 @@ class Driver {
   // An Event from outside the body (an operator, a dock sensor on the network),
   // delivered with the next step's reading.
   virtual void inject_event(std::string event) = 0;
+  // The body's clock now (s); thread-safe. Steps are paced on it.
+  virtual double time() const = 0;
+  virtual BodyHealth health() const { return {}; }
+  virtual void show(const MindView&) {}
 };
 
 }  // namespace lost::drivers

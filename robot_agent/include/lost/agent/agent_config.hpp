@@ -7,12 +7,26 @@
 //                                its trips from 0 again and lost-monitor keeps only the first of each
 //   team: lost                   the DDS partition; teams on one network stay apart
 //   domain: 0                    DDS domain id, 0-232
+//   task: [source, home]         the cycle of goal Events (sim: default the scenario's; else this)
+//   start_event: home            the Event the robot has just experienced where it starts (default:
+//                                the task's last; sim: the scenario's); "" for none
 //   driver:
-//     kind: sim                  sim (a ROS 2 bridge later)
+//     kind: sim                  sim (a body of a scenario's world) or ros2 (a ROS 2 base over DDS)
 //     scenario: FILE             sim: required; relative to this file
 //     robot: NAME                sim: which robot of the scenario this body is (default: name)
 //     time_scale: 1.0            sim: robot time runs this many times faster than wall time (0.01-1000)
 //     epoch: 0                   sim: shared wall-clock epoch (s since 1970) of the team's clock; 0 = now
+//     ros_domain: 0              ros2: ROS_DOMAIN_ID of the robot's ROS 2 graph (0-232); may differ from `domain`
+//     namespace: ""              ros2: ROS namespace of the base, "/tanis"; "" for none
+//     cmd_vel: cmd_vel           ros2: topic names, relative to the namespace
+//     stamped: false             ros2: geometry_msgs/TwistStamped on cmd_vel instead of Twist
+//     odom: odom                 ros2: nav_msgs/Odometry
+//     scan: scan                 ros2: sensor_msgs/LaserScan
+//     events: lost/event         ros2: std_msgs/String task Events
+//     use_sim_time: false        ros2: the clock is rt/clock (rosgraph_msgs/Clock)
+//     stale_after_s: 0.5         ros2: odometry or scans older than this (host time) stop the base, 0.05-60
+//     max_speed_m_s: 0.5         ros2: the base's limits (0.01-10, 0.01-20); the controller's
+//     max_turn_rad_s: 1.5        ros2:   cruise speed and turn rate are held within them
 //   lost:                        core::LostParams (core/params.hpp says what each does)
 //     crumb_period_s: 4          S, 0.1-3600
 //     decay_s: 720               a, 1-86400 (the paper's 240 s suits only short trips)
@@ -37,6 +51,7 @@
 //     participant_profile: lost_participant
 //     discovery_server: ""       IPV4:PORT of a Fast DDS discovery server (fastdds discovery -i 0);
 //                                empty: the profile's discovery (multicast by default)
+//     ros2_participant_profile: ros2_participant   the ROS 2 graph's participant (driver kind ros2)
 //     interfaces: []             the only network interfaces the team's traffic uses, by name (wlan0)
 //                                or IPv4 address (192.168.1.5); UDPv4 on them replaces the profile's
 //                                transports. Empty: the profile's (every interface for lost_participant)
@@ -49,6 +64,7 @@
 
 #include "lost/core/agent.hpp"
 #include "lost/core/expected.hpp"
+#include "lost/ros2/ros2_params.hpp"
 #include "lost/sim/map.hpp"
 
 namespace lost::agent {
@@ -63,11 +79,15 @@ struct AgentFileConfig {
   std::string robot;
   double time_scale = 1.0;
   double epoch = 0.0;
+  ros2::Ros2Params ros2{};
+  std::optional<std::vector<std::string>> task;   // given in the file; else the scenario's (sim) or {source, home}
+  std::optional<std::string> start_event;
   core::LostParams lost{};
   core::ControllerParams controller{};
   core::ReadingParams reading{};
   std::filesystem::path profiles;
   std::string participant_profile = "lost_participant";
+  std::string ros2_participant_profile = "ros2_participant";
   std::string discovery_server;
   std::vector<std::string> interfaces;   // dds.interfaces: names or IPv4 addresses; empty: all
   std::string log_level = "info";

@@ -3,7 +3,7 @@
 // Agent (the same code lost-sim runs) and the team participant.
 //
 //   AgentNode node(config);   // throws std::runtime_error with a message on failure
-//   node.run();               // blocks: the control loop, 10 Hz of robot time
+//   node.run();               // blocks: the control loop, 10 Hz of the body's clock
 //   node.stop();              // from another thread (main's signal wait): run() returns
 //
 // Threads: run() is the control thread and the only one that touches the
@@ -83,11 +83,14 @@ class AgentNode {
 
   void run();
   void stop();
-  double robot_time() const;
+  double robot_time() const;   // the body's clock (the sim driver's: scaled wall time)
 
  private:
+  double scaled_wall_time() const;
   void read_network();
   void publish_status(double now);
+  void show_mind();
+  void wait_for_robot_time(double t);
 
   AgentFileConfig config_;
   std::chrono::steady_clock::time_point wall_start_;

@@ -19,6 +19,7 @@ class SimDriver : public drivers::Driver {
   void write(const core::VelocityCommand& command, std::string_view goal) override;
   void deactivate() override;
   void inject_event(std::string event) override { injected_.push_back(std::move(event)); }
+  double time() const override { return world_.time(); }   // lost-sim steps in one thread
 
   BodyId body() const { return body_; }
 

@@ -22,6 +22,7 @@ class SoloSimDriver : public drivers::Driver {
   void write(const core::VelocityCommand& command, std::string_view goal) override;
   void deactivate() override;
   void inject_event(std::string event) override;
+  double time() const override { return clock_(); }
 
   const World& world() const { return *world_; }
 
