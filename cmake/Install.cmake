@@ -5,6 +5,8 @@
 #   /usr/share/lost/{maps,scenarios}
 #   /usr/share/doc/lost           README.md, examples/ (an agent config, /etc/default/lost-monitor, ros2/: ROS 2 robots)
 #   /etc/lost/agents              one NAME.yaml per robot of this host (empty: enable nothing)
+#   /etc/default/lost-monitor     lost-monitor.service's options (a conffile)
+#   /usr/share/doc/lost/copyright the Debian copyright file (Apache-2.0)
 # (The default prefix, /usr, is set at the top of CMakeLists.txt.)
 include(GNUInstallDirs)   # with /usr, SYSCONFDIR is /etc
 
@@ -17,6 +19,9 @@ install(FILES deploy/maps/office.yaml deploy/maps/office.pgm deploy/maps/campus.
         DESTINATION ${CMAKE_INSTALL_DATADIR}/lost/maps)
 install(FILES deploy/scenarios/office.yaml deploy/scenarios/office_late.yaml deploy/scenarios/campus.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/lost/scenarios)
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES deploy/debian/copyright DESTINATION ${CMAKE_INSTALL_DOCDIR})
+# The monitor's defaults (team and domain of the example agent), a conffile: an upgrade keeps the admin's edits.
+install(FILES deploy/examples/lost-monitor.default DESTINATION ${CMAKE_INSTALL_FULL_SYSCONFDIR}/default RENAME lost-monitor)
 install(FILES deploy/examples/agent.yaml deploy/examples/lost-monitor.default DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
 install(FILES deploy/examples/ros2/turtlebot4-jazzy.yaml deploy/examples/ros2/turtlebot3-humble.yaml
               deploy/examples/ros2/gazebo-diff-drive.yaml DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples/ros2)
@@ -39,6 +44,7 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "adduser, python3, python3-yaml")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "fastdds-tools")
 set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA
-    ${PROJECT_SOURCE_DIR}/deploy/debian/postinst ${PROJECT_SOURCE_DIR}/deploy/debian/postrm)
+    ${PROJECT_SOURCE_DIR}/deploy/debian/postinst ${PROJECT_SOURCE_DIR}/deploy/debian/postrm
+    ${PROJECT_SOURCE_DIR}/deploy/debian/conffiles)
 set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
 include(CPack)

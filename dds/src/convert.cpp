@@ -75,6 +75,7 @@ core::report::StatusRow from_msg(const msg::AgentStatus& m) {
   s.trails_received = m.trails_received();
   s.trails_merged = m.trails_merged();
   for (const auto& r : m.rejected()) s.rejected += r.count();
+  for (const auto& e : m.task()) s.task.push_back(e.to_string());
   return s;
 }
 
@@ -92,6 +93,8 @@ msg::AgentStatus status_msg(const core::Agent& agent, double now, std::uint64_t 
   s.y(agent.pose().position.y());
   s.theta(agent.pose().theta);
   for (const auto& p : agent.trail().places()) s.places().push_back(place_msg(ev.name(p.event), p.location));
+  for (const core::EventId e : agent.task().cycle())
+    if (s.task().size() < 16) s.task().push_back(ev.name(e));
   const auto& c = agent.counters();
   s.trips(agent.task().trips());
   s.distance(agent.odometer());

@@ -19,6 +19,7 @@
 #include <stdexcept>
 
 #include "lost/dds/interfaces.hpp"
+#include "lost/dds/profiles.hpp"
 #include "lost/msg/lostPubSubTypes.h"
 
 namespace lost::dds {
@@ -71,7 +72,7 @@ void use_discovery_server(fdds::DomainParticipantQos& pqos, const std::string& a
 // UDPv4 on the whitelisted addresses only, in place of the profile's transports.
 void use_interfaces(fdds::DomainParticipantQos& pqos, const std::vector<std::string>& entries) {
   const auto addresses = interface_whitelist(entries, host_ipv4_interfaces());
-  if (!addresses) fail("interfaces: " + addresses.error().message);
+  if (!addresses) throw ConfigError("interfaces: " + addresses.error().message);
   auto udp = std::make_shared<fastdds::rtps::UDPv4TransportDescriptor>();
   udp->interfaceWhiteList = *addresses;
   pqos.transport().user_transports.clear();
@@ -81,12 +82,15 @@ void use_interfaces(fdds::DomainParticipantQos& pqos, const std::vector<std::str
 }  // namespace
 
 TeamParticipant::TeamParticipant(const ParticipantConfig& config, const Endpoints& endpoints) {
+  route_fastdds_log();
+  if (auto why = check_profiles(config.profiles_file, config.participant_profile)) throw ConfigError(*why);
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   if (!config.profiles_file.empty() && factory->load_XML_profiles_file(config.profiles_file) != ReturnCode::RETCODE_OK)
-    fail("cannot load QoS profiles from '" + config.profiles_file + "'");
+    throw ConfigError("Fast DDS cannot load the QoS profiles in '" + config.profiles_file + "'");
   fdds::DomainParticipantQos pqos;
   if (factory->get_participant_qos_from_profile(config.participant_profile, pqos) != ReturnCode::RETCODE_OK)
-    fail("no participant profile '" + config.participant_profile + "'");
+    throw ConfigError("no participant profile '" + config.participant_profile + "'" +
+                      (config.profiles_file.empty() ? " (no profiles file given: FASTRTPS_DEFAULT_PROFILES_FILE or --profiles)" : ""));
   pqos.name(config.name);
   if (!config.discovery_server.empty()) use_discovery_server(pqos, config.discovery_server);
   if (!config.interfaces.empty()) use_interfaces(pqos, config.interfaces);

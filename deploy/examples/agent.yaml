@@ -3,13 +3,12 @@
 #   systemctl enable --now lost-agent@NAME
 # Every key, with its default, is in the README ("lost-agent").
 name: bug
-team: office-demo
+team: lost
 domain: 0
 state_dir: /var/lib/lost
 driver:
   kind: sim
   scenario: /usr/share/lost/scenarios/office.yaml
-  robot: bug
   time_scale: 1.0
 lost: {crumb_period_s: 4, decay_s: 720, read_radius_m: 1.5, policy: optimistic}
 dds:

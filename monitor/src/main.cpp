@@ -1,9 +1,9 @@
 // lost-monitor: the team's log and live console.
 //
 //   lost-monitor [--domain N] [--team NAME] [--scenario FILE] [--out DIR] [--console|--no-console]
-//                [--duration D] [--profiles FILE] [--participant-profile NAME]
+//                [--duration D] [--profiles FILE] [--participant-profile NAME] [--run LOST_TEAM_OUT]
 //                [--discovery-server IPV4:PORT] [--reference ROBOT] [--log-level LEVEL]
-//   lost-monitor report DIR [--scenario FILE] [--reference ROBOT]
+//   lost-monitor report DIR [--scenario FILE] [--reference ROBOT] [--out DIR]
 //
 // SIGINT and SIGTERM stop it cleanly (exit 0). Errors: one line, exit 2.
 #include <CLI/CLI.hpp>
@@ -12,6 +12,9 @@
 #include <cstdio>
 
 #include "lost/common/cli.hpp"
+#include "lost/common/files.hpp"
+#include "lost/dds/profiles.hpp"
+#include "lost/dds/run_folder.hpp"
 #include "lost/common/log.hpp"
 #include "lost/common/process.hpp"
 #include "lost/core/controller.hpp"
@@ -65,7 +68,11 @@ int main(int argc, char** argv) {
   auto* off = app.add_flag("--no-console", console_off, "no console");
   on->excludes(off);
   app.add_option("--duration", duration, "stop after this wall time (90s, 20min, 3h); default: run until a signal");
-  app.add_option("--profiles", profiles, "Fast DDS XML profiles (default: FASTRTPS_DEFAULT_PROFILES_FILE)");
+  app.add_option("--profiles", profiles,
+                 "Fast DDS XML profiles (default: FASTRTPS_DEFAULT_PROFILES_FILE, else the installed or build tree's)");
+  std::string run;
+  auto* run_opt = app.add_option("--run", run, "attach to a lost-team run by its --out folder (its run.yaml: domain, team, profiles)")
+                      ->check(CLI::ExistingDirectory);
   app.add_option("--reference", config.reference, "frame reference robot (default: the first with two Places)");
   app.add_option("--discovery-server", config.discovery_server, "IPV4:PORT of a Fast DDS discovery server");
   app.add_option("--participant-profile", config.participant_profile, "participant profile")->capture_default_str();
@@ -73,12 +80,16 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->check(lost::common::validator_from(lost::dds::is_interface_entry, "an interface name or an IPv4 address"));
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error")->capture_default_str();
+  for (const char* o : {"--domain", "--team", "--profiles", "--participant-profile", "--discovery-server"}) run_opt->excludes(o);
 
   std::string report_dir, report_scenario, report_reference;
   auto* report = app.add_subcommand("report", "rebuild Table I and the figures from a log folder");
   report->add_option("DIR", report_dir, "the monitor's --out folder")->required()->check(CLI::ExistingDirectory);
   report->add_option("--scenario", report_scenario, "scenario YAML: Place order and the efficiency");
   report->add_option("--reference", report_reference, "frame reference robot (default: the first with two Places)");
+  std::string report_out;
+  report->add_option("--out", report_out,
+                     "folder for the SVGs (default: DIR when it is writable, else the current directory)");
   if (const auto exit_code = lost::common::parse_command_line(app, argc, argv, "lost-monitor")) return *exit_code;
 
   const auto level = lost::common::parse_log_level(log_level);
@@ -90,7 +101,13 @@ int main(int argc, char** argv) {
     const auto info = task_info(report_scenario, error);
     if (!info) return fail(error);
     try {
-      const auto result = lost::monitor::build_report(report_dir, {info->optimal_trip_s, info->places, report_reference});
+      // /var/lib/lost/monitor is the lost user's: anyone else gets the figures here.
+      if (report_out.empty()) report_out = ::access(report_dir.c_str(), W_OK) == 0 ? report_dir : ".";
+      std::error_code ec;
+      std::filesystem::create_directories(report_out, ec);
+      if (ec) return fail("--out " + report_out + ": " + ec.message());
+      const auto result =
+          lost::monitor::build_report(report_dir, {info->optimal_trip_s, info->places, report_reference, report_out});
       if (result.bad_lines > 0) spdlog::warn("{}: {} log lines did not parse and were skipped", report_dir, result.bad_lines);
       std::printf("%s", result.table.c_str());
       for (const auto& f : result.written) std::printf("wrote %s\n", f.c_str());
@@ -111,18 +128,34 @@ int main(int argc, char** argv) {
   config.events = info->events;
   config.optimal_trip_s = info->optimal_trip_s;
   config.out_dir = out;
-  config.profiles = profiles;
+  if (!run.empty()) {
+    lost::dds::ParticipantConfig pc;
+    if (auto why = lost::dds::read_run_folder(run, pc)) return fail("--run: " + *why);
+    config.domain = pc.domain;
+    config.team = pc.team;
+    profiles = pc.profiles_file;
+    config.participant_profile = pc.participant_profile;
+    config.discovery_server = pc.discovery_server;
+  }
+  config.profiles = lost::dds::find_profiles(profiles);
   const bool tty = ::isatty(STDOUT_FILENO) != 0;
   config.console = console_off                 ? lost::monitor::ConsoleMode::off
                    : tty                       ? lost::monitor::ConsoleMode::table
                    : console_on                ? lost::monitor::ConsoleMode::lines
                                                : lost::monitor::ConsoleMode::off;
 
+  // Before any file is made: what the user can fix is one line and exit 2.
+  if (auto why = lost::dds::check_profiles(config.profiles.string(), config.participant_profile)) return fail(*why);
+
   const sigset_t stop_signals = lost::common::block_stop_signals();
   lost::common::log_terminate();
   try {
     lost::monitor::MonitorNode node(config);
     lost::common::run_until_stop_signal(stop_signals, [&] { node.run(); }, [&] { node.stop(); });
+  } catch (const lost::common::FolderBusy& e) {
+    return fail(std::string(e.what()) + ": one monitor per --out folder");
+  } catch (const lost::dds::ConfigError& e) {
+    return fail(e.what());
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;

@@ -23,17 +23,16 @@ bool same_places(const std::vector<core::NamedPlace>& a, const std::vector<core:
     if (a[i].event != b[i].event || (a[i].location - b[i].location).norm() > 1e-3) return false;
   return true;
 }
-std::filesystem::path prepared(const std::filesystem::path& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("cannot create " + dir.string() + ": " + ec.message());
-  return dir;
-}
 }  // namespace
 
 MonitorNode::MonitorNode(const MonitorConfig& config)
     : config_(config),
-      trips_(prepared(config.out_dir) / "trips.csv"),
+      dds_(std::make_unique<dds::TeamParticipant>(
+          dds::ParticipantConfig{config.domain, config.team, config.profiles.string(), config.participant_profile,
+                                 "lost-monitor", config.discovery_server, config.interfaces},
+          dds::Endpoints{.trail_reader = true, .trip_reader = true, .status_reader = true})),
+      lock_(config.out_dir, "monitor.lock"),
+      trips_(config.out_dir / "trips.csv"),
       crumbs_(config.out_dir / "crumbs.csv", kCrumbsHeader),
       statuses_(config.out_dir / "status.csv", kStatusHeader),
       view_(core::FrameTracker(core::TrailLimits{}, config.reference)),
@@ -45,12 +44,6 @@ MonitorNode::MonitorNode(const MonitorConfig& config)
   for (const auto& t : trips_.trips()) view_.on_trip(t);
   if (trips_.reloaded() > 0) spdlog::info("{}: {} trips already logged", trips_.path().string(), trips_.reloaded());
 
-  dds::Endpoints endpoints;
-  endpoints.trail_reader = endpoints.trip_reader = endpoints.status_reader = true;
-  dds_ = std::make_unique<dds::TeamParticipant>(
-      dds::ParticipantConfig{config_.domain, config_.team, config_.profiles.string(), config_.participant_profile,
-                             "lost-monitor", config_.discovery_server, config_.interfaces},
-      endpoints);
   spdlog::info("monitor on team {} domain {}: logging to {}", config_.team, config_.domain, config_.out_dir.string());
 }
 

@@ -55,8 +55,9 @@ Report build_report(const std::filesystem::path& dir, const ReportOptions& optio
   const double duration = std::max(view.robot_time(), 60.0);
 
   const auto write = [&](const char* name, const std::string& svg) {
-    common::write_file_atomic(dir / name, svg);
-    report.written.push_back(dir / name);
+    const auto to = (options.out.empty() ? dir : options.out) / name;
+    common::write_file_atomic(to, svg);
+    report.written.push_back(to);
   };
   write("events.svg", rep::events_svg(robots, rep::visits_from_trips(robots, places, view.trips()), places, duration));
   write("trails.svg", rep::trails_svg(robots, crumbs));

@@ -1,6 +1,8 @@
 #include "lost/agent/agent_config.hpp"
 
 #include "lost/dds/interfaces.hpp"
+#include "lost/dds/profiles.hpp"
+#include "lost/dds/run_folder.hpp"
 #include "lost/sim/params_yaml.hpp"
 #include "lost/sim/yaml_keys.hpp"
 
@@ -143,6 +145,15 @@ core::Expected<AgentFileConfig, sim::FileError> load_agent_config(const std::fil
     return fail(e.field, e.message);
   } catch (const YAML::Exception& e) {
     return fail("", std::string("malformed: ") + e.what());
+  }
+  if (c.profiles.empty()) c.profiles = dds::find_profiles("");
+  if (!c.profiles.empty()) {
+    if (const auto names = dds::participant_profiles(c.profiles.string()); !names.error.empty())
+      return fail("dds.profiles", names.error);
+    if (auto why = dds::check_profiles(c.profiles.string(), c.participant_profile)) return fail("dds.participant_profile", *why);
+    if (c.driver_kind == "ros2")
+      if (auto why = dds::check_profiles(c.profiles.string(), c.ros2_participant_profile))
+        return fail("dds.ros2_participant_profile", *why);
   }
   if (overrides.name) c.name = *overrides.name;
   if (overrides.domain) c.domain = *overrides.domain;

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "lost/dds/convert.hpp"
+#include "lost/dds/profiles.hpp"
 #include "lost/ros2/ros2_driver.hpp"
 #include "lost/sim/solo_sim_driver.hpp"
 
@@ -42,9 +43,12 @@ AgentNode::AgentNode(const AgentFileConfig& config)
 
   core::AgentConfig ac;
   ac.name = config_.name;
+  ac.lost = config_.lost;
+  ac.controller = config_.controller;
+  ac.reading = config_.reading;
   if (config_.driver_kind == "sim") {
     auto scenario = sim::load_scenario(config_.scenario);
-    if (!scenario) throw std::runtime_error(scenario.error().code.what());
+    if (!scenario) throw dds::ConfigError(scenario.error().code.what());
     scenario_ = std::move(scenario).value();
     driver_ = std::make_unique<sim::SoloSimDriver>(scenario_, config_.robot, [this] { return scaled_wall_time(); },
                                                     std::hash<std::string>{}(config_.name));
@@ -59,23 +63,19 @@ AgentNode::AgentNode(const AgentFileConfig& config)
         ros2::NodeConfig{config_.ros2.ros_domain, config_.profiles.string(), config_.ros2_participant_profile, config_.name},
         ac.wheel_base_m);
     // The controller stays within the base's limits.
-    ac.controller.cruise_speed = std::min(config_.controller.cruise_speed, config_.ros2.max_speed_m_s);
-    ac.controller.max_turn_rate = std::min(config_.controller.max_turn_rate, config_.ros2.max_turn_rad_s);
+    ac.controller.cruise_speed = std::min(ac.controller.cruise_speed, config_.ros2.max_speed_m_s);
+    ac.controller.max_turn_rate = std::min(ac.controller.max_turn_rate, config_.ros2.max_turn_rad_s);
   }
-  if (auto e = driver_->configure()) throw std::runtime_error(config_.file.string() + ": driver: " + e->message);
+  if (auto e = driver_->configure()) {
+    const std::string what = config_.file.string() + ": driver: " + e->message;
+    if (e->code == drivers::DriverError::bad_config) throw dds::ConfigError(what);
+    throw std::runtime_error(what);
+  }
   if (config_.task) ac.task = *config_.task;
   if (config_.start_event) ac.start_event = *config_.start_event;
   else if (config_.task || config_.driver_kind != "sim") ac.start_event = ac.task.back();
-  ac.lost = config_.lost;
-  const double cruise = ac.controller.cruise_speed, turn = ac.controller.max_turn_rate;
-  ac.controller = config_.controller;
-  if (config_.driver_kind != "sim") {
-    ac.controller.cruise_speed = cruise;
-    ac.controller.max_turn_rate = turn;
-  }
-  ac.reading = config_.reading;
   ac.seed = static_cast<std::uint32_t>(std::hash<std::string>{}(config_.name));
-  if (auto e = core::check_config(ac)) throw std::runtime_error(config_.file.string() + ": " + e->message);
+  if (auto e = core::check_config(ac)) throw dds::ConfigError(config_.file.string() + ": " + e->message);
 
   if (!config_.state_dir.empty()) {
     std::error_code ec;

@@ -1,6 +1,8 @@
 // lost-agent: one robot as a process.
 //   lost-agent --config FILE [--name NAME] [--domain N] [--log-level LEVEL]
-// SIGINT and SIGTERM stop it cleanly (entities deleted, exit 0).
+// SIGINT and SIGTERM stop it cleanly (entities deleted, exit 0). Exit 2 on a
+// bad command line or config (its file, key or profile named); 1 when the
+// robot or the network fails.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -10,6 +12,7 @@
 #include "lost/common/cli.hpp"
 #include "lost/common/log.hpp"
 #include "lost/common/process.hpp"
+#include "lost/dds/profiles.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"lost-agent: one LOST robot, sharing trails over Fast DDS"};
@@ -36,6 +39,9 @@ int main(int argc, char** argv) {
   try {
     lost::agent::AgentNode node(*config);
     lost::common::run_until_stop_signal(stop_signals, [&] { node.run(); }, [&] { node.stop(); });
+  } catch (const lost::dds::ConfigError& e) {   // the user's to fix: a usage error
+    spdlog::error("{}", e.what());
+    return 2;
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;

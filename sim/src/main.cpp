@@ -149,7 +149,9 @@ int main(int argc, char** argv) {
   info.wall_seconds = wall();
   info.optimal_trip_s = lost::sim::optimal_trip_s(*scenario, team.world().field(), team.world().body_params().radius,
                                                 options.controller.cruise_speed);
-  const auto stats = lost::core::report::team_stats(team.trips(), team.lives(), team.time());
+  // The run's length, not the clock's last step: steps of 0.1 s summed can end
+  // a hair past --duration, which made an empty last hour.
+  const auto stats = lost::core::report::team_stats(team.trips(), team.lives(), std::min(team.time(), options.duration_s));
   try {
     lost::team::write_outputs(a.out, team, *scenario, stats, info);
   } catch (const std::exception& e) {

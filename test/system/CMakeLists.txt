@@ -54,3 +54,9 @@ add_test(NAME system.ros2_team
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros2_team.sh $<TARGET_FILE:lost-agent> $<TARGET_FILE:lost-rosbot>
                  $<TARGET_FILE:lost-monitor> ${PROJECT_SOURCE_DIR}/deploy 85 86)
 set_tests_properties(system.ros2_team PROPERTIES LABELS system TIMEOUT 900)
+
+# lost-team (Python) and core::parse_duration (test_core) answer the shared duration cases alike.
+add_test(NAME system.duration_grammar
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/duration_grammar.py ${PROJECT_SOURCE_DIR}/deploy/lost-team
+                 ${PROJECT_SOURCE_DIR}/test/data/durations.txt)
+set_tests_properties(system.duration_grammar PROPERTIES LABELS system TIMEOUT 60)

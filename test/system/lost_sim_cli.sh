@@ -39,6 +39,9 @@ done
 for f in events.svg trails.svg map.svg; do
   check "$f is valid XML/SVG" "xmllint --noout '$work/a/$f'"
 done
+check "20 min make one bucket of trips_per_hour" "grep -q '\"trips_per_hour\": \[[0-9]*\],' '$work/a/summary.json'"
+"$sim" --scenario "$deploy/scenarios/office.yaml" --robots 2 --duration 1h --seed 1 --out "$work/h" > /dev/null
+check "--duration 1h makes one bucket, not a last empty one" "grep -q '\"trips_per_hour\": \[[0-9]*\],' '$work/h/summary.json'"
 
 # The same seed gives byte-identical outputs, wall_seconds apart.
 "$sim" --scenario "$deploy/scenarios/office.yaml" --robots 4 --duration 20min --seed 1 --out "$work/b" > /dev/null

@@ -28,12 +28,20 @@ logged=$(($(wc -l < "$work/run/monitor/trips.csv") - 1))
 check "Table I counts the $logged trips the monitor logged (at least 1)" \
       "[ $logged -ge 1 ] && grep -qE '^total +$logged ' '$work/out.txt'"
 check "no process outlives it" "[ \$(left run) -eq 0 ]"
+check "it says each body is alone in its world, and which binaries it ran" \
+      "grep -q 'robots do not see each other' '$work/err.txt' && grep -q \"binaries $bin/lost-agent\" '$work/err.txt'"
+check "late joiners start when robot time reaches their start (office: ant at 90 s)" \
+      "grep -q 'robots that join late, in robot time: bug at 30 s, fly at 60 s, ant at 90 s' '$work/err.txt' && grep -qE 'ant joins at (9[0-9]|1[0-9][0-9]) s' '$work/err.txt'"
+check "it writes run.yaml and prints how to attach" \
+      "grep -qE '^domain: [0-9]+$' '$work/run/run.yaml' && grep -qx 'team: lost' '$work/run/run.yaml' && grep -q -- '--run $work/run' '$work/err.txt'"
 
 timeout 120 "$src/deploy/lost-team" --scenario "$src/deploy/scenarios/office.yaml" --robots 2 --time-scale 20 \
   --bin-dir "$bin" --out "$work/int" --no-console > "$work/int.txt" 2>&1 &
 team=$!
 for _ in $(seq 1 30); do [ "$(left int)" -ge 3 ] && break; sleep 0.5; done
 sleep 3
+check "lost-ctl --run attaches to the run by its folder" \
+      "wait_for 20 '\"$bin/lost-ctl\" --run \"$work/int\" --wait 5s status 2>/dev/null | grep -qE \"^(tanis|bug) \"'"
 kill -INT "$team"
 rc=0; wait "$team" || rc=$?
 check "Ctrl-C stops the team (exit $rc) and prints Table I" "[ $rc -eq 0 ] && grep -q 'TABLE I' '$work/int.txt'"
@@ -44,5 +52,8 @@ check "a missing scenario exits 2 with one line naming it" \
       "[ $rc -eq 2 ] && [ \$(wc -l < '$work/bad.txt') -eq 1 ] && grep -q none.yaml '$work/bad.txt'"
 rc=0; "$src/deploy/lost-team" --scenario "$src/deploy/scenarios/office.yaml" --time-scale 0 2> "$work/bad.txt" || rc=$?
 check "a bad time scale exits 2 with one line" "[ $rc -eq 2 ] && [ \$(wc -l < '$work/bad.txt') -eq 1 ]"
+rc=0; "$src/deploy/lost-team" --scenario "$src/deploy/scenarios/office.yaml" --bin-dir "$work" 2> "$work/bad.txt" || rc=$?
+check "a --bin-dir without the tools exits 2 naming what it lacks" \
+      "[ $rc -eq 2 ] && grep -q 'has no executable lost-agent' '$work/bad.txt'"
 echo "lost_team: $fails failed"
 [ "$fails" -eq 0 ]

@@ -96,7 +96,34 @@ check "lost-ctl rejects a bad domain with exit 2" "[ $rc -eq 2 ]"
 rc=0; "$ctl" --domain "$domain" --interfaces 'lo,eth 0' status 2> "$work/ctl.err" || rc=$?
 check "lost-ctl rejects a malformed interface with exit 2, naming it" "[ $rc -eq 2 ] && grep -q \"'eth 0'\" '$work/ctl.err'"
 rc=0; "$monitor" --domain "$domain" --profiles "$profiles" --interfaces nosuchif0 --out "$work/if-out" --no-console 2> "$work/mon-if.err" || rc=$?
-check "lost-monitor on an interface this host lacks exits 1 naming it" "[ $rc -eq 1 ] && grep -q \"'nosuchif0'\" '$work/mon-if.err'"
+check "lost-monitor on an interface this host lacks exits 2 naming it, and makes no file" \
+      "[ $rc -eq 2 ] && grep -q \"'nosuchif0'\" '$work/mon-if.err' && [ ! -e '$work/if-out' ]"
+ctl_team() { "$ctl" --domain "$domain" --team "$team" --profiles "$profiles" --participant-profile "$LOCAL_PROFILE" "$@"; }
+rc=0; ctl_team event nobody home > "$work/ctl.out" 2> "$work/ctl.err" || rc=$?
+check "lost-ctl refuses a robot no agent names (exit 2), listing those it heard" \
+      "[ $rc -eq 2 ] && grep -q \"no robot 'nobody'\" '$work/ctl.err' && grep -q 'tanis' '$work/ctl.err' && [ ! -s '$work/ctl.out' ]"
+rc=0; ctl_team event bug nowhere > "$work/ctl.out" 2> "$work/ctl.err" || rc=$?
+check "lost-ctl refuses an Event outside the robot's task (exit 2), listing the task" \
+      "[ $rc -eq 2 ] && grep -q \"'nowhere' is not in bug's task (source, home)\" '$work/ctl.err'"
+check "lost-ctl --force sends it all the same" "ctl_team event --force bug nowhere | grep -q 'sent nowhere to bug'"
+rc=0; "$ctl" --profiles /nope.xml status 2> "$work/ctl.err" || rc=$?
+check "lost-ctl with a missing profiles file exits 2 with one line naming it" \
+      "[ $rc -eq 2 ] && [ \$(wc -l < '$work/ctl.err') -eq 1 ] && grep -q '/nope.xml' '$work/ctl.err'"
+rc=0; "$ctl" --profiles "$profiles" --participant-profile lost_participant_locl status 2> "$work/ctl.err" || rc=$?
+check "a misspelt profile exits 2 and lists the profiles" \
+      "[ $rc -eq 2 ] && grep -q \"no participant profile 'lost_participant_locl'\" '$work/ctl.err' && grep -q 'lost_participant_local' '$work/ctl.err'"
+rc=0; "$ctl" --domain "$domain" --team nobody-here --profiles "$profiles" --participant-profile "$LOCAL_PROFILE" --wait 2s \
+        event tanis home 2> "$work/ctl.err" || rc=$?
+check "lost-ctl on a team nobody is in says no agent matched within the wait (exit 1)" \
+      "[ $rc -eq 1 ] && grep -q 'no agent matched within 2.0 s' '$work/ctl.err'"
+rc=0; "$monitor" --domain "$domain" --team "$team" --profiles "$profiles" --participant-profile "$LOCAL_PROFILE" \
+        --out "$out" --no-console --duration 5s 2> "$work/mon2.err" || rc=$?
+check "a second monitor on the same folder refuses (exit 2), naming the holder" \
+      "[ $rc -eq 2 ] && grep -q \"pid $monitor_pid\" '$work/mon2.err'"
+printf 'name: ghost\ndriver: {kind: sim, scenario: %s}\ndds: {profiles: %s, participant_profile: %s}\n' "$deploy/scenarios/office.yaml" "$profiles" "$LOCAL_PROFILE" > "$work/ghost.yaml"
+rc=0; "$agent" --config "$work/ghost.yaml" 2> "$work/ghost.err" || rc=$?
+check "an agent whose robot the scenario lacks exits 2, listing the scenario's robots" \
+      "[ $rc -eq 2 ] && grep -q \"no robot 'ghost' (it has tanis, bug, fly, ant)\" '$work/ghost.err'"
 
 kill -TERM "$monitor_pid"
 rc=0; wait "$monitor_pid" || rc=$?
@@ -109,6 +136,14 @@ check "the report prints Table I with every trip" \
 for f in events trails drift; do
   check "$f.svg is valid SVG" "xmllint --noout '$out/$f.svg' && grep -q '<svg' '$out/$f.svg'"
 done
+chmod a-w "$out"
+(cd "$work" && "$monitor" report "$out" > /dev/null 2> "$work/report-ro.log") || true
+chmod u+w "$out"
+if [ "$(id -u)" -ne 0 ]; then   # root writes anywhere: the fallback is a non-root user's
+  check "report of a folder it cannot write puts the SVGs in the current directory" "[ -s '$work/events.svg' ]"
+fi
+"$monitor" report "$out" --out "$work/figs" > /dev/null 2> "$work/report-out.log"
+check "report --out writes the SVGs there" "xmllint --noout '$work/figs/trails.svg'"
 rc=0; "$monitor" report "$work/nowhere" 2> "$work/report.err" || rc=$?
 check "report of a missing folder exits 2 with one line" "[ $rc -eq 2 ] && [ \$(wc -l < '$work/report.err') -eq 1 ]"
 echo "trips logged: $(logged); heard: $(wc -l < "$work/heard")"

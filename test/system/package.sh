@@ -28,13 +28,18 @@ for f in /usr/bin/lost-agent /usr/bin/lost-monitor /usr/bin/lost-ctl /usr/bin/lo
   check "holds $f" "grep -qx '$f' '$work/contents'"
 done
 check "holds nothing under /usr/local" "! grep -q '^/usr/local' '$work/contents'"
+check "holds /etc/default/lost-monitor and the copyright file" \
+      "grep -qx /etc/default/lost-monitor '$work/contents' && grep -qx /usr/share/doc/lost/copyright '$work/contents'"
 
 dpkg-deb -e "$deb" "$work/control.d"
 check "postinst makes the static lost user" "grep -q 'adduser --system --group' '$work/control.d/postinst'"
 check "no maintainer script enables or starts a unit" \
       "! grep -hE 'systemctl +(enable|start)|deb-systemd-helper +enable' '$work'/control.d/post* '$work'/control.d/pre* 2>/dev/null"
 
+check "/etc/default/lost-monitor is a conffile" "grep -qx /etc/default/lost-monitor '$work/control.d/conffiles'"
 dpkg-deb -x "$deb" "$work/root"
+check "the monitor's defaults match the example agent's team and domain" \
+      "grep -q -- \"--team \$(sed -n 's/^team: //p' '$work/root/usr/share/doc/lost/examples/agent.yaml') \" '$work/root/etc/default/lost-monitor' && grep -q -- \"--domain \$(sed -n 's/^domain: //p' '$work/root/usr/share/doc/lost/examples/agent.yaml') \" '$work/root/etc/default/lost-monitor'"
 check "the packaged lost-sim runs" "'$work/root/usr/bin/lost-sim' --help | grep -q scenario"
 check "the packaged lost-agent reports a missing config with exit 2" \
       "rc=0; '$work/root/usr/bin/lost-agent' --config /nonexistent.yaml 2>/dev/null || rc=\$?; [ \$rc -eq 2 ]"

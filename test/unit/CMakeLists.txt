@@ -11,8 +11,10 @@ lost_unit_test(test_core
   core/test_reading.cpp
   core/test_sight.cpp
   core/test_drift.cpp
-  core/test_team_mates.cpp)
+  core/test_team_mates.cpp
+  core/test_units.cpp)
 target_link_libraries(test_core PRIVATE lost::core)
+target_compile_definitions(test_core PRIVATE LOST_TEST_DATA="${PROJECT_SOURCE_DIR}/test/data")
 
 lost_unit_test(test_sim
   sim/test_map.cpp
@@ -29,8 +31,12 @@ target_link_libraries(test_agent PRIVATE lost::agent_node)
 lost_unit_test(test_monitor monitor/test_logs.cpp monitor/test_report.cpp)
 target_link_libraries(test_monitor PRIVATE lost::monitor)
 
-lost_unit_test(test_dds_edge dds/test_interfaces.cpp)
+lost_unit_test(test_dds_edge dds/test_interfaces.cpp dds/test_profiles.cpp)
 target_link_libraries(test_dds_edge PRIVATE lost::dds)
+target_compile_definitions(test_dds_edge PRIVATE LOST_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml")
+
+lost_unit_test(test_common common/test_files.cpp)
+target_link_libraries(test_common PRIVATE lost::common)
 
 lost_unit_test(test_ros2
   ros2/test_odometry_increments.cpp

@@ -7,9 +7,14 @@ SoloSimDriver::SoloSimDriver(const Scenario& scenario, std::string robot, std::f
 
 std::optional<drivers::DriverFailure> SoloSimDriver::configure() {
   const ScenarioRobot* spec = nullptr;
-  for (const auto& r : scenario_.robots)
+  std::string names;
+  for (const auto& r : scenario_.robots) {
     if (r.name == robot_) spec = &r;
-  if (!spec) return drivers::DriverFailure{drivers::DriverError::bad_config, "scenario has no robot '" + robot_ + "'"};
+    names += (names.empty() ? "" : ", ") + r.name;
+  }
+  if (!spec)
+    return drivers::DriverFailure{drivers::DriverError::bad_config,
+                                  "scenario " + scenario_.file.string() + " has no robot '" + robot_ + "' (it has " + names + ")"};
   world_ = std::make_unique<World>(scenario_.map, scenario_.places, BodyParams{}, LaserParams{}, seed_);
   const auto id = world_->add_body(spec->pose, spec->odometry);
   if (!id) return drivers::DriverFailure{drivers::DriverError::bad_config, "robot '" + robot_ + "' starts inside a wall"};

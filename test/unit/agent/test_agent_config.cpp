@@ -10,17 +10,26 @@ using namespace lost::agent;
 namespace fs = std::filesystem;
 
 namespace {
+// A config file in a folder of its own (agents/NAME.yaml), beside a small
+// profiles file (dds/profiles.xml) for the paths that resolve against it.
 struct ConfigFile {
-  fs::path path;
+  fs::path root, path;
   explicit ConfigFile(const std::string& body) {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     std::string name = std::string(info->test_suite_name()) + "_" + info->name();
     for (char& c : name)
       if (c == '/') c = '_';
-    path = fs::temp_directory_path() / ("lost_agent_cfg_" + std::to_string(::getpid()) + "_" + name + ".yaml");
+    root = fs::temp_directory_path() / ("lost_agent_cfg_" + std::to_string(::getpid()) + "_" + name);
+    fs::create_directories(root / "agents");
+    fs::create_directories(root / "dds");
+    std::ofstream(root / "dds" / "profiles.xml")
+        << "<dds><profiles><participant profile_name=\"lost_participant\"/>"
+           "<participant profile_name=\"ros2_participant\"/><participant profile_name=\"ros2_participant_local\"/>"
+           "</profiles></dds>\n";
+    path = root / "agents" / (name + ".yaml");
     std::ofstream(path) << body;
   }
-  ~ConfigFile() { fs::remove(path); }
+  ~ConfigFile() { fs::remove_all(root); }
 };
 const char* kGood =
     "name: bug\nteam: office-demo\ndomain: 3\n"
@@ -123,7 +132,7 @@ TEST(AgentConfigFile, ReadsEveryRos2DriverKeyAndTheTask) {
       "driver: {kind: ros2, ros_domain: 30, namespace: /fleet/tanis, cmd_vel: base/cmd_vel, stamped: true, odom: odometry,\n"
       "         scan: front/scan, events: dock/event, use_sim_time: true, stale_after_s: 0.25, max_speed_m_s: 0.3,\n"
       "         max_turn_rad_s: 2}\n"
-      "dds: {ros2_participant_profile: ros2_participant_local}\n");
+      "dds: {profiles: ../dds/profiles.xml, ros2_participant_profile: ros2_participant_local}\n");
   auto c = load_agent_config(f.path);
   ASSERT_TRUE(c) << c.error().code.what();
   EXPECT_EQ(c->driver_kind, "ros2");
@@ -240,6 +249,14 @@ INSTANTIATE_TEST_SUITE_P(
                       BadConfig{"task_not_names", "name: a\ntask: [home, 'x y']\ndriver: {kind: ros2}\n", "task[1]"},
                       BadConfig{"start_not_in_task", "name: a\ntask: [home, source]\nstart_event: dock\ndriver: {kind: ros2}\n",
                                 "start_event"},
+                      BadConfig{"missing_profiles", "name: a\ndriver: {scenario: s.yaml}\ndds: {profiles: nope.xml}\n",
+                                "dds.profiles"},
+                      BadConfig{"misspelt_profile",
+                                "name: a\ndriver: {scenario: s.yaml}\ndds: {profiles: ../dds/profiles.xml, participant_profile: lost_partcipant}\n",
+                                "dds.participant_profile"},
+                      BadConfig{"misspelt_ros2_profile",
+                                "name: a\ndriver: {kind: ros2}\ndds: {profiles: ../dds/profiles.xml, ros2_participant_profile: ros_participant}\n",
+                                "dds.ros2_participant_profile"},
                       BadConfig{"reading_not_a_map", "name: a\ndriver: {scenario: s.yaml}\nreading: 3\n", "reading"},
                       BadConfig{"interface_a_map", "name: a\ndriver: {scenario: s.yaml}\ndds: {interfaces: [{name: wlan0}]}\n",
                                 "dds.interfaces[0]"}),

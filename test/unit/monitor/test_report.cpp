@@ -39,7 +39,7 @@ struct HandMadeLog {
 
 TEST(Report, TableIAndFiguresFromTheLogsAlone) {
   HandMadeLog log;
-  const Report r = build_report(log.dir.path, ReportOptions{125.0, {"home", "source"}, ""});
+  const Report r = build_report(log.dir.path, ReportOptions{125.0, {"home", "source"}, "", {}});
   EXPECT_EQ(r.bad_lines, 1u);   // the crumb with d = oops
   // ant: 3 trips, 120 m over 10 min; bug: 1 trip, 60 m; mean trip (3*100+200)/4 = 125 s: 100% efficient.
   EXPECT_NE(r.table.find("ant             3            120             10.0"), std::string::npos) << r.table;

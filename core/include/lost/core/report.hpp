@@ -40,6 +40,7 @@ struct StatusRow {
   double distance_m = 0.0;         // odometric, since the agent started
   std::uint64_t trails_sent = 0, trails_received = 0, trails_merged = 0;
   std::uint64_t rejected = 0;      // trails this agent rejected, all reasons
+  std::vector<std::string> task;   // the cycle of goal Events (not in status.csv)
 };
 
 struct RobotLife {

@@ -30,6 +30,7 @@ class TaskCycle {
   TaskCycle(std::vector<EventId> cycle, std::optional<EventId> start_event, double start_time, double start_odometer);
 
   EventId goal() const { return cycle_[goal_index_]; }
+  const std::vector<EventId>& cycle() const { return cycle_; }
   // Whether experiencing `e` moves the cycle on: the goal, or before any
   // Event, any Event of the cycle.
   bool accepts(EventId e) const;

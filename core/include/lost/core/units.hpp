@@ -9,7 +9,11 @@ namespace lost::core {
 
 enum class UnitError { bad_duration };
 
-// "90s", "20min", "3h", "1.5h", or plain seconds ("45"). Must be > 0 and at most 1000 h.
+// The one duration grammar of every tool: parts of NUMBER UNIT, largest unit
+// first, no spaces, units ms, s, m or min, h ("90s", "20min", "1h30m",
+// "1.5h", "500ms"); a bare number is seconds ("45"). More than 0, at most
+// 1000 h. deploy/lost-team implements the same; test/data/durations.txt
+// holds the cases both must answer alike.
 Expected<double, UnitError> parse_duration(std::string_view text);
 
 }  // namespace lost::core

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "lost/core/events.hpp"
+#include "lost/common/files.hpp"
 #include "lost/dds/team_participant.hpp"
 #include "lost/monitor/logs.hpp"
 #include "lost/monitor/team_view.hpp"
@@ -64,6 +65,10 @@ class MonitorNode {
   void draw(double wall_s, bool final);
 
   MonitorConfig config_;
+  // The participant first, then the folder's lock, then the logs: a monitor
+  // that cannot join the team, or finds its folder taken, makes no file.
+  std::unique_ptr<dds::TeamParticipant> dds_;
+  common::FolderLock lock_;
   TripLog trips_;
   AppendFile crumbs_;
   AppendFile statuses_;
@@ -71,7 +76,6 @@ class MonitorNode {
   core::EventSet events_;
   std::map<std::string, std::optional<core::report::StatusRow>> last_logged_;
   MonitorCounters counters_;
-  std::unique_ptr<dds::TeamParticipant> dds_;
   std::atomic<bool> running_{false};   // run() sees stop() within one waitset timeout (100 ms)
 };
 

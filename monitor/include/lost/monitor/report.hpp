@@ -14,6 +14,7 @@ struct ReportOptions {
   std::optional<double> optimal_trip_s;   // from a scenario: adds the efficiency
   std::vector<std::string> places;        // plotting order (start Event first); empty: as the trips give them
   std::string reference;                  // frame reference; empty: the first robot with two Places
+  std::filesystem::path out;              // where the SVGs go; empty: the log folder
 };
 
 struct Report {

@@ -1,0 +1,30 @@
+#pragma once
+// Where a tool finds the team it attaches to, besides its own options:
+//   - the QoS profiles, when no --profiles is given;
+//   - a run of deploy/lost-team, by its folder: lost-team writes
+//     <out>/run.yaml with the domain, team, profiles and participant profile
+//     it gave every process, and `--run <out>` reads them back.
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "lost/dds/team_participant.hpp"
+
+namespace lost::dds {
+
+// `given` when not empty; else FASTRTPS_DEFAULT_PROFILES_FILE; else the first
+// of <exe>/../share/lost/dds/profiles.xml (installed), /usr/share/lost/dds/
+// profiles.xml and <exe>/../../deploy/dds/profiles.xml (a build tree) that
+// exists; else "" (Fast DDS's own lookup).
+std::string find_profiles(const std::string& given);
+
+// run.yaml: "key: value" lines, written by lost-team:
+//   domain: 101
+//   team: lost
+//   profiles: /abs/path/profiles.xml
+//   participant_profile: lost_participant_local
+//   discovery_server: ""
+// Fills those fields of `config`, or names the file and line that is wrong.
+std::optional<std::string> read_run_folder(const std::filesystem::path& dir, ParticipantConfig& config);
+
+}  // namespace lost::dds

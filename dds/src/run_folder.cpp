@@ -1,0 +1,77 @@
+#include "lost/dds/run_folder.hpp"
+
+
+#include <cstdlib>
+#include <fstream>
+
+
+namespace lost::dds {
+
+namespace {
+std::filesystem::path executable_dir() {
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::filesystem::path() : exe.parent_path();
+}
+std::string trimmed(std::string s) {
+  const auto a = s.find_first_not_of(" \t\r");
+  const auto b = s.find_last_not_of(" \t\r");
+  s = a == std::string::npos ? "" : s.substr(a, b - a + 1);
+  if (s.size() >= 2 && ((s.front() == '"' && s.back() == '"') || (s.front() == '\'' && s.back() == '\'')))
+    s = s.substr(1, s.size() - 2);
+  return s;
+}
+}  // namespace
+
+std::string find_profiles(const std::string& given) {
+  if (!given.empty()) return given;
+  if (const char* env = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE"); env && *env) return env;
+  const auto exe = executable_dir();
+  for (const auto& candidate : {exe / "../share/lost/dds/profiles.xml", std::filesystem::path("/usr/share/lost/dds/profiles.xml"),
+                                exe / "../../deploy/dds/profiles.xml"}) {
+    std::error_code ec;
+    if (!exe.empty() && std::filesystem::is_regular_file(candidate, ec)) return std::filesystem::weakly_canonical(candidate, ec).string();
+  }
+  return "";
+}
+
+std::optional<std::string> read_run_folder(const std::filesystem::path& dir, ParticipantConfig& config) {
+  const auto file = dir / "run.yaml";
+  std::ifstream in(file);
+  if (!in) return "cannot read " + file.string() + " (is " + dir.string() + " the --out folder of a lost-team run?)";
+  std::string line;
+  int number = 0;
+  bool have_domain = false, have_team = false;
+  while (std::getline(in, line)) {
+    ++number;
+    if (trimmed(line).empty() || trimmed(line)[0] == '#') continue;
+    const auto colon = line.find(':');
+    const std::string where = file.string() + ":" + std::to_string(number);
+    if (colon == std::string::npos) return where + ": expected 'key: value'";
+    const std::string key = trimmed(line.substr(0, colon)), value = trimmed(line.substr(colon + 1));
+    if (key == "domain") {
+      char* end = nullptr;
+      const long d = std::strtol(value.c_str(), &end, 10);
+      if (value.empty() || *end != '\0' || d < 0 || d > 232) return where + ": domain must be in [0, 232]";
+      config.domain = static_cast<int>(d);
+      have_domain = true;
+    } else if (key == "team") {
+      if (value.empty() || value.size() > 64) return where + ": team must be 1 to 64 characters";
+      config.team = value;
+      have_team = true;
+    } else if (key == "profiles") {
+      config.profiles_file = value;
+    } else if (key == "participant_profile") {
+      if (value.empty()) return where + ": participant_profile is empty";
+      config.participant_profile = value;
+    } else if (key == "discovery_server") {
+      config.discovery_server = value;
+    } else {
+      return where + ": unknown key '" + key + "'";
+    }
+  }
+  if (!have_domain || !have_team) return file.string() + ": needs domain and team";
+  return std::nullopt;
+}
+
+}  // namespace lost::dds
