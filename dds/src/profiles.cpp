@@ -66,7 +66,7 @@ void route_fastdds_log() {
     using eprosima::fastdds::dds::Log;
     Log::ClearConsumers();
     Log::RegisterConsumer(std::make_unique<SpdlogConsumer>());
-    Log::SetVerbosity(Log::Kind::Warning);
+    Log::SetVerbosity(Log::Kind::Error);   // its warnings include every other team's partitions: noise
   });
 }
 

@@ -26,8 +26,9 @@ ProfileNames participant_profiles(const std::string& file);
 // FASTRTPS_DEFAULT_PROFILES_FILE or Fast DDS's defaults, not checked here), or nothing.
 std::optional<std::string> check_profiles(const std::string& file, const std::string& participant_profile);
 
-// Fast DDS's own log goes through spdlog, in the one format (warnings and
-// errors only); its coloured console consumer is removed. Idempotent.
+// Fast DDS's own log goes through spdlog, in the one format: errors only (its
+// warnings name every other team's partitions). Its coloured console
+// consumer is removed. Idempotent.
 void route_fastdds_log();
 
 }  // namespace lost::dds
