@@ -121,12 +121,19 @@ void Ros2Driver::read_graph() {
       const double stamp = odom.header().stamp().sec() == 0 && odom.header().stamp().nanosec() == 0 ? now : seconds(odom.header().stamp());
       const core::Pose2 pose = planar(odom.pose().pose());
       const OdomVerdict v = odometry_.add(stamp, pose);
+      const OdomCounters& c = odometry_.counters();
+      // The first of each fault and every 100th after it: a faulty base must not flood the log.
       if (v == OdomVerdict::not_finite) {
-        spdlog::warn("{}: odometry with a non-finite pose or stamp dropped", dds_topic(params_.ns, params_.odom));
+        if (c.not_finite % 100 == 1)
+          spdlog::warn("{}: odometry with a non-finite pose or stamp dropped ({} so far)", dds_topic(params_.ns, params_.odom),
+                       c.not_finite);
         continue;
       }
-      if (v == OdomVerdict::jump) spdlog::warn("odometry jumped to ({:.2f}, {:.2f}): a reset? taken as the new reference", pose.position.x(), pose.position.y());
-      if (v == OdomVerdict::backwards) spdlog::warn("odometry stamp went back: the base restarted? taken as the new reference");
+      if (v == OdomVerdict::jump && c.jumps % 100 == 1)
+        spdlog::warn("odometry jumped to ({:.2f}, {:.2f}): a reset? taken as the new reference ({} so far)", pose.position.x(),
+                     pose.position.y(), c.jumps);
+      if (v == OdomVerdict::backwards && c.backwards % 100 == 1)
+        spdlog::warn("odometry stamp went back: the base restarted? taken as the new reference ({} so far)", c.backwards);
       if (v == OdomVerdict::repeated) continue;
       base_pose_ = pose;
       if (plain_frame(odom.header().frame_id())) odom_frame_ = odom.header().frame_id();
@@ -134,7 +141,8 @@ void Ros2Driver::read_graph() {
     }
     while (Ros2Node::take(scan_reader_, scan)) {
       if (auto why = adapt_scan(raw_scan(scan), latest_scan_)) {
-        if (scans_rejected_++ % 100 == 0) spdlog::warn("{}: scan rejected: {} ({} so far)", dds_topic(params_.ns, params_.scan), *why, scans_rejected_);
+        if (scans_rejected_++ % 100 == 0)
+          spdlog::warn("{}: scan rejected: {} ({} so far)", dds_topic(params_.ns, params_.scan), *why, scans_rejected_);
         continue;
       }
       fresh_scan_ = true;
@@ -142,7 +150,9 @@ void Ros2Driver::read_graph() {
     }
     while (Ros2Node::take(event_reader_, event)) {
       if (!core::is_plain_name(event.data())) {
-        if (events_rejected_++ % 100 == 0) spdlog::warn("{}: an Event that is not a plain name rejected", dds_topic(params_.ns, params_.events));
+        if (events_rejected_++ % 100 == 0)
+          spdlog::warn("{}: an Event that is not a plain name rejected ({} so far)", dds_topic(params_.ns, params_.events),
+                       events_rejected_);
         continue;
       }
       if (events_.size() < 64) events_.push_back(event.data());
