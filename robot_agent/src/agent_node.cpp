@@ -163,19 +163,22 @@ void AgentNode::show_mind() {
 void AgentNode::wait_for_robot_time(double t) {
   // 10 Hz of the body's clock. The sim driver's runs time_scale times faster
   // than the wall, exactly; a ROS clock (use_sim_time) runs at whatever rate
-  // its simulation keeps, so it is polled in short slices. A clock that stops
-  // (its simulation died) still gets a step every kFrozen of wall time, so
-  // that the driver's safety stop and the status go on.
+  // its simulation keeps, so it is polled in short slices. A ROS clock that
+  // stops (its simulation died) still gets a step every kFrozen of wall time,
+  // so that the driver's safety stop and the status go on. The sim driver's
+  // clock is the host's own, scaled: it never stops, and below time scale 1
+  // a step is longer than kFrozen.
   constexpr auto kSlice = std::chrono::milliseconds(5);
   constexpr auto kFrozen = std::chrono::milliseconds(100);
-  const double rate = config_.driver_kind == "sim" ? config_.time_scale : 1.0;
+  const bool own_clock = config_.driver_kind == "sim";
+  const double rate = own_clock ? config_.time_scale : 1.0;
   const auto give_up = std::chrono::steady_clock::now() + kFrozen;
   std::unique_lock lock(stop_mutex_);
   while (running_) {
     const double ahead = t - robot_time();
-    if (ahead <= 0.0 || std::chrono::steady_clock::now() >= give_up) return;
+    if (ahead <= 0.0 || (!own_clock && std::chrono::steady_clock::now() >= give_up)) return;
     auto wait = std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(ahead / rate));
-    if (config_.driver_kind != "sim") wait = std::min<std::chrono::steady_clock::duration>(wait, kSlice);
+    if (!own_clock) wait = std::min<std::chrono::steady_clock::duration>(wait, kSlice);
     stop_cv_.wait_for(lock, wait, [this] { return !running_.load(); });
   }
 }
