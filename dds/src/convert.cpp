@@ -76,6 +76,9 @@ core::report::StatusRow from_msg(const msg::AgentStatus& m) {
   s.trails_merged = m.trails_merged();
   for (const auto& r : m.rejected()) s.rejected += r.count();
   for (const auto& e : m.task()) s.task.push_back(e.to_string());
+  s.started_s = m.start_time();
+  s.outside_event = m.outside_event().to_string();
+  s.outside_event_s = m.outside_event_time();
   return s;
 }
 

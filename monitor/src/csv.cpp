@@ -127,6 +127,7 @@ std::optional<rep::StatusRow> parse_status(const std::vector<std::string>& f) {
   const auto trips = count(f[7]), sent = count(f[9]), rejected = count(f[10]);
   if (!stamp || !last_event_s || !distance || !trips || !sent || !rejected) return std::nullopt;
   s.stamp_s = *stamp;
+  s.started_s = *stamp;   // not logged: the first status read back bounds the life
   s.state = f[3];
   s.goal = f[4];
   s.last_event = f[5];

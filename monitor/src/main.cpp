@@ -106,8 +106,10 @@ int main(int argc, char** argv) {
       std::error_code ec;
       std::filesystem::create_directories(report_out, ec);
       if (ec) return fail("--out " + report_out + ": " + ec.message());
+      const std::string about =
+          report_scenario.empty() ? "" : "scenario " + std::filesystem::path(report_scenario).filename().string();
       const auto result =
-          lost::monitor::build_report(report_dir, {info->optimal_trip_s, info->places, report_reference, report_out});
+          lost::monitor::build_report(report_dir, {info->optimal_trip_s, info->places, report_reference, report_out, about});
       if (result.bad_lines > 0) spdlog::warn("{}: {} log lines did not parse and were skipped", report_dir, result.bad_lines);
       std::printf("%s", result.table.c_str());
       for (const auto& f : result.written) std::printf("wrote %s\n", f.c_str());

@@ -6,6 +6,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+
+#include <sys/ioctl.h>
+#include <unistd.h>
 
 #include "lost/core/merge.hpp"
 #include "lost/dds/convert.hpp"
@@ -98,6 +102,13 @@ void MonitorNode::take_all(double wall_s) {
       logged = status;
     }
     view_.on_status(status, wall_s);
+    const auto& move = view_.robots().at(status.robot).outside_move;
+    if (move && move->wall_s == wall_s) {
+      if (move->moved_m)
+        spdlog::info("{}: its Place {} moved {:.1f} m by an outside Event", status.robot, move->event, *move->moved_m);
+      else
+        spdlog::info("{}: its Place {} was set by an outside Event", status.robot, move->event);
+    }
   }
   msg::TrailMsg trail_msg;
   while (dds_->take(trail_msg)) {
@@ -123,6 +134,9 @@ void MonitorNode::draw(double wall_s, bool final) {
   ConsoleOptions options;
   options.ansi = config_.console == ConsoleMode::table;
   options.optimal_trip_s = config_.optimal_trip_s;
+  options.colour = std::getenv("NO_COLOR") == nullptr && isatty(STDOUT_FILENO) == 1;
+  winsize size{};   // asked each time: the terminal may have been resized
+  if (ioctl(STDOUT_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_col > 0) options.width = size.ws_col;
   const std::string text = render_console(view_, wall_s, options);
   std::fwrite(text.data(), 1, text.size(), stdout);
   if (final && options.ansi) std::fputs("\n", stdout);
@@ -151,10 +165,16 @@ void MonitorNode::run() {
   statuses_.flush(true);
   draw(wall_now(), true);
   std::uint64_t rejected = 0;
-  for (const auto& [what, n] : counters_.rejected) rejected += n;
-  spdlog::info("monitor stopped: {} trips logged ({} repeats dropped, {} conflicts), {} statuses, {} crumbs, {} rejected",
+  std::string reasons;
+  for (const auto& [what, n] : counters_.rejected) {
+    rejected += n;
+    reasons += (reasons.empty() ? " (" : ", ") + what + " " + std::to_string(n);
+  }
+  if (!reasons.empty()) reasons += ")";
+  spdlog::info("monitor stopped: {} trips logged ({} repeats dropped, {} conflicts), {} statuses, {} crumbs; "
+               "{} samples rejected by the monitor{}",
                counters_.trips_written, counters_.trips_duplicate, counters_.trips_conflict, counters_.statuses,
-               counters_.crumbs, rejected);
+               counters_.crumbs, rejected, reasons);
 }
 
 }  // namespace lost::monitor

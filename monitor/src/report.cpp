@@ -50,19 +50,30 @@ Report build_report(const std::filesystem::path& dir, const ReportOptions& optio
     for (const auto* e : {&t.from, &t.to})
       if (std::find(places.begin(), places.end(), *e) == places.end()) places.push_back(*e);
 
+  const rep::RobotPalette palette(robots);
   std::vector<std::vector<core::Vec2>> crumbs;
-  for (const auto& name : robots) crumbs.push_back(crumbs_by_robot[name]);
+  for (const auto& name : palette.names()) crumbs.push_back(crumbs_by_robot[name]);
+  std::vector<std::vector<rep::DriftSample>> drift(palette.names().size());
+  const auto tracked = view.frames().robots();
+  const auto series = view.frames().series();
+  for (std::size_t i = 0; i < tracked.size() && i < series.size(); ++i) {
+    const auto at = std::find(palette.names().begin(), palette.names().end(), tracked[i]);
+    if (at != palette.names().end()) drift[static_cast<std::size_t>(at - palette.names().begin())] = series[i];
+  }
   const double duration = std::max(view.robot_time(), 60.0);
+  // What the logs know of the run: where they are, the team, how long.
+  const std::string run = "the monitor's log " + dir.filename().string() + " · " + std::to_string(palette.names().size()) +
+                          " robots · " + rep::robot_time_span(view.robot_time()) + (options.run.empty() ? "" : " · " + options.run);
 
   const auto write = [&](const char* name, const std::string& svg) {
     const auto to = (options.out.empty() ? dir : options.out) / name;
     common::write_file_atomic(to, svg);
     report.written.push_back(to);
   };
-  write("events.svg", rep::events_svg(robots, rep::visits_from_trips(robots, places, view.trips()), places, duration));
-  write("trails.svg", rep::trails_svg(robots, crumbs));
-  write("drift.svg", rep::drift_svg(view.frames().robots(), view.frames().series(),
-                                    view.frames().reference().empty() ? "-" : view.frames().reference()));
+  write("events.svg",
+        rep::events_svg(palette, rep::visits_from_trips(palette.names(), places, view.trips()), places, duration, run));
+  write("trails.svg", rep::trails_svg(palette, crumbs, run));
+  write("drift.svg", rep::drift_svg(palette, drift, view.frames().reference(), run));
   report.table = rep::table_i(view.stats(), options.optimal_trip_s);
   return report;
 }

@@ -7,17 +7,33 @@ namespace lost::monitor {
 
 namespace rep = core::report;
 
+namespace {
+const core::Vec2* place_of(const rep::StatusRow& s, const std::string& event) {
+  for (const auto& p : s.places)
+    if (p.event == event) return &p.location;
+  return nullptr;
+}
+}  // namespace
+
 void TeamView::on_status(const rep::StatusRow& status, double wall_s) {
   RobotView& r = robots_[status.robot];
+  // An Event from outside, taken since the last status: did it move a Place?
+  if (r.status && !status.outside_event.empty() &&
+      (status.outside_event != r.status->outside_event || status.outside_event_s != r.status->outside_event_s)) {
+    const core::Vec2* before = place_of(*r.status, status.outside_event);
+    const core::Vec2* after = place_of(status, status.outside_event);
+    if (after && !before) r.outside_move = OutsideMove{status.outside_event, std::nullopt, wall_s};
+    if (after && before) r.outside_move = OutsideMove{status.outside_event, (*after - *before).norm(), wall_s};
+  }
   if (!r.status || status.distance_m + 1e-6 < r.status->distance_m || status.trips < r.status->trips) {
     // A first status, or an agent that started again from zero: a new life.
     if (r.status) r.banked_distance_m += r.status->distance_m;
-    if (!r.status) r.first_stamp_s = status.stamp_s;
+    if (!r.status) r.first_stamp_s = std::min(status.stamp_s, status.started_s);
     ++r.lives;
   }
   r.status = status;
   r.status_wall_s = wall_s;
-  r.first_stamp_s = std::min(r.first_stamp_s, status.stamp_s);
+  r.first_stamp_s = std::min({r.first_stamp_s, status.stamp_s, status.started_s});   // the robot's own clock
   r.last_stamp_s = std::max(r.last_stamp_s, status.stamp_s);
   robot_time_ = std::max(robot_time_, status.stamp_s);
   frames_.observe(status.robot, status.stamp_s, status.places);
@@ -60,9 +76,38 @@ std::string fmt(const char* f, double v) {
   std::snprintf(buf, sizeof buf, f, v);
   return buf;
 }
-std::string pad(std::string s, std::size_t width) {
-  if (s.size() < width) s.append(width - s.size(), ' ');
-  return s;
+
+// One column of the table: its header, how much it is needed (0: always
+// shown; higher numbers go first when the terminal is narrow), and a cell.
+struct Cell {
+  std::string text;
+  const char* colour = nullptr;   // an SGR code, e.g. "31" for red
+};
+struct Column {
+  std::string header;
+  int need;
+  std::vector<Cell> cells;
+  std::size_t width() const {
+    std::size_t w = header.size();
+    for (const auto& c : cells) w = std::max(w, c.text.size());
+    return w;
+  }
+};
+
+constexpr const char* kRed = "1;31";
+constexpr const char* kYellow = "33";
+
+// Words joined with `sep` into lines of at most `width` columns.
+std::string wrap(const std::vector<std::string>& parts, const std::string& sep, std::size_t width) {
+  std::string out, line;
+  for (const auto& p : parts) {
+    if (!line.empty() && line.size() + sep.size() + p.size() > width) {
+      out += line + "\n";
+      line.clear();
+    }
+    line += (line.empty() ? "" : sep) + p;
+  }
+  return out + line + "\n";
 }
 }  // namespace
 
@@ -71,39 +116,93 @@ std::string render_console(const TeamView& view, double wall_now_s, const Consol
   std::size_t online = 0;
   for (const auto& [name, r] : view.robots())
     if (wall_now_s - r.status_wall_s <= options.offline_after_s) ++online;
-  std::string tph;
-  for (std::size_t h = 0; h < stats.trips_per_hour.size(); ++h) tph += (h ? " " : "") + std::to_string(stats.trips_per_hour[h]);
-  std::string team = "t " + fmt("%.1f", view.robot_time() / 60.0) + " min  robots " + std::to_string(online) + "/" +
-                     std::to_string(view.robots().size()) + " online  trips " + std::to_string(stats.total_trips) +
-                     "  per hour [" + tph + "]";
-  if (stats.mean_trip_s) team += "  mean " + fmt("%.1f", *stats.mean_trip_s) + " s";
+  std::string per_hour = "trips per hour:";
+  for (std::size_t h = 0; h < stats.trips_per_hour.size(); ++h)
+    per_hour += (h ? ", h" : " h") + std::to_string(h + 1) + " " + std::to_string(stats.trips_per_hour[h]);
+  std::vector<std::string> summary{"robot time " + fmt("%.1f", view.robot_time() / 60.0) + " min",
+                                   "robots " + std::to_string(online) + "/" + std::to_string(view.robots().size()) +
+                                       " online",
+                                   "trips " + std::to_string(stats.total_trips)};
+  if (!stats.trips_per_hour.empty()) summary.push_back(per_hour);
+  if (stats.mean_trip_s) summary.push_back("mean trip " + fmt("%.1f", *stats.mean_trip_s) + " s");
   if (stats.mean_trip_s && options.optimal_trip_s)
-    team += "  efficiency " + fmt("%.1f", 100.0 * *options.optimal_trip_s / *stats.mean_trip_s) + "%";
-  if (!options.ansi) return team + "\n";
+    summary.push_back("efficiency " + fmt("%.1f", 100.0 * *options.optimal_trip_s / *stats.mean_trip_s) + "%");
+  if (!options.ansi) {
+    std::string line;
+    for (const auto& p : summary) line += (line.empty() ? "" : "  ") + p;
+    return line + "\n";
+  }
 
-  std::string out = "\x1b[H\x1b[2J";   // home, clear: redraw in place
-  out += "LOST team monitor   (frame: rotation and scale against " +
-         (view.frames().reference().empty() ? std::string("-") : view.frames().reference()) + ")\n\n";
-  out += "robot            online   state      goal       trips  dist(m)  life(min)  event age(s)  rejected  frame\n";
+  const std::string& reference = view.frames().reference();
+  // Needs: 0 always shown; the highest goes first when the terminal is narrow.
+  std::vector<Column> cols{{"robot", 0, {}},   {"state", 0, {}},   {"goal", 0, {}},    {"trips", 0, {}},
+                           {"life/min", 1, {}}, {"rot/deg", 2, {}}, {"scale", 4, {}},   {"rej.agt", 3, {}},
+                           {"rej.mon", 3, {}},  {"dist/m", 5, {}},  {"ev.age/s", 6, {}}};
+  std::vector<std::string> notes;
   for (const auto& [name, r] : view.robots()) {
     const bool is_online = wall_now_s - r.status_wall_s <= options.offline_after_s;
-    std::string line = pad(name, 17) + pad(is_online ? "online" : "OFFLINE", 9);
-    if (r.status) {
-      line += pad(r.status->state, 11) + pad(r.status->goal, 11);
-    } else {
-      line += pad("-", 11) + pad("-", 11);
+    const std::string state = r.status ? r.status->state : "-";
+    const char* state_colour = !is_online                                         ? kRed
+                               : state == "panic" || state == "safety_stop"       ? kRed
+                               : state == "explore"                               ? kYellow
+                                                                                  : nullptr;
+    cols[0].cells.push_back({name});
+    cols[1].cells.push_back({is_online ? state : "OFFLINE", state_colour});
+    cols[2].cells.push_back({r.status ? r.status->goal : "-"});
+    cols[3].cells.push_back({std::to_string(r.trips)});
+    cols[4].cells.push_back({fmt("%.1f", (r.last_stamp_s - r.first_stamp_s) / 60.0)});
+    const auto f = view.frames().current(name);
+    cols[5].cells.push_back({name == reference ? "ref" : f ? fmt("%+.1f", f->rotation_deg) : "-"});
+    cols[6].cells.push_back({name == reference ? "ref" : f ? fmt("%.3f", f->scale) : "-"});
+    cols[7].cells.push_back({std::to_string(r.status ? r.status->rejected : 0)});
+    cols[8].cells.push_back({std::to_string(r.rejected)});
+    cols[9].cells.push_back({fmt("%.1f", r.distance_m())});
+    cols[10].cells.push_back({r.status ? fmt("%.0f", r.status->stamp_s - r.status->last_event_s) : "-"});
+    if (r.outside_move && wall_now_s - r.outside_move->wall_s <= options.note_for_s) {
+      const auto& m = *r.outside_move;
+      notes.push_back(name + ": its Place " + m.event +
+                      (m.moved_m ? " moved " + fmt("%.1f", *m.moved_m) + " m" : std::string(" was set")) +
+                      " by an outside Event, " + fmt("%.0f", wall_now_s - m.wall_s) + " s ago");
     }
-    line += pad(std::to_string(r.trips), 7) + pad(fmt("%.1f", r.distance_m()), 9) +
-            pad(fmt("%.1f", (r.last_stamp_s - r.first_stamp_s) / 60.0), 11);
-    line += pad(r.status ? fmt("%.0f", r.status->stamp_s - r.status->last_event_s) : "-", 14);
-    line += pad(std::to_string((r.status ? r.status->rejected : 0) + r.rejected), 10);
-    if (const auto f = view.frames().current(name))
-      line += fmt("%+.1f deg", f->rotation_deg) + fmt(" x%.3f", f->scale);
-    else
-      line += "-";
+  }
+  // Drop the least needed columns until the table fits the terminal.
+  const auto table_width = [&] {
+    std::size_t w = 0;
+    for (const auto& c : cols) w += c.width() + 2;
+    return w;
+  };
+  while (table_width() > options.width) {
+    const auto least = std::max_element(cols.begin(), cols.end(), [](const Column& a, const Column& b) { return a.need < b.need; });
+    if (least->need == 0) break;
+    cols.erase(least);
+  }
+  const auto shown = [&](const char* header) {
+    return std::any_of(cols.begin(), cols.end(), [&](const Column& c) { return c.header == header; });
+  };
+  std::string out = "\x1b[H\x1b[2J";   // home, clear: redraw in place
+  out += "LOST team monitor   frames against " + (reference.empty() ? std::string("no reference yet") : reference) + "\n\n";
+  std::string header;
+  for (const auto& c : cols) header += c.header + std::string(c.width() + 2 - c.header.size(), ' ');
+  out += header + "\n";
+  for (std::size_t row = 0; row < view.robots().size(); ++row) {
+    std::string line;
+    for (const auto& c : cols) {
+      const Cell& cell = c.cells[row];
+      const std::string padded = cell.text + std::string(c.width() + 2 - cell.text.size(), ' ');
+      line += cell.colour && options.colour ? "\x1b[" + std::string(cell.colour) + "m" + cell.text + "\x1b[0m" +
+                                                  padded.substr(cell.text.size())
+                                            : padded;
+    }
     out += line + "\n";
   }
-  return out + "\n" + team + "\n";
+  out += "\n" + wrap(summary, "  ", options.width);
+  if (shown("rot/deg") || shown("scale"))
+    out += wrap({"rot/deg, scale: the robot's frame against ref's,", "from the Places both know"}, " ", options.width);
+  if (shown("rej.agt"))
+    out += wrap({"rej.agt: trails the robot's agent refused,", "rej.mon: its samples this monitor refused"}, " ",
+                options.width);
+  for (const auto& n : notes) out += (options.colour ? "\x1b[" + std::string(kYellow) + "m" + n + "\x1b[0m" : n) + "\n";
+  return out;
 }
 
 }  // namespace lost::monitor

@@ -27,12 +27,12 @@ std::optional<Invalid> check_trip(const core::report::TripRow& t) {
 
 std::optional<Invalid> check_status(const core::report::StatusRow& s, const core::TrailLimits& limits) {
   if (!core::is_plain_name(s.robot)) return Invalid::bad_name;
-  for (const auto* name : {&s.state, &s.goal, &s.last_event})
+  for (const auto* name : {&s.state, &s.goal, &s.last_event, &s.outside_event})
     if (!name->empty() && !core::is_plain_name(*name)) return Invalid::bad_name;
   if (!std::isfinite(s.stamp_s) || !std::isfinite(s.last_event_s) || !std::isfinite(s.distance_m) ||
-      !core::is_finite(s.position))
+      !core::is_finite(s.position) || !std::isfinite(s.started_s) || !std::isfinite(s.outside_event_s))
     return Invalid::non_finite;
-  if (s.distance_m < 0.0) return Invalid::out_of_range;
+  if (s.distance_m < 0.0 || s.started_s > s.stamp_s) return Invalid::out_of_range;
   if (s.places.size() > limits.max_places) return Invalid::too_many_places;
   for (std::size_t i = 0; i < s.places.size(); ++i) {
     const auto& p = s.places[i];

@@ -143,6 +143,9 @@ void AgentNode::publish_status(double now) {
   msg::AgentStatus status = dds::status_msg(*agent_, now, throttled_);
   const drivers::BodyHealth health = driver_->health();
   if (!health.stop_reason.empty()) status.state("safety_stop");
+  status.start_time(std::min(started_, now));
+  status.outside_event(outside_event_);
+  status.outside_event_time(outside_event_time_);
   for (const auto& [name, count] : health.faults) {
     msg::RejectCount fault;
     fault.reason(name);
@@ -190,9 +193,14 @@ void AgentNode::run() {
   const double period = 0.1;   // s of robot time
   double next_status = robot_time();
   double next_step = robot_time();
+  started_ = driver_->time();
   while (running_) {
     drivers::BodyReading reading = driver_->read();
-    for (auto& e : events_.drain()) reading.events.push_back(std::move(e));
+    for (auto& e : events_.drain()) {
+      outside_event_ = e;
+      outside_event_time_ = reading.time;
+      reading.events.push_back(std::move(e));
+    }
     const std::vector<core::TrailPacket> received = trails_.drain();
     std::vector<const core::TrailPacket*> pointers;
     pointers.reserve(received.size());

@@ -2,6 +2,7 @@
 
 #include "lost/common/files.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -88,20 +89,40 @@ std::vector<std::string> names(const Team& team) {
   for (const auto& r : team.robots()) out.push_back(r.name);
   return out;
 }
+// Per robot of the team, in the palette's order (by name).
+template <class T>
+std::vector<T> by_palette(const Team& team, const rep::RobotPalette& palette, const std::vector<T>& by_robot) {
+  std::vector<T> out(palette.names().size());
+  for (std::size_t i = 0; i < team.robots().size() && i < by_robot.size(); ++i) {
+    const auto& sorted = palette.names();
+    const auto rank = static_cast<std::size_t>(std::lower_bound(sorted.begin(), sorted.end(), team.robots()[i].name) - sorted.begin());
+    out[rank] = by_robot[i];
+  }
+  return out;
+}
 }  // namespace
 
-std::string events_svg(const Team& team, const sim::Scenario& scenario) {
-  const auto places = rep::place_order(scenario.start_event, scenario.task);
-  return rep::events_svg(names(team), rep::visits_from_trips(names(team), places, team.trips()), places, team.time());
+std::string run_caption(const RunInfo& info, double sim_seconds) {
+  std::string drift = info.drift ? "drift " + num(*info.drift, 2) + " deg/min" : std::string("the scenario's drifts");
+  return std::filesystem::path(info.scenario).filename().string() + " · policy " + info.policy + " · " + drift + " · loss " +
+         num(100.0 * info.loss, 0) + "% · seed " + std::to_string(info.seed) + " · " + rep::robot_time_span(sim_seconds);
 }
 
-std::string trails_svg(const Team& team) {
+std::string events_svg(const Team& team, const sim::Scenario& scenario, const std::string& run) {
+  const rep::RobotPalette palette(names(team));
+  const auto places = rep::place_order(scenario.start_event, scenario.task);
+  return rep::events_svg(palette, rep::visits_from_trips(palette.names(), places, team.trips()), places, team.time(), run);
+}
+
+std::string trails_svg(const Team& team, const std::string& run) {
+  const rep::RobotPalette palette(names(team));
   std::vector<std::vector<core::Vec2>> crumbs(team.robots().size());
   for (const auto& c : team.crumbs()) crumbs[c.robot].push_back(c.own);
-  return rep::trails_svg(names(team), crumbs);
+  return rep::trails_svg(palette, by_palette(team, palette, crumbs), run);
 }
 
-std::string map_svg(const Team& team, const sim::Scenario& scenario) {
+std::string map_svg(const Team& team, const sim::Scenario& scenario, const std::string& run) {
+  const rep::RobotPalette palette(names(team));
   const auto& map = scenario.map;
   rep::WallGrid grid{map.width(), map.height(), map.resolution(), map.origin(), {}};
   grid.wall.resize(static_cast<std::size_t>(map.width()) * map.height());
@@ -109,7 +130,7 @@ std::string map_svg(const Team& team, const sim::Scenario& scenario) {
     for (int c = 0; c < map.width(); ++c) grid.wall[map.index(c, r)] = map.occupied(c, r) ? 1 : 0;
   std::vector<rep::MarkedPlace> places;
   for (const auto& p : scenario.places) places.push_back({p.event, p.position, p.radius});
-  return rep::map_svg(grid, places, names(team), team.paths());
+  return rep::map_svg(grid, places, palette, by_palette(team, palette, team.paths()), run);
 }
 
 void write_outputs(const std::filesystem::path& dir, const Team& team, const sim::Scenario& scenario,
@@ -120,9 +141,10 @@ void write_outputs(const std::filesystem::path& dir, const Team& team, const sim
   common::write_file_atomic(dir / "summary.json", summary_json(team, stats, info));
   common::write_file_atomic(dir / "trips.csv", trips_csv(team));
   common::write_file_atomic(dir / "crumbs.csv", crumbs_csv(team));
-  common::write_file_atomic(dir / "events.svg", events_svg(team, scenario));
-  common::write_file_atomic(dir / "trails.svg", trails_svg(team));
-  common::write_file_atomic(dir / "map.svg", map_svg(team, scenario));
+  const std::string run = run_caption(info, team.time());
+  common::write_file_atomic(dir / "events.svg", events_svg(team, scenario, run));
+  common::write_file_atomic(dir / "trails.svg", trails_svg(team, run));
+  common::write_file_atomic(dir / "map.svg", map_svg(team, scenario, run));
 }
 
 }  // namespace lost::team

@@ -5,6 +5,7 @@ set -euo pipefail
 sim=$1
 deploy=$2
 work=$(mktemp -d)
+here=$(cd "$(dirname "$0")" && pwd)
 trap 'rm -rf "$work"' EXIT
 fails=0
 check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails + 1)); fi; }
@@ -38,6 +39,8 @@ for key in scenario policy robots seed sim_seconds wall_seconds total_trips firs
 done
 for f in events.svg trails.svg map.svg; do
   check "$f is valid XML/SVG" "xmllint --noout '$work/a/$f'"
+  check "$f renders to a PNG of its size, not blank" "'$here/svg_renders.py' '$work/png' '$work/a/$f'"
+  check "$f states its run" "grep -q 'office.yaml · policy optimistic · the scenario.s drifts · loss 0% · seed 1 · 20 min' '$work/a/$f'"
 done
 check "20 min make one bucket of trips_per_hour" "grep -q '\"trips_per_hour\": \[[0-9]*\],' '$work/a/summary.json'"
 "$sim" --scenario "$deploy/scenarios/office.yaml" --robots 2 --duration 1h --seed 1 --out "$work/h" > /dev/null

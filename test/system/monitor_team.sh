@@ -15,6 +15,7 @@ agent=$1 monitor=$2 ctl=$3 listener=$4 deploy=$(cd "$5" && pwd) domain=$6
 team=monitor-test-$domain
 profiles=$deploy/dds/profiles.xml
 work=$(mktemp -d)
+here=$(cd "$(dirname "$0")" && pwd)
 out=$work/out
 pids=()
 cleanup() {
@@ -89,6 +90,8 @@ check "lost-ctl status lists the three agents (the restarted fly within 10 tries
 cat "$work/status.txt"
 check "lost-ctl event reaches the agents" \
       "'$ctl' --domain $domain --team $team --profiles '$profiles' --participant-profile $LOCAL_PROFILE event tanis source | grep -q 'sent source to tanis'"
+check "the monitor logs that tanis's Place source moved by an outside Event (within 30 s)" \
+      "wait_for 30 \"grep -qE 'tanis: its Place source (moved [0-9.]+ m|was set) by an outside Event' '$work/monitor.log'\""
 rc=0; "$ctl" --domain "$domain" event 'bad name' home 2> "$work/ctl.err" || rc=$?
 check "lost-ctl rejects a bad robot name with exit 2 and one line" "[ $rc -eq 2 ] && [ \$(wc -l < '$work/ctl.err') -eq 1 ]"
 rc=0; "$ctl" --domain 999 status 2> /dev/null || rc=$?
@@ -135,6 +138,7 @@ check "the report prints Table I with every trip" \
       "grep -q 'TABLE I' '$work/report.txt' && grep -qE '^total +'\$(logged)' ' '$work/report.txt'"
 for f in events trails drift; do
   check "$f.svg is valid SVG" "xmllint --noout '$out/$f.svg' && grep -q '<svg' '$out/$f.svg'"
+  check "$f.svg renders to a PNG of its size, not blank" "'$here/svg_renders.py' '$work/png' '$out/$f.svg'"
 done
 chmod a-w "$out"
 (cd "$work" && "$monitor" report "$out" > /dev/null 2> "$work/report-ro.log") || true

@@ -12,7 +12,8 @@ lost_unit_test(test_core
   core/test_sight.cpp
   core/test_drift.cpp
   core/test_team_mates.cpp
-  core/test_units.cpp)
+  core/test_units.cpp
+  core/test_figures.cpp)
 target_link_libraries(test_core PRIVATE lost::core)
 target_compile_definitions(test_core PRIVATE LOST_TEST_DATA="${PROJECT_SOURCE_DIR}/test/data")
 

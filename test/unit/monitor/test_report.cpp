@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
+
 #include "../temp_dir.hpp"
 #include "lost/monitor/csv.hpp"
 #include "lost/monitor/report.hpp"
@@ -39,7 +42,7 @@ struct HandMadeLog {
 
 TEST(Report, TableIAndFiguresFromTheLogsAlone) {
   HandMadeLog log;
-  const Report r = build_report(log.dir.path, ReportOptions{125.0, {"home", "source"}, "", {}});
+  const Report r = build_report(log.dir.path, ReportOptions{125.0, {"home", "source"}, "", {}, "scenario hand-made"});
   EXPECT_EQ(r.bad_lines, 1u);   // the crumb with d = oops
   // ant: 3 trips, 120 m over 10 min; bug: 1 trip, 60 m; mean trip (3*100+200)/4 = 125 s: 100% efficient.
   EXPECT_NE(r.table.find("ant             3            120             10.0"), std::string::npos) << r.table;
@@ -86,25 +89,131 @@ TEST(TeamView, FramesAndLivesFromStatuses) {
   EXPECT_DOUBLE_EQ(view.robots().at("bug").distance_m(), 65.0);
 }
 
-TEST(Console, TableAndLinesShowTheTeam) {
+namespace {
+// The HandMadeLog's team in a TeamView, as the monitor folds it.
+struct ConsoleScene {
   HandMadeLog log;
   TeamView view;
-  for (const auto& rec : read_csv(log.dir.path / "status.csv", kStatusHeader).records)
-    view.on_status(*parse_status(rec.fields), 100.0);
-  for (const auto& rec : read_csv(log.dir.path / "trips.csv", kTripsHeader).records) view.on_trip(*parse_trip(rec.fields));
+  ConsoleScene() {
+    for (const auto& rec : read_csv(log.dir.path / "status.csv", kStatusHeader).records)
+      view.on_status(*parse_status(rec.fields), 100.0);
+    for (const auto& rec : read_csv(log.dir.path / "trips.csv", kTripsHeader).records) view.on_trip(*parse_trip(rec.fields));
+  }
+};
+std::string without_colour(const std::string& s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '\x1b') {
+      while (i < s.size() && !std::isalpha(static_cast<unsigned char>(s[i]))) ++i;
+      continue;
+    }
+    out += s[i];
+  }
+  return out;
+}
+std::size_t widest_line(const std::string& s) {
+  std::size_t widest = 0, start = 0;
+  for (std::size_t nl; (nl = s.find('\n', start)) != std::string::npos; start = nl + 1) widest = std::max(widest, nl - start);
+  return widest;
+}
+}  // namespace
+
+TEST(Console, TableShowsTheTeamWithLabels) {
+  ConsoleScene scene;
   ConsoleOptions options;
   options.optimal_trip_s = 125.0;
-  const auto table = render_console(view, 102.0, options);
+  options.width = 200;
+  const auto table = render_console(scene.view, 102.0, options);
   EXPECT_EQ(table.rfind("\x1b[H\x1b[2J", 0), 0u);
-  EXPECT_NE(table.find("ant              online"), std::string::npos) << table;
-  EXPECT_NE(table.find("-90.0 deg"), std::string::npos) << table;
+  EXPECT_NE(table.find("frames against ant"), std::string::npos) << table;
+  for (const char* header :
+       {"robot", "state", "goal", "trips", "life/min", "rot/deg", "scale", "rej.agt", "rej.mon", "dist/m", "ev.age/s"})
+    EXPECT_NE(table.find(header), std::string::npos) << header << "\n" << table;
+  EXPECT_NE(table.find("-90.0    1.000"), std::string::npos) << table;
+  EXPECT_NE(table.find("ref      ref"), std::string::npos) << "ant is the reference:\n" << table;
+  EXPECT_NE(table.find("trips per hour: h1 4"), std::string::npos) << table;
   EXPECT_NE(table.find("efficiency 100.0%"), std::string::npos) << table;
-  const auto later = render_console(view, 200.0, options);   // no status for 98 s
-  EXPECT_NE(later.find("OFFLINE"), std::string::npos);
+  EXPECT_NE(table.find("rej.mon: its samples this monitor refused"), std::string::npos) << table;
+}
+
+TEST(Console, FitsTheTerminalByDroppingTheLeastNeededColumns) {
+  ConsoleScene scene;
+  ConsoleOptions options;
+  for (const std::size_t width : {80u, 60u}) {
+    options.width = width;
+    const auto table = without_colour(render_console(scene.view, 102.0, options));
+    EXPECT_LE(widest_line(table), width) << table;
+    EXPECT_NE(table.find("trips"), std::string::npos) << "robot, state, goal and trips always stay:\n" << table;
+  }
+  options.width = 80;
+  const auto table = render_console(scene.view, 102.0, options);
+  EXPECT_EQ(table.find("ev.age/s"), std::string::npos) << "the least needed goes first:\n" << table;
+  EXPECT_NE(table.find("rej.mon"), std::string::npos) << "both rejection counts fit 80 columns:\n" << table;
+  options.width = 35;
+  EXPECT_EQ(render_console(scene.view, 102.0, options).find("life/min"), std::string::npos)
+      << render_console(scene.view, 102.0, options);
+}
+
+TEST(Console, OfflineAndLostRobotsAreColoured) {
+  ConsoleScene scene;
+  ConsoleOptions options;
+  const auto later = render_console(scene.view, 200.0, options);   // no status for 98 s
+  EXPECT_NE(later.find("\x1b[1;31mOFFLINE\x1b[0m"), std::string::npos) << later;
+  EXPECT_NE(later.find("robots 0/2 online"), std::string::npos) << later;
+  options.colour = false;
+  EXPECT_EQ(render_console(scene.view, 200.0, options).find('\x1b', std::string("\x1b[H\x1b[2J").size()), std::string::npos)
+      << "no colour: no escapes but the redraw";
+  lost::core::report::StatusRow exploring = *scene.view.robots().at("bug").status;
+  exploring.stamp_s += 1.0;
+  exploring.state = "explore";
+  scene.view.on_status(exploring, 200.0);
+  options.colour = true;
+  EXPECT_NE(render_console(scene.view, 200.5, options).find("\x1b[33mexplore"), std::string::npos);
+}
+
+TEST(Console, NoReferenceYetAndOneLineMode) {
+  TeamView empty;
+  ConsoleOptions options;
+  EXPECT_NE(render_console(empty, 0.0, options).find("no reference yet"), std::string::npos);
+  ConsoleScene scene;
   options.ansi = false;
-  const auto line = render_console(view, 102.0, options);
+  const auto line = render_console(scene.view, 102.0, options);
   EXPECT_EQ(std::count(line.begin(), line.end(), '\n'), 1);
-  EXPECT_NE(line.find("robots 2/2 online  trips 4"), std::string::npos) << line;
+  EXPECT_NE(line.find("robots 2/2 online  trips 4  trips per hour: h1 4"), std::string::npos) << line;
+}
+
+TEST(Console, LifeCountsFromTheRobotsOwnStartNotFromWhenTheMonitorHeardIt) {
+  TeamView view;
+  lost::core::report::StatusRow s;
+  s.robot = "ant";
+  s.stamp_s = 1800.0;   // a monitor started half an hour into ant's life
+  s.started_s = 0.0;
+  view.on_status(s, 0.0);
+  s.stamp_s = 1860.0;
+  view.on_status(s, 60.0);
+  ConsoleOptions options;
+  options.width = 200;
+  EXPECT_NE(render_console(view, 60.0, options).find("31.0"), std::string::npos) << render_console(view, 60.0, options);
+}
+
+TEST(Console, APlaceMovedByAnOutsideEventIsNoted) {
+  ConsoleScene scene;
+  lost::core::report::StatusRow bug = *scene.view.robots().at("bug").status;
+  bug.stamp_s += 1.0;
+  bug.outside_event = "home";
+  bug.outside_event_s = bug.stamp_s;
+  bug.places[0].location = {3.0, 4.0};   // home was at 0 0
+  scene.view.on_status(bug, 101.0);
+  ConsoleOptions options;
+  options.colour = false;
+  const auto table = render_console(scene.view, 111.0, options);
+  EXPECT_NE(table.find("bug: its Place home moved 5.0 m by an outside Event, 10 s ago"), std::string::npos) << table;
+  // The same Event again in the next status is not a second move.
+  bug.stamp_s += 1.0;
+  scene.view.on_status(bug, 102.0);
+  EXPECT_NEAR(*scene.view.robots().at("bug").outside_move->moved_m, 5.0, 1e-9);
+  options.note_for_s = 5.0;
+  EXPECT_EQ(render_console(scene.view, 111.0, options).find("outside Event"), std::string::npos) << "the note ages out";
 }
 
 TEST(Validate, HostileTripsAndStatusesAreRejectedWithAReason) {

@@ -41,6 +41,11 @@ struct StatusRow {
   std::uint64_t trails_sent = 0, trails_received = 0, trails_merged = 0;
   std::uint64_t rejected = 0;      // trails this agent rejected, all reasons
   std::vector<std::string> task;   // the cycle of goal Events (not in status.csv)
+  // Not in status.csv either: a status read back from the log has started_s
+  // equal to its stamp and no outside Event.
+  double started_s = 0.0;          // robot time when this agent started
+  std::string outside_event;       // the last Event given from outside (lost-ctl); empty: none
+  double outside_event_s = 0.0;    // robot time it was taken
 };
 
 struct RobotLife {
@@ -76,6 +81,25 @@ std::string xml_escape(const std::string& s);
 std::string csv_field(const std::string& s);
 
 // --- Figures ---
+// Every figure states its run in a line under its title (`run`: scenario,
+// policy, drift, loss, seed, duration, or what a log knows of them), and
+// draws each robot in the colour the RobotPalette gives it.
+
+// "25 min of robot time", "3 h 0 min of robot time": how long a figure's run was.
+std::string robot_time_span(double seconds);
+
+// One colour per robot, by the robot's rank in the team's names sorted: the
+// same team gets the same colours in lost-sim's figures and the monitor's.
+class RobotPalette {
+ public:
+  explicit RobotPalette(std::vector<std::string> team);
+  const char* colour(const std::string& robot) const;   // a robot not in the team: grey
+  const std::vector<std::string>& names() const { return names_; }   // sorted: the figures' order
+
+ private:
+  std::vector<std::string> names_;
+};
+
 struct Visit {
   double t_s;
   std::size_t place;   // index into the place names
@@ -89,12 +113,14 @@ std::vector<std::string> place_order(const std::string& start_event, const std::
 std::vector<std::vector<Visit>> visits_from_trips(const std::vector<std::string>& robots,
                                                   const std::vector<std::string>& places,
                                                   const std::vector<TripRow>& trips);
-// Figure 3: a band per robot, a mark per visit, each Place at its own height.
-std::string events_svg(const std::vector<std::string>& robots, const std::vector<std::vector<Visit>>& visits,
-                       const std::vector<std::string>& places, double duration_s);
+// Figure 3: a band per robot (the palette's order), a mark per visit, each
+// Place at its own height. visits[i] belongs to palette.names()[i].
+std::string events_svg(const RobotPalette& palette, const std::vector<std::vector<Visit>>& visits,
+                       const std::vector<std::string>& places, double duration_s, const std::string& run);
 
-// Figure 4: each robot's crumbs in its own localization space, one panel per robot.
-std::string trails_svg(const std::vector<std::string>& robots, const std::vector<std::vector<Vec2>>& crumbs);
+// Figure 4: each robot's crumbs in its own localization space, one panel per
+// robot, all at one scale, with a scale bar. crumbs[i] belongs to palette.names()[i].
+std::string trails_svg(const RobotPalette& palette, const std::vector<std::vector<Vec2>>& crumbs, const std::string& run);
 
 // A wall bitmap for the map figure: cells[row * width + col], row 0 at the bottom.
 struct WallGrid {
@@ -108,16 +134,20 @@ struct MarkedPlace {
   Vec2 position;
   double radius;
 };
-// The map in ground truth, with each robot's path and the Places.
-std::string map_svg(const WallGrid& grid, const std::vector<MarkedPlace>& places, const std::vector<std::string>& robots,
-                    const std::vector<std::vector<Vec2>>& paths);
+// The map in ground truth, with each robot's path, the Places and a scale
+// bar. paths[i] belongs to palette.names()[i].
+std::string map_svg(const WallGrid& grid, const std::vector<MarkedPlace>& places, const RobotPalette& palette,
+                    const std::vector<std::vector<Vec2>>& paths, const std::string& run);
 
-// Frame divergence: rotation (degrees) of each robot's frame against a reference, over time.
+// Frame divergence: rotation (degrees) of each robot's frame against a
+// reference, over robot time. series[i] belongs to palette.names()[i]; a robot
+// with no samples (no two Places in common with the reference yet) is named
+// in a note. An empty reference: none yet.
 struct DriftSample {
   double t_s;
   double rotation_deg;
 };
-std::string drift_svg(const std::vector<std::string>& robots, const std::vector<std::vector<DriftSample>>& series,
-                      const std::string& reference);
+std::string drift_svg(const RobotPalette& palette, const std::vector<std::vector<DriftSample>>& series,
+                      const std::string& reference, const std::string& run);
 
 }  // namespace lost::core::report

@@ -15,6 +15,7 @@ struct ReportOptions {
   std::vector<std::string> places;        // plotting order (start Event first); empty: as the trips give them
   std::string reference;                  // frame reference; empty: the first robot with two Places
   std::filesystem::path out;              // where the SVGs go; empty: the log folder
+  std::string run;                        // more about the run for the figures (e.g. "scenario office.yaml")
 };
 
 struct Report {

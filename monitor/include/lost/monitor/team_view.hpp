@@ -13,6 +13,14 @@
 
 namespace lost::monitor {
 
+// A Place of a robot that moved, or appeared, with an Event given from
+// outside (lost-ctl): a Place the team relies on, set by hand.
+struct OutsideMove {
+  std::string event;
+  std::optional<double> moved_m;   // none: the robot did not know the Place before
+  double wall_s = 0.0;             // when the monitor saw it
+};
+
 struct RobotView {
   std::optional<core::report::StatusRow> status;   // the latest
   double status_wall_s = -std::numeric_limits<double>::infinity();
@@ -22,6 +30,7 @@ struct RobotView {
   std::size_t trips = 0;                           // in the trip log
   std::uint64_t crumbs = 0;                        // received by the monitor
   std::uint64_t rejected = 0;                      // samples of this robot the monitor rejected
+  std::optional<OutsideMove> outside_move;         // the latest
   double distance_m() const { return banked_distance_m + (status ? status->distance_m : 0.0); }
 };
 
@@ -52,10 +61,15 @@ class TeamView {
 
 struct ConsoleOptions {
   bool ansi = true;                       // redraw a table in place; otherwise one line per update
+  bool colour = true;                     // the table colours OFFLINE, lost and stopped robots
+  std::size_t width = 80;                 // terminal columns: the table drops its least needed columns to fit
+  double note_for_s = 600.0;              // wall seconds a Place moved from outside stays noted
   double offline_after_s = 5.0;           // wall seconds without a status
   std::optional<double> optimal_trip_s;   // from --scenario: enables the efficiency
 };
 
+// The table (ansi) or one line. A robot is offline after offline_after_s
+// without a status; one that explores (no trail to follow) or panics is lost.
 std::string render_console(const TeamView& view, double wall_now_s, const ConsoleOptions& options);
 
 }  // namespace lost::monitor

@@ -108,6 +108,10 @@ class AgentNode {
   std::mutex stop_mutex_;
   std::condition_variable stop_cv_;
   std::thread reader_;
+  // For the status, in robot time (the run loop's thread only).
+  double started_ = 0.0;                     // the first step's time
+  std::string outside_event_;                // the last Event taken from lost/event
+  double outside_event_time_ = 0.0;
 };
 
 }  // namespace lost::agent

@@ -23,9 +23,11 @@ struct RunInfo {
 std::string summary_json(const Team& team, const core::report::TeamStats& stats, const RunInfo& info);
 std::string trips_csv(const Team& team);
 std::string crumbs_csv(const Team& team);
-std::string events_svg(const Team& team, const sim::Scenario& scenario);
-std::string trails_svg(const Team& team);
-std::string map_svg(const Team& team, const sim::Scenario& scenario);
+// The line every figure states its run with: scenario, policy, drift, loss, seed, duration.
+std::string run_caption(const RunInfo& info, double sim_seconds);
+std::string events_svg(const Team& team, const sim::Scenario& scenario, const std::string& run);
+std::string trails_svg(const Team& team, const std::string& run);
+std::string map_svg(const Team& team, const sim::Scenario& scenario, const std::string& run);
 
 // Writes every output into dir (created if missing); each file goes through a
 // temporary name and a rename, so a reader never sees half a file. Throws
