@@ -3,12 +3,14 @@
 #   /usr/lib/systemd/system       lost-agent@.service, lost-monitor.service
 #   /usr/share/lost/dds           profiles.xml (the units point FASTRTPS_DEFAULT_PROFILES_FILE here)
 #   /usr/share/lost/{maps,scenarios}
-#   /usr/share/doc/lost           README.md, examples/ (an agent config, /etc/default/lost-monitor, ros2/: ROS 2 robots)
+#   /usr/share/doc/lost           README.md, docs/*.md, examples/ (an agent config, /etc/default/lost-monitor, ros2/: ROS 2 robots)
 #   /etc/lost/agents              one NAME.yaml per robot of this host (empty: enable nothing)
 #   /etc/default/lost-monitor     lost-monitor.service's options (a conffile)
 #   /usr/share/doc/lost/copyright the Debian copyright file (Apache-2.0)
+#   /usr/share/man/man1           a man page per tool (cmake/Manpages.cmake)
 # (The default prefix, /usr, is set at the top of CMakeLists.txt.)
 include(GNUInstallDirs)   # with /usr, SYSCONFDIR is /etc
+include(cmake/Manpages.cmake)
 
 install(TARGETS lost-agent lost-monitor lost-ctl lost-sim lost-rosbot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS deploy/lost-team DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -18,7 +20,8 @@ install(FILES deploy/dds/profiles.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/lost/
 install(FILES deploy/maps/office.yaml deploy/maps/office.pgm deploy/maps/campus.yaml deploy/maps/campus.pgm
         DESTINATION ${CMAKE_INSTALL_DATADIR}/lost/maps)
 install(FILES deploy/scenarios/office.yaml deploy/scenarios/office_late.yaml deploy/scenarios/campus.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/lost/scenarios)
-install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES README.md docs/architecture.md docs/core.md docs/simulator.md docs/agent.md docs/ros2.md docs/monitor.md
+              docs/deployment.md docs/experiments.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(FILES deploy/debian/copyright DESTINATION ${CMAKE_INSTALL_DOCDIR})
 # The monitor's defaults (team and domain of the example agent), a conffile: an upgrade keeps the admin's edits.
 install(FILES deploy/examples/lost-monitor.default DESTINATION ${CMAKE_INSTALL_FULL_SYSCONFDIR}/default RENAME lost-monitor)
@@ -33,7 +36,14 @@ install(DIRECTORY DESTINATION ${CMAKE_INSTALL_FULL_SYSCONFDIR}/lost/agents)
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME lost)
 set(CPACK_PACKAGE_VENDOR "LOST runtime")
-set(CPACK_PACKAGE_CONTACT "LOST maintainers <lost@localhost>")
+# The package's Maintainer: the project's own address; a distributor who
+# builds it sets theirs (-DLOST_MAINTAINER="Name <mail>").
+set(LOST_MAINTAINER "LOST runtime maintainers <maintainers@users.noreply.lost.example>"
+    CACHE STRING "the .deb's Maintainer field")
+if(NOT LOST_MAINTAINER MATCHES "^[^<>]+ <[^<>@ ]+@[^<>@ ]+>$")
+  message(FATAL_ERROR "LOST_MAINTAINER '${LOST_MAINTAINER}' is not 'Name <address>'")
+endif()
+set(CPACK_PACKAGE_CONTACT "${LOST_MAINTAINER}")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "LOST: robot teams that share routes without a global map, on Fast DDS")
 set(CPACK_PACKAGE_INSTALL_DIRECTORY /usr)
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)

@@ -12,6 +12,7 @@ packages=(
   libsystemd-dev                              # sd_notify for Type=notify units
   libxml2-utils                               # xmllint: tests parse every SVG we write
   librsvg2-bin                                # rsvg-convert: SVG figures to PNG for a look
+  help2man                                    # a man page per tool, from its --help
   iproute2 nftables                           # multi-host tests: netns hosts and packet loss
   tcpdump                                     # the off-host guard (test/system/offhost_guard.sh)
   python3 python3-yaml time                   # deploy/lost-team, bench/ scripts (and /usr/bin/time), make_maps.py

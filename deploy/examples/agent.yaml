@@ -1,7 +1,7 @@
 # An agent config for a robot under systemd: copy it to
 # /etc/lost/agents/NAME.yaml, set the name, then
 #   systemctl enable --now lost-agent@NAME
-# Every key, with its default, is in the README ("lost-agent").
+# Every key, with its default, is in docs/agent.md (/usr/share/doc/lost/agent.md).
 name: bug
 team: lost
 domain: 0

@@ -27,6 +27,11 @@ for f in /usr/bin/lost-agent /usr/bin/lost-monitor /usr/bin/lost-ctl /usr/bin/lo
          /usr/share/doc/lost/examples/agent.yaml /usr/share/doc/lost/examples/ros2/turtlebot4-jazzy.yaml /etc/lost/agents/; do
   check "holds $f" "grep -qx '$f' '$work/contents'"
 done
+for tool in lost-agent lost-monitor lost-ctl lost-sim lost-team lost-rosbot; do
+  check "holds the man page of $tool" "grep -qx '/usr/share/man/man1/$tool.1.gz' '$work/contents'"
+done
+check "Maintainer is a name and an address, not a placeholder" \
+      "grep -qE '^Maintainer: [^<>]+ <[^<>@ ]+@[^<>@ ]+>\$' '$work/control' && ! grep -q 'localhost' '$work/control'"
 check "holds nothing under /usr/local" "! grep -q '^/usr/local' '$work/contents'"
 check "holds /etc/default/lost-monitor and the copyright file" \
       "grep -qx /etc/default/lost-monitor '$work/contents' && grep -qx /usr/share/doc/lost/copyright '$work/contents'"
@@ -41,6 +46,8 @@ dpkg-deb -x "$deb" "$work/root"
 check "the monitor's defaults match the example agent's team and domain" \
       "grep -q -- \"--team \$(sed -n 's/^team: //p' '$work/root/usr/share/doc/lost/examples/agent.yaml') \" '$work/root/etc/default/lost-monitor' && grep -q -- \"--domain \$(sed -n 's/^domain: //p' '$work/root/usr/share/doc/lost/examples/agent.yaml') \" '$work/root/etc/default/lost-monitor'"
 check "the packaged lost-sim runs" "'$work/root/usr/bin/lost-sim' --help | grep -q scenario"
+check "each man page names its tool's options and version" \
+      "zcat '$work/root/usr/share/man/man1/lost-sim.1.gz' | grep -q 'scenario' && zcat '$work/root/usr/share/man/man1/lost-ctl.1.gz' | grep -q '0.1.0'"
 check "the packaged lost-agent reports a missing config with exit 2" \
       "rc=0; '$work/root/usr/bin/lost-agent' --config /nonexistent.yaml 2>/dev/null || rc=\$?; [ \$rc -eq 2 ]"
 check "the packaged example agent config names the packaged scenario" \

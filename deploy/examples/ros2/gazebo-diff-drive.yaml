@@ -1,6 +1,6 @@
 # A Gazebo diff-drive robot through ros_gz_bridge (gz-sim's DiffDrive and
 # gpu_lidar bridged to /model/NAME/cmd_vel, odometry and scan), on sim time:
-# the clock is /clock, which the bridge publishes. Every key is in the README.
+# the clock is /clock, which the bridge publishes. Every key is in docs/ros2.md and docs/agent.md.
 name: fly
 team: lost-gazebo
 domain: 0

@@ -1,6 +1,6 @@
 # A TurtleBot 3 (Burger) on ROS 2 Humble: geometry_msgs/Twist on cmd_vel, and
 # an LDS-01 laser: 360 beams from 0 degrees, 0 where it measured nothing.
-# No namespace by default. Every key, with its default, is in the README.
+# No namespace by default. Every key, with its default, is in docs/ros2.md and docs/agent.md.
 name: bug
 team: lost
 domain: 0

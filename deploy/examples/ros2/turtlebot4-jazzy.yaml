@@ -2,7 +2,7 @@
 # cmd_vel, and its RPLIDAR A1 scans 360 degrees. Copy to
 # /etc/lost/agents/NAME.yaml, set the name and namespace, then
 #   systemctl enable --now lost-agent@NAME
-# Every key, with its default, is in the README ("Driving a ROS 2 robot").
+# Every key, with its default, is in docs/ros2.md and docs/agent.md.
 name: tanis
 team: lost
 domain: 0

@@ -1,6 +1,6 @@
 #pragma once
-// The one command-line behaviour of every LOST tool: --help prints and exits
-// 0; a bad argument is one line, "PROG: error: ...", and exit 2.
+// The one command-line behaviour of every LOST tool: --help and --version
+// print and exit 0; a bad argument is one line, "PROG: error: ...", and exit 2.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -24,9 +24,12 @@ inline CLI::Validator validator_from(bool (*accepts)(const std::string&), const 
 
 // The exit code when the tool must stop now (help, or a bad argument); nothing to go on.
 inline std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv, const char* prog) {
+  app.set_version_flag("--version", std::string(prog) + " " + LOST_VERSION);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     return usage_error(prog, e.what());

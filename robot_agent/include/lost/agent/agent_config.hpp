@@ -44,8 +44,8 @@
 //     max_drift_deg_per_min: 20  drift estimates beyond this are ignored, 0.01-360
 //     max_trail_crumbs: 4000000  bound on the Trail, 1000-100000000
 //   controller:                  core::ControllerParams, every member by its name (angles as NAME_deg,
-//                                in degrees); each key optional, with its range: see the README
-//   reading:                     core::ReadingParams, every member by its name; see the README
+//                                in degrees); each key optional, with its range: see docs/agent.md
+//   reading:                     core::ReadingParams, every member by its name; see docs/agent.md
 //   dds:
 //     profiles: ../dds/profiles.xml   QoS profiles, relative to this file (default: Fast DDS's own lookup)
 //     participant_profile: lost_participant

@@ -4,7 +4,7 @@
 // NAME_deg, in degrees) and `reading:` (core::ReadingParams). Every key is
 // the member's name and optional: each read starts from `base` and sets only
 // the keys the section gives, each range-checked. Both the agent config and
-// the scenario read them with these functions; the README lists every key
+// the scenario read them with these functions; docs/agent.md lists every key
 // with its default and range.
 //
 // Throws yaml::KeyError naming the key ("controller.keep_right").
