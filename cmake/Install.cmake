@@ -1,5 +1,5 @@
 # `cmake --install` in FHS places (with --prefix /usr, as the package does):
-#   /usr/bin                      lost-agent, lost-monitor, lost-ctl, lost-sim, lost-rosbot, lost-team
+#   /usr/bin                      lost-agent, lost-monitor, lost-ctl, lost-sim, lost-rosbot, lost-team, lost-keys
 #   /usr/lib/systemd/system       lost-agent@.service, lost-monitor.service
 #   /usr/share/lost/dds           profiles.xml (the units point FASTRTPS_DEFAULT_PROFILES_FILE here)
 #   /usr/share/lost/{maps,scenarios}
@@ -13,7 +13,7 @@ include(GNUInstallDirs)   # with /usr, SYSCONFDIR is /etc
 include(cmake/Manpages.cmake)
 
 install(TARGETS lost-agent lost-monitor lost-ctl lost-sim lost-rosbot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(PROGRAMS deploy/lost-team DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(PROGRAMS deploy/lost-team deploy/lost-keys DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES deploy/systemd/lost-agent@.service deploy/systemd/lost-monitor.service
         DESTINATION lib/systemd/system)
 install(FILES deploy/dds/profiles.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/lost/dds)
@@ -51,7 +51,7 @@ set(CPACK_STRIP_FILES ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION misc)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "adduser, python3, python3-yaml")
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "adduser, python3, python3-yaml, openssl")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "fastdds-tools")
 set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA
     ${PROJECT_SOURCE_DIR}/deploy/debian/postinst ${PROJECT_SOURCE_DIR}/deploy/debian/postrm

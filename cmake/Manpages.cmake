@@ -4,11 +4,13 @@
 find_program(HELP2MAN help2man REQUIRED)   # deploy/install-deps.sh installs it
 find_program(GZIP gzip REQUIRED)
 
-# lost-team is a script: its version is written in it, and must be the project's.
-file(STRINGS ${PROJECT_SOURCE_DIR}/deploy/lost-team team_version REGEX "^VERSION = ")
-if(NOT team_version MATCHES "^VERSION = \"${PROJECT_VERSION}\"")
-  message(FATAL_ERROR "deploy/lost-team says '${team_version}'; the project is ${PROJECT_VERSION}")
-endif()
+# lost-team and lost-keys are scripts: their version is written in them, and must be the project's.
+foreach(script lost-team lost-keys)
+  file(STRINGS ${PROJECT_SOURCE_DIR}/deploy/${script} script_version REGEX "^VERSION = ")
+  if(NOT script_version MATCHES "^VERSION = \"${PROJECT_VERSION}\"")
+    message(FATAL_ERROR "deploy/${script} says '${script_version}'; the project is ${PROJECT_VERSION}")
+  endif()
+endforeach()
 
 set(lost_man_pages)
 function(lost_man_page tool program summary)
@@ -31,5 +33,7 @@ lost_man_page(lost-sim $<TARGET_FILE:lost-sim> "a LOST robot team in one process
 lost_man_page(lost-rosbot $<TARGET_FILE:lost-rosbot> "a scenario's robot, simulated, as a ROS 2 base" lost-rosbot)
 lost_man_page(lost-team ${PROJECT_SOURCE_DIR}/deploy/lost-team "start a LOST team of agents and a monitor on this machine"
               ${PROJECT_SOURCE_DIR}/deploy/lost-team)
+lost_man_page(lost-keys ${PROJECT_SOURCE_DIR}/deploy/lost-keys "the keystore of a secure LOST team (DDS Security), with openssl"
+              ${PROJECT_SOURCE_DIR}/deploy/lost-keys)
 add_custom_target(man ALL DEPENDS ${lost_man_pages})
 install(FILES ${lost_man_pages} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)

@@ -8,6 +8,7 @@ packages=(
   libfastrtps-dev fastddsgen fastdds-tools     # Fast DDS 2.9, its IDL generator, discovery server
   libeigen3-dev libspdlog-dev libyaml-cpp-dev libcli11-dev
   libtinyxml2-dev                             # the QoS profiles are checked before Fast DDS reads them
+  libssl-dev openssl                          # DDS Security: deploy/lost-keys, and enclaves checked before Fast DDS reads them
   libgtest-dev libgmock-dev libbenchmark-dev
   libsystemd-dev                              # sd_notify for Type=notify units
   libxml2-utils                               # xmllint: tests parse every SVG we write

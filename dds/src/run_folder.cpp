@@ -66,12 +66,21 @@ std::optional<std::string> read_run_folder(const std::filesystem::path& dir, Par
       config.participant_profile = value;
     } else if (key == "discovery_server") {
       config.discovery_server = value;
+    } else if (key == "keystore") {   // lost-team --secure: the tool takes its own enclave of it
+      config.security_enclave = value.empty() ? std::filesystem::path{} : std::filesystem::path(value) / "enclaves";
     } else {
       return where + ": unknown key '" + key + "'";
     }
   }
   if (!have_domain || !have_team) return file.string() + ": needs domain and team";
   return std::nullopt;
+}
+
+std::filesystem::path security_enclave_of(const std::string& keystore, const std::string& enclave,
+                                          const std::filesystem::path& from_run) {
+  if (!keystore.empty()) return std::filesystem::path(keystore) / "enclaves" / enclave;
+  if (!from_run.empty()) return from_run / enclave;
+  return {};
 }
 
 }  // namespace lost::dds

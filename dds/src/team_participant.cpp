@@ -20,6 +20,7 @@
 
 #include "lost/dds/interfaces.hpp"
 #include "lost/dds/profiles.hpp"
+#include "lost/dds/security.hpp"
 #include "lost/msg/lostPubSubTypes.h"
 
 namespace lost::dds {
@@ -94,6 +95,10 @@ TeamParticipant::TeamParticipant(const ParticipantConfig& config, const Endpoint
   pqos.name(config.name);
   if (!config.discovery_server.empty()) use_discovery_server(pqos, config.discovery_server);
   if (!config.interfaces.empty()) use_interfaces(pqos, config.interfaces);
+  if (!config.security_enclave.empty()) {
+    if (auto why = check_enclave(config.security_enclave)) throw ConfigError(*why);
+    secure_participant(pqos, config.security_enclave);
+  }
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(config.domain), pqos);
   if (participant_ == nullptr) fail("cannot create a participant on domain " + std::to_string(config.domain));
 

@@ -84,6 +84,11 @@ int send_event(const lost::dds::ParticipantConfig& pc, const std::string& robot,
                  robot.c_str(), joined(it->second.task).c_str());
     return 2;
   }
+  if (it != heard.end() && !force && !it->second.goal.empty() && it->second.goal != event) {
+    std::fprintf(stderr, "lost-ctl: error: %s's goal is %s, and an agent takes only its goal's Event; --force sends %s anyway\n",
+                 robot.c_str(), it->second.goal.c_str(), event.c_str());
+    return 2;
+  }
   // lost/event is reliable and volatile: only readers matched at write time
   // get it. Every agent heard has one; wait for them all, up to the wait.
   const std::size_t agents = std::max<std::size_t>(1, heard.size());
@@ -94,6 +99,7 @@ int send_event(const lost::dds::ParticipantConfig& pc, const std::string& robot,
     std::fprintf(stderr, "lost-ctl: no agent matched within %.1f s (domain %d, team %s)\n", wait_s, pc.domain, pc.team.c_str());
     return 1;
   }
+  const int listening = p.matched_event_readers();
   lost::msg::TaskEvent m;
   m.robot(robot);
   m.event(event);
@@ -101,7 +107,7 @@ int send_event(const lost::dds::ParticipantConfig& pc, const std::string& robot,
     std::fprintf(stderr, "lost-ctl: the Event was not acknowledged\n");
     return 1;
   }
-  std::printf("sent %s to %s (%d agents listening)\n", event.c_str(), robot.c_str(), p.matched_event_readers());
+  std::printf("sent %s to %s (%d agents listening)\n", event.c_str(), robot.c_str(), listening);
   return 0;
 }
 
@@ -110,7 +116,9 @@ int print_status(const lost::dds::ParticipantConfig& pc, double wait_s) {
   e.status_reader = true;
   lost::dds::TeamParticipant p(pc, e);
   // Until no new agent has spoken for a while (they are discovered within
-  // about a second of each other on one network), or the wait ends.
+  // about a second of each other on one network; with DDS Security each one's
+  // handshake takes longer), or the wait ends.
+  const auto quiet = std::chrono::milliseconds(pc.security_enclave.empty() ? 1500 : 4000);
   std::size_t known = 0;
   auto last_new = Clock::now();
   const auto latest = hear_statuses(p, wait_s, [&](const auto& heard) {
@@ -118,7 +126,7 @@ int print_status(const lost::dds::ParticipantConfig& pc, double wait_s) {
       known = heard.size();
       last_new = Clock::now();
     }
-    return known > 0 && Clock::now() - last_new > std::chrono::milliseconds(1500);
+    return known > 0 && Clock::now() - last_new > quiet;
   });
   if (latest.empty()) {
     std::fprintf(stderr, "lost-ctl: no agent matched within %.1f s (domain %d, team %s)\n", wait_s, pc.domain, pc.team.c_str());
@@ -152,6 +160,10 @@ int main(int argc, char** argv) {
   app.add_option("--interfaces", pc.interfaces, "only these network interfaces, by name or IPv4 address (wlan0,10.0.0.5)")
       ->delimiter(',')
       ->check(lost::common::validator_from(lost::dds::is_interface_entry, "an interface name or an IPv4 address"));
+  std::string keystore, enclave = "operator";
+  app.add_option("--keystore", keystore, "DDS Security: a lost-keys keystore (deploy/lost-keys)")->check(CLI::ExistingDirectory);
+  app.add_option("--enclave", enclave, "its enclave for this tool")->capture_default_str()->check(
+      lost::common::validator_from(lost::core::is_plain_name, "an enclave name"));
   std::string run;
   auto* run_opt = app.add_option("--run", run, "attach to a lost-team run by its --out folder (its run.yaml: domain, team, profiles)")
                       ->check(CLI::ExistingDirectory);
@@ -162,15 +174,17 @@ int main(int argc, char** argv) {
   auto* ev = app.add_subcommand(
       "event",
       "give a robot an Event from outside, as a dock sensor would. The robot experiences it where it is: the Event's "
-      "Place moves there for it (and, through its trails, for the team). Refused for a robot no agent's status names, "
-      "or an Event outside its task, unless --force");
-  ev->add_flag("--force", force, "send it even to a robot not heard, or an Event outside the robot's task");
+      "Place moves there for it (and, through its trails, for the team), and its trip ends. An agent takes only its "
+      "current goal's Event; refused for a robot no agent's status names, an Event outside its task, or not its goal, "
+      "unless --force");
+  ev->add_flag("--force", force, "send it even to a robot not heard, or an Event outside the robot's task or not its goal");
   ev->add_option("ROBOT", robot, "the robot's name")->required();
   ev->add_option("EVENT", event, "the Event, e.g. home or source")->required();
   auto* st = app.add_subcommand("status", "print every agent's last status once");
   if (const auto exit_code = lost::common::parse_command_line(app, argc, argv, "lost-ctl")) return *exit_code;
   if (!run.empty())
     if (auto why = lost::dds::read_run_folder(run, pc)) return fail("--run: " + *why);
+  pc.security_enclave = lost::dds::security_enclave_of(keystore, enclave, pc.security_enclave);
   pc.profiles_file = lost::dds::find_profiles(pc.profiles_file);
   const auto wait_s = lost::core::parse_duration(wait);
   if (!wait_s) return fail("--wait: " + wait_s.error().message);

@@ -22,6 +22,7 @@
 #include "lost/core/units.hpp"
 #include "lost/dds/interfaces.hpp"
 #include "lost/monitor/monitor_node.hpp"
+#include "lost/dds/security.hpp"
 #include "lost/monitor/report.hpp"
 #include "lost/sim/scenario.hpp"
 #include "lost/sim/shortest_path.hpp"
@@ -70,6 +71,10 @@ int main(int argc, char** argv) {
   app.add_option("--duration", duration, "stop after this wall time (90s, 20min, 3h); default: run until a signal");
   app.add_option("--profiles", profiles,
                  "Fast DDS XML profiles (default: FASTRTPS_DEFAULT_PROFILES_FILE, else the installed or build tree's)");
+  std::string keystore, enclave = "monitor";
+  app.add_option("--keystore", keystore, "DDS Security: a lost-keys keystore (deploy/lost-keys)")->check(CLI::ExistingDirectory);
+  app.add_option("--enclave", enclave, "its enclave for this tool")->capture_default_str()->check(
+      lost::common::validator_from(lost::core::is_plain_name, "an enclave name"));
   std::string run;
   auto* run_opt = app.add_option("--run", run, "attach to a lost-team run by its --out folder (its run.yaml: domain, team, profiles)")
                       ->check(CLI::ExistingDirectory);
@@ -130,8 +135,8 @@ int main(int argc, char** argv) {
   config.events = info->events;
   config.optimal_trip_s = info->optimal_trip_s;
   config.out_dir = out;
+  lost::dds::ParticipantConfig pc;
   if (!run.empty()) {
-    lost::dds::ParticipantConfig pc;
     if (auto why = lost::dds::read_run_folder(run, pc)) return fail("--run: " + *why);
     config.domain = pc.domain;
     config.team = pc.team;
@@ -139,6 +144,7 @@ int main(int argc, char** argv) {
     config.participant_profile = pc.participant_profile;
     config.discovery_server = pc.discovery_server;
   }
+  config.security_enclave = lost::dds::security_enclave_of(keystore, enclave, pc.security_enclave);
   config.profiles = lost::dds::find_profiles(profiles);
   const bool tty = ::isatty(STDOUT_FILENO) != 0;
   config.console = console_off                 ? lost::monitor::ConsoleMode::off
@@ -148,6 +154,8 @@ int main(int argc, char** argv) {
 
   // Before any file is made: what the user can fix is one line and exit 2.
   if (auto why = lost::dds::check_profiles(config.profiles.string(), config.participant_profile)) return fail(*why);
+  if (!config.security_enclave.empty())
+    if (auto why = lost::dds::check_enclave(config.security_enclave)) return fail(*why);
 
   const sigset_t stop_signals = lost::common::block_stop_signals();
   lost::common::log_terminate();

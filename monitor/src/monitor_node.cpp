@@ -33,7 +33,7 @@ MonitorNode::MonitorNode(const MonitorConfig& config)
     : config_(config),
       dds_(std::make_unique<dds::TeamParticipant>(
           dds::ParticipantConfig{config.domain, config.team, config.profiles.string(), config.participant_profile,
-                                 "lost-monitor", config.discovery_server, config.interfaces},
+                                 "lost-monitor", config.discovery_server, config.interfaces, config.security_enclave},
           dds::Endpoints{.trail_reader = true, .trip_reader = true, .status_reader = true})),
       lock_(config.out_dir, "monitor.lock"),
       trips_(config.out_dir / "trips.csv"),
@@ -104,7 +104,9 @@ void MonitorNode::take_all(double wall_s) {
     view_.on_status(status, wall_s);
     const auto& move = view_.robots().at(status.robot).outside_move;
     if (move && move->wall_s == wall_s) {
-      if (move->moved_m)
+      if (move->moved_m && *move->moved_m < 0.05)
+        spdlog::info("{}: took {} as an outside Event; its Place stays", status.robot, move->event);
+      else if (move->moved_m)
         spdlog::info("{}: its Place {} moved {:.1f} m by an outside Event", status.robot, move->event, *move->moved_m);
       else
         spdlog::info("{}: its Place {} was set by an outside Event", status.robot, move->event);

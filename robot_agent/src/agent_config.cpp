@@ -1,6 +1,7 @@
 #include "lost/agent/agent_config.hpp"
 
 #include "lost/dds/interfaces.hpp"
+#include "lost/dds/security.hpp"
 #include "lost/dds/profiles.hpp"
 #include "lost/dds/run_folder.hpp"
 #include "lost/sim/params_yaml.hpp"
@@ -92,6 +93,8 @@ core::Expected<AgentFileConfig, sim::FileError> load_agent_config(const std::fil
   }
   AgentFileConfig c;
   c.file = path;
+  std::filesystem::path security_keystore;   // dds.security, resolved once the name is final
+  std::string security_enclave_name;
   try {
     only_keys(doc, "", {"name", "team", "domain", "task", "start_event", "driver", "lost", "controller", "reading", "dds",
                         "log", "max_trails_per_s", "state_dir"});
@@ -128,7 +131,8 @@ core::Expected<AgentFileConfig, sim::FileError> load_agent_config(const std::fil
     if (const YAML::Node n = doc["controller"]) c.controller = sim::read_controller_params(n);
     if (const YAML::Node n = doc["reading"]) c.reading = sim::read_reading_params(n);
     if (const YAML::Node d = doc["dds"]) {
-      only_keys(d, "dds", {"profiles", "participant_profile", "ros2_participant_profile", "discovery_server", "interfaces"});
+      only_keys(d, "dds",
+                {"profiles", "participant_profile", "ros2_participant_profile", "discovery_server", "interfaces", "security"});
       if (d["profiles"]) c.profiles = relative_to(path, value<std::string>(d, "profiles", "dds", ""));
       c.participant_profile = value<std::string>(d, "participant_profile", "dds", c.participant_profile);
       c.ros2_participant_profile = value<std::string>(d, "ros2_participant_profile", "dds", c.ros2_participant_profile);
@@ -136,6 +140,15 @@ core::Expected<AgentFileConfig, sim::FileError> load_agent_config(const std::fil
       if (!c.discovery_server.empty() && !valid_server_address(c.discovery_server))
         throw KeyError{"dds.discovery_server", "'" + c.discovery_server + "' is not IPV4:PORT"};
       if (const YAML::Node i = d["interfaces"]) c.interfaces = interface_list(i);
+      if (const YAML::Node sec = d["security"]) {
+        only_keys(sec, "dds.security", {"keystore", "enclave"});
+        const auto keystore = value<std::string>(sec, "keystore", "dds.security", "");
+        if (keystore.empty()) throw KeyError{"dds.security.keystore", "required with dds.security: a lost-keys keystore"};
+        security_keystore = relative_to(path, keystore);
+        security_enclave_name = value<std::string>(sec, "enclave", "dds.security", "");
+        if (!security_enclave_name.empty() && !core::is_plain_name(security_enclave_name))
+          throw KeyError{"dds.security.enclave", "'" + security_enclave_name + "' is not a name"};
+      }
     }
     if (const YAML::Node l = doc["log"]) {
       only_keys(l, "log", {"level"});
@@ -162,6 +175,10 @@ core::Expected<AgentFileConfig, sim::FileError> load_agent_config(const std::fil
   if (c.team.empty() || c.team.size() > 64) return fail("team", "must be 1 to 64 characters");
   if (c.domain < 0 || c.domain > 232) return fail("domain", "must be in [0, 232]");
   if (c.robot.empty()) c.robot = c.name;
+  if (!security_keystore.empty()) {   // after --name: the enclave follows the robot
+    c.security_enclave = dds::enclave_dir(security_keystore, security_enclave_name.empty() ? c.name : security_enclave_name);
+    if (auto why = dds::check_enclave(c.security_enclave)) return fail("dds.security", *why);
+  }
   return c;
 }
 

@@ -89,7 +89,7 @@ AgentNode::AgentNode(const AgentFileConfig& config)
   endpoints.trip_writer = endpoints.status_writer = endpoints.event_reader = true;
   dds_ = std::make_unique<dds::TeamParticipant>(
       dds::ParticipantConfig{config_.domain, config_.team, config_.profiles.string(), config_.participant_profile, config_.name,
-                             config_.discovery_server, config_.interfaces},
+                             config_.discovery_server, config_.interfaces, config_.security_enclave},
       endpoints);
 
   if (auto e = driver_->activate()) throw std::runtime_error("driver: " + e->message);
@@ -197,6 +197,12 @@ void AgentNode::run() {
   while (running_) {
     drivers::BodyReading reading = driver_->read();
     for (auto& e : events_.drain()) {
+      // The task takes only its goal's Event (or, knowing none, any of its own).
+      const auto id = agent_->events().find(e);
+      if (!id || !agent_->task().accepts(*id)) {
+        spdlog::warn("Event '{}' from outside ignored: the goal is {}", e, agent_->events().name(agent_->task().goal()));
+        continue;
+      }
       outside_event_ = e;
       outside_event_time_ = reading.time;
       reading.events.push_back(std::move(e));

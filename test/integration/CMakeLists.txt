@@ -45,3 +45,10 @@ add_executable(test_ros2_driver test_ros2_driver.cpp)
 target_link_libraries(test_ros2_driver PRIVATE lost::ros2_driver GTest::gtest GTest::gtest_main lost::warnings)
 target_compile_definitions(test_ros2_driver PRIVATE LOST_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml")
 gtest_discover_tests(test_ros2_driver PROPERTIES LABELS integration TIMEOUT 120 DISCOVERY_TIMEOUT 60)
+
+# DDS Security: a keystore made by deploy/lost-keys, on domains 90-93.
+add_executable(test_security test_security.cpp)
+target_link_libraries(test_security PRIVATE lost::dds GTest::gtest GTest::gtest_main lost::warnings)
+target_compile_definitions(test_security PRIVATE LOST_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml"
+                                                 LOST_KEYS="${PROJECT_SOURCE_DIR}/deploy/lost-keys")
+gtest_discover_tests(test_security PROPERTIES LABELS integration TIMEOUT 120 DISCOVERY_TIMEOUT 60)

@@ -36,6 +36,10 @@ set_tests_properties(system.loopback_team PROPERTIES LABELS system TIMEOUT 300 S
 add_test(NAME system.lost_team COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lost_team.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(system.lost_team PROPERTIES LABELS system TIMEOUT 300)
 
+# DDS Security: lost-team --secure on domain 87; intruders without keys.
+add_test(NAME system.secure_team COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/secure_team.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(system.secure_team PROPERTIES LABELS system TIMEOUT 300)
+
 # Multi-host: network namespaces as hosts (root with CAP_NET_ADMIN; skipped, exit 77, elsewhere).
 add_test(NAME system.netns_team
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/netns_team.sh $<TARGET_FILE:lost-agent> $<TARGET_FILE:lost-monitor>

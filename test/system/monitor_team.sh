@@ -88,10 +88,26 @@ ctl_status() { "$ctl" --domain "$domain" --team "$team" --profiles "$profiles" -
 check "lost-ctl status lists the three agents (the restarted fly within 10 tries of 6 s)" \
       "wait_for 10 'ctl_status && [ \$(grep -cE \"^(tanis|bug|fly) \" \"$work/status.txt\") -eq 3 ]'"
 cat "$work/status.txt"
-check "lost-ctl event reaches the agents" \
-      "'$ctl' --domain $domain --team $team --profiles '$profiles' --participant-profile $LOCAL_PROFILE event tanis source | grep -q 'sent source to tanis'"
-check "the monitor logs that tanis's Place source moved by an outside Event (within 30 s)" \
-      "wait_for 30 \"grep -qE 'tanis: its Place source (moved [0-9.]+ m|was set) by an outside Event' '$work/monitor.log'\""
+# An agent takes only its goal's Event: give tanis its goal, as a dock sensor would.
+# Its goal changes with each trip: read it again before each try.
+give_goal() {
+  ctl_status && goal=$(awk '$1 == "tanis" {print $4}' "$work/status.txt") &&
+    "$ctl" --domain "$domain" --team "$team" --profiles "$profiles" --participant-profile "$LOCAL_PROFILE" \
+      event tanis "$goal" 2> /dev/null | grep -q "sent $goal to tanis"
+}
+check "lost-ctl event reaches the agents (tanis's goal, within 5 tries)" "wait_for 5 give_goal"
+check "the monitor logs that tanis took $goal as an outside Event (within 30 s)" \
+      "wait_for 30 \"grep -qE 'tanis: (its Place $goal (moved [0-9.]+ m|was set) by|took $goal as) an outside Event' '$work/monitor.log'\""
+refuse_other() {
+  ctl_status && goal=$(awk '$1 == "tanis" {print $4}' "$work/status.txt") || return 1
+  local other=home rc=0
+  [ "$goal" = home ] && other=source
+  "$ctl" --domain "$domain" --team "$team" --profiles "$profiles" --participant-profile "$LOCAL_PROFILE" event tanis "$other" \
+    2> "$work/ctl.err" > /dev/null || rc=$?
+  [ $rc -eq 2 ]
+}
+check "lost-ctl refuses an Event that is not the robot's goal (exit 2, within 5 tries)" \
+      "wait_for 5 refuse_other && grep -q \"an agent takes only its goal's Event\" '$work/ctl.err'"
 rc=0; "$ctl" --domain "$domain" event 'bad name' home 2> "$work/ctl.err" || rc=$?
 check "lost-ctl rejects a bad robot name with exit 2 and one line" "[ $rc -eq 2 ] && [ \$(wc -l < '$work/ctl.err') -eq 1 ]"
 rc=0; "$ctl" --domain 999 status 2> /dev/null || rc=$?

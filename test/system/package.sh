@@ -21,13 +21,13 @@ check "Package: lost" "grep -qx 'Package: lost' '$work/control'"
 for dep in libfastrtps2.9 libfastcdr1 libyaml-cpp0.7 libspdlog1.10 libsystemd0 adduser python3-yaml; do
   check "Depends names $dep" "grep '^Depends:' '$work/control' | grep -q '$dep'"
 done
-for f in /usr/bin/lost-agent /usr/bin/lost-monitor /usr/bin/lost-ctl /usr/bin/lost-sim /usr/bin/lost-team /usr/bin/lost-rosbot \
+for f in /usr/bin/lost-agent /usr/bin/lost-monitor /usr/bin/lost-ctl /usr/bin/lost-sim /usr/bin/lost-team /usr/bin/lost-rosbot /usr/bin/lost-keys \
          /usr/lib/systemd/system/lost-agent@.service /usr/lib/systemd/system/lost-monitor.service \
          /usr/share/lost/dds/profiles.xml /usr/share/lost/scenarios/office.yaml /usr/share/lost/maps/office.pgm \
          /usr/share/doc/lost/examples/agent.yaml /usr/share/doc/lost/examples/ros2/turtlebot4-jazzy.yaml /etc/lost/agents/; do
   check "holds $f" "grep -qx '$f' '$work/contents'"
 done
-for tool in lost-agent lost-monitor lost-ctl lost-sim lost-team lost-rosbot; do
+for tool in lost-agent lost-monitor lost-ctl lost-sim lost-team lost-rosbot lost-keys; do
   check "holds the man page of $tool" "grep -qx '/usr/share/man/man1/$tool.1.gz' '$work/contents'"
 done
 check "Maintainer is a name and an address, not a placeholder" \

@@ -174,6 +174,15 @@ TEST(AgentConfigFile, Ros2DefaultsAreTheDocumentedOnes) {
   EXPECT_FALSE(c->task);
 }
 
+TEST(AgentConfigFile, ASecurityEnclaveFollowsTheRobotsNameAndIsCheckedWhenRead) {
+  ConfigFile f("name: a\ndriver: {scenario: s.yaml}\ndds: {security: {keystore: keys}}\n");
+  auto c = load_agent_config(f.path, Overrides{std::string("bug"), {}, {}});
+  ASSERT_FALSE(c) << "no keystore there";
+  EXPECT_NE(c.error().code.what().find((f.path.parent_path() / "keys" / "enclaves" / "bug").string() + ": no such enclave"),
+            std::string::npos)
+      << c.error().code.what();
+}
+
 TEST(AgentConfigFile, FlagsOverrideTheFile) {
   ConfigFile f(kGood);
   auto c = load_agent_config(f.path, Overrides{std::string("ant"), 9, std::string("debug")});
@@ -259,7 +268,17 @@ INSTANTIATE_TEST_SUITE_P(
                                 "dds.ros2_participant_profile"},
                       BadConfig{"reading_not_a_map", "name: a\ndriver: {scenario: s.yaml}\nreading: 3\n", "reading"},
                       BadConfig{"interface_a_map", "name: a\ndriver: {scenario: s.yaml}\ndds: {interfaces: [{name: wlan0}]}\n",
-                                "dds.interfaces[0]"}),
+                                "dds.interfaces[0]"},
+                      BadConfig{"security_without_keystore", "name: a\ndriver: {scenario: s.yaml}\ndds: {security: {enclave: a}}\n",
+                                "dds.security.keystore"},
+                      BadConfig{"security_unknown_key",
+                                "name: a\ndriver: {scenario: s.yaml}\ndds: {security: {keystore: k, key: a.pem}}\n",
+                                "dds.security.key"},
+                      BadConfig{"security_bad_enclave",
+                                "name: a\ndriver: {scenario: s.yaml}\ndds: {security: {keystore: k, enclave: 'a b'}}\n",
+                                "dds.security.enclave"},
+                      BadConfig{"security_no_enclave", "name: a\ndriver: {scenario: s.yaml}\ndds: {security: {keystore: keys}}\n",
+                                "dds.security"}),
     [](const ::testing::TestParamInfo<BadConfig>& param_info) { return std::string(param_info.param.name); });
 
 TEST(SenderThrottle, AdmitsABurstThenTheRatePerSender) {

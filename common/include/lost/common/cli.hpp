@@ -16,7 +16,8 @@ inline int usage_error(const char* prog, const std::string& message) {
 }
 
 // A CLI11 check from a predicate: a value it refuses is "'VALUE' is not WHAT".
-inline CLI::Validator validator_from(bool (*accepts)(const std::string&), const std::string& what) {
+template <class Accepts>   // bool(const std::string&), or anything a std::string converts to
+CLI::Validator validator_from(Accepts accepts, const std::string& what) {
   return CLI::Validator(
       [accepts, what](std::string& value) { return accepts(value) ? std::string() : "'" + value + "' is not " + what; },
       "", what);

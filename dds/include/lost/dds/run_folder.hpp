@@ -24,7 +24,16 @@ std::string find_profiles(const std::string& given);
 //   profiles: /abs/path/profiles.xml
 //   participant_profile: lost_participant_local
 //   discovery_server: ""
+//   keystore: /abs/path/keys     (lost-team --secure; optional)
 // Fills those fields of `config`, or names the file and line that is wrong.
+// A keystore sets config.security_enclave to KEYSTORE/enclaves: the tool
+// appends its own enclave's name (security_from_keystore below).
 std::optional<std::string> read_run_folder(const std::filesystem::path& dir, ParticipantConfig& config);
+
+// The tools' --keystore DIR [--enclave NAME]: DIR/enclaves/NAME, or, with no
+// --keystore, a run folder's KEYSTORE/enclaves plus NAME. `enclave` is the
+// tool's default (monitor, operator) unless --enclave gave one.
+std::filesystem::path security_enclave_of(const std::string& keystore, const std::string& enclave,
+                                          const std::filesystem::path& from_run);
 
 }  // namespace lost::dds

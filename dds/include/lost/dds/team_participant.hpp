@@ -8,6 +8,7 @@
 // Use: construct, then write*() from any one thread, and in the reading
 // thread wait() on the readers followed by take*() until it returns false.
 #include <chrono>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,10 @@ struct ParticipantConfig {
   // these interfaces' addresses; the constructor throws naming an entry this
   // host lacks. Empty: the profile's transports.
   std::vector<std::string> interfaces;
+  // An enclave of a lost-keys keystore (dds/security.hpp): DDS Security on,
+  // from its files. The constructor throws ConfigError naming a file and the
+  // reason when it is not whole and valid. Empty: no security.
+  std::filesystem::path security_enclave = {};
 };
 
 // Which endpoints to create.

@@ -33,6 +33,7 @@ struct MonitorConfig {
   std::string participant_profile = "lost_participant";
   std::string discovery_server;                      // "IPV4:PORT"; empty: the profile's discovery
   std::vector<std::string> interfaces;               // names or IPv4 addresses; empty: the profile's transports
+  std::filesystem::path security_enclave;            // a lost-keys enclave (DDS Security); empty: none
   std::filesystem::path out_dir = "lost-monitor-out";
   std::vector<std::string> events;                   // the task's Events (--scenario); empty: any plain name
   std::optional<double> optimal_trip_s;              // from --scenario

@@ -55,6 +55,10 @@
 //     interfaces: []             the only network interfaces the team's traffic uses, by name (wlan0)
 //                                or IPv4 address (192.168.1.5); UDPv4 on them replaces the profile's
 //                                transports. Empty: the profile's (every interface for lost_participant)
+//     security:                  DDS Security (deploy/lost-keys; docs/deployment.md); absent: off
+//       keystore: ""             a lost-keys keystore, relative to this file
+//       enclave: ""              its enclave for this agent (default: the robot's name); a missing,
+//                                unreadable, expired or badly signed file stops the agent (exit 2)
 //   log: {level: info}           trace, debug, info, warn, error, critical, off
 //   max_trails_per_s: 2          per sender, in robot time: beyond this a sender is throttled
 #include <filesystem>
@@ -90,6 +94,7 @@ struct AgentFileConfig {
   std::string ros2_participant_profile = "ros2_participant";
   std::string discovery_server;
   std::vector<std::string> interfaces;   // dds.interfaces: names or IPv4 addresses; empty: all
+  std::filesystem::path security_enclave;   // dds.security: KEYSTORE/enclaves/ENCLAVE; empty: no security
   std::string log_level = "info";
   double max_trails_per_s = 2.0;
   std::filesystem::path state_dir;

@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# System test of DDS Security with real processes: `lost-team --secure` makes a
+# throwaway keystore (deploy/lost-keys) and runs four agents and the monitor
+# secure on domain 87. The team makes trips; lost-ctl --run takes its operator
+# enclave and hears every agent; a lost-ctl and a lost-monitor without keys,
+# on the same domain, team and profile, hear nothing; a tampered enclave stops
+# lost-monitor with exit 2 and one line naming the file.
+# Usage: secure_team.sh SOURCE_DIR BIN_DIR
+set -euo pipefail
+source "$(dirname "$0")/testlib.sh"
+src=$(cd "$1" && pwd) bin=$(cd "$2" && pwd)
+domain=87
+work=$(mktemp -d)
+cleanup() {
+  pkill -KILL -f "$work/" 2>/dev/null || true
+  rm -rf "$work"
+}
+trap cleanup EXIT
+profiles="$src/deploy/dds/profiles.xml"
+
+timeout 150 "$src/deploy/lost-team" --scenario "$src/deploy/scenarios/office.yaml" --robots 4 --time-scale 20 \
+  --duration 30min --domain $domain --secure --bin-dir "$bin" --out "$work/run" --no-console \
+  > "$work/out.txt" 2> "$work/err.txt" &
+team=$!
+check "lost-team --secure made an enclave per robot, the monitor and an operator" \
+      "wait_for 30 '[ \$(ls -d $work/run/keys/enclaves/*/ 2>/dev/null | wc -l) -eq 6 ]'"
+check "the keystore's private keys are their owner's alone" \
+      "[ \$(stat -c %a '$work/run/keys/enclaves/ant/key.pem') = 600 ] && [ \$(stat -c %a '$work/run/keys/private/identity_ca.key.pem') = 600 ]"
+check "run.yaml names the keystore" "wait_for 10 \"grep -q 'keystore: $work/run/keys' '$work/run/run.yaml'\""
+
+"$bin/lost-ctl" --run "$work/run" --wait 20s status > "$work/status.txt" 2> "$work/status.err" || true
+cat "$work/status.txt"
+check "lost-ctl --run (the operator enclave) hears the four agents" \
+      "[ \$(grep -cE '^(tanis|bug|fly|ant) ' '$work/status.txt') -eq 4 ]"
+rc=0
+"$bin/lost-ctl" --domain $domain --team lost --profiles "$profiles" --participant-profile "$LOCAL_PROFILE" --wait 5s status \
+  > "$work/intruder.txt" 2>&1 || rc=$?
+check "a lost-ctl without keys hears no agent (exit 1)" "[ $rc -eq 1 ] && grep -q 'no agent matched' '$work/intruder.txt'"
+timeout 10 "$bin/lost-monitor" --domain $domain --team lost --profiles "$profiles" --participant-profile "$LOCAL_PROFILE" \
+  --out "$work/eve" --duration 6s --no-console 2> "$work/eve.log" || true
+check "a lost-monitor without keys logs no crumb, status or trip" \
+      "[ \$(wc -l < '$work/eve/crumbs.csv') -eq 1 ] && [ \$(wc -l < '$work/eve/status.csv') -eq 1 ] && [ \$(wc -l < '$work/eve/trips.csv') -eq 1 ]"
+
+cp -r "$work/run/keys" "$work/spoilt"
+sed -i 's|<topic>lost/event</topic>|<topic>lost/trail</topic>|' "$work/spoilt/enclaves/monitor/permissions.p7s"
+rc=0
+"$bin/lost-monitor" --domain $domain --profiles "$profiles" --participant-profile "$LOCAL_PROFILE" --keystore "$work/spoilt" \
+  --out "$work/spoilt-out" --duration 3s --no-console 2> "$work/spoilt.err" || rc=$?
+check "a tampered grant stops lost-monitor with exit 2, one line naming the file" \
+      "[ $rc -eq 2 ] && [ \$(wc -l < '$work/spoilt.err') -eq 1 ] && grep -q 'enclaves/monitor/permissions.p7s: its signature' '$work/spoilt.err' && [ ! -e '$work/spoilt-out' ]"
+
+rc=0; wait $team || rc=$?
+cat "$work/out.txt"
+logged=$(($(wc -l < "$work/run/monitor/trips.csv") - 1))
+check "the secure team ran to its end (exit $rc) and the monitor logged its trips ($logged, at least 1)" \
+      "[ $rc -eq 0 ] && [ $logged -ge 1 ]"
+[ "$fails" -eq 0 ] || { tail -5 "$work/err.txt" "$work/run/logs/"*.log; }
+echo "secure_team: $fails failed"
+[ "$fails" -eq 0 ]
