@@ -5,6 +5,7 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <memory>
 #include <mutex>
 
@@ -67,6 +68,14 @@ void route_fastdds_log() {
     Log::ClearConsumers();
     Log::RegisterConsumer(std::make_unique<SpdlogConsumer>());
     Log::SetVerbosity(Log::Kind::Error);   // its warnings include every other team's partitions: noise
+    // Fast DDS logs from a thread of its own, which may still be writing at
+    // exit: stop it before spdlog's registry goes. Handlers registered after
+    // a static was made run before it is destroyed, so make the registry first.
+    spdlog::default_logger_raw();
+    std::atexit([] {
+      Log::Flush();
+      Log::KillThread();
+    });
   });
 }
 

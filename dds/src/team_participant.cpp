@@ -123,9 +123,12 @@ TeamParticipant::TeamParticipant(const ParticipantConfig& config, const Endpoint
     if (publisher_ == nullptr || subscriber_ == nullptr) fail("cannot create publisher or subscriber");
     waitset_ = new fdds::WaitSet();
 
-    auto make = [&](const char* name, const std::string& type, bool want_writer, bool want_reader, const char* writer_profile,
-                    const char* reader_profile) {
-      auto* c = new Channel();
+    // Each channel is in its slot before its entities are made: a failure
+    // half-way leaves it to the destructor, like the rest.
+    auto make = [&](Channel*& slot, const char* name, const std::string& type, bool want_writer, bool want_reader,
+                    const char* writer_profile, const char* reader_profile) {
+      slot = new Channel();
+      Channel* c = slot;
       c->topic = participant_->create_topic(name, type, fdds::TOPIC_QOS_DEFAULT);
       if (c->topic == nullptr) fail(std::string("cannot create topic ") + name);
       if (want_writer) {
@@ -138,14 +141,13 @@ TeamParticipant::TeamParticipant(const ParticipantConfig& config, const Endpoint
         c->reader->get_statuscondition().set_enabled_statuses(fdds::StatusMask::data_available());
         waitset_->attach_condition(c->reader->get_statuscondition());
       }
-      return c;
     };
-    trail_ = make("lost/trail", trail_type, endpoints.trail_writer, endpoints.trail_reader, "lost_trail_writer", "lost_trail_reader");
-    trip_ = make("lost/trip", trip_type, endpoints.trip_writer, endpoints.trip_reader, "lost_trip_writer", "lost_trip_reader");
-    status_ = make("lost/status", status_type, endpoints.status_writer, endpoints.status_reader, "lost_status_writer",
-                   "lost_status_reader");
-    event_ = make("lost/event", event_type, endpoints.event_writer, endpoints.event_reader, "lost_event_writer",
-                  "lost_event_reader");
+    make(trail_, "lost/trail", trail_type, endpoints.trail_writer, endpoints.trail_reader, "lost_trail_writer", "lost_trail_reader");
+    make(trip_, "lost/trip", trip_type, endpoints.trip_writer, endpoints.trip_reader, "lost_trip_writer", "lost_trip_reader");
+    make(status_, "lost/status", status_type, endpoints.status_writer, endpoints.status_reader, "lost_status_writer",
+         "lost_status_reader");
+    make(event_, "lost/event", event_type, endpoints.event_writer, endpoints.event_reader, "lost_event_writer",
+         "lost_event_reader");
   } catch (...) {
     this->~TeamParticipant();
     throw;
