@@ -5,7 +5,7 @@
 
 #include <cmath>
 #include <map>
-#include <regex>
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -22,35 +22,51 @@ struct Label {
   int size;
 };
 
-double attribute(const std::string& tag, const char* name, double otherwise = 0.0) {
-  const std::regex re(std::string(" ") + name + "=\"([-0-9.]+)\"");
-  std::smatch m;
-  return std::regex_search(tag, m, re) ? std::stod(m[1]) : otherwise;
-}
+// An attribute's value in a tag, as text; empty when it has none.
 std::string word(const std::string& tag, const char* name) {
-  const std::regex re(std::string(" ") + name + "=\"([^\"]*)\"");
-  std::smatch m;
-  return std::regex_search(tag, m, re) ? std::string(m[1]) : std::string();
+  const std::string key = std::string(" ") + name + "=\"";
+  const auto at = tag.find(key);
+  if (at == std::string::npos) return "";
+  const auto from = at + key.size();
+  return tag.substr(from, tag.find('"', from) - from);
+}
+double attribute(const std::string& tag, const char* name, double otherwise = 0.0) {
+  const std::string w = word(tag, name);
+  return w.empty() ? otherwise : std::stod(w);
 }
 
-// Every <text> of an SVG, with where and how it is drawn.
+// Every <text> of an SVG, with where and how it is drawn (no std::regex:
+// GCC 12 warns inside it under the sanitizers).
 std::vector<Label> labels(const std::string& svg) {
   std::vector<Label> out;
-  const std::regex re("<text([^>]*)>([^<]*)</text>");
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), re); it != std::sregex_iterator(); ++it) {
-    const std::string tag = (*it)[1];
+  for (std::size_t at = svg.find("<text "); at != std::string::npos; at = svg.find("<text ", at + 1)) {
+    const auto open_end = svg.find('>', at);
+    const auto close = svg.find("</text>", open_end);
+    const std::string tag = svg.substr(at + 5, open_end - at - 5);
     if (tag.find("rotate(") != std::string::npos) continue;   // the drift figure's vertical axis title
-    out.push_back(Label{attribute(tag, "x"), attribute(tag, "y"), word(tag, "text-anchor"), word(tag, "fill"), (*it)[2],
-                        static_cast<int>(attribute(tag, "font-size", 12))});
+    out.push_back(Label{attribute(tag, "x"), attribute(tag, "y"), word(tag, "text-anchor"), word(tag, "fill"),
+                        svg.substr(open_end + 1, close - open_end - 1), static_cast<int>(attribute(tag, "font-size", 12))});
   }
   return out;
+}
+
+// The x of every crumb dot (r="1") of one colour.
+std::vector<double> dots_x(const std::string& svg, const std::string& colour) {
+  std::vector<double> xs;
+  const std::string tail = "\" r=\"1\" fill=\"" + colour + "\"";
+  for (std::size_t at = svg.find("<circle "); at != std::string::npos; at = svg.find("<circle ", at + 1)) {
+    const std::string tag = svg.substr(at, svg.find('>', at) - at);
+    if (tag.find(tail) != std::string::npos) xs.push_back(attribute(tag, "cx"));
+  }
+  return xs;
 }
 
 // Each label's box, at an average glyph of 0.6 em (as the figures lay out),
 // lies on the canvas.
 void expect_all_labels_on_canvas(const std::string& svg, const char* figure) {
-  const double width = attribute(svg.substr(svg.find("<svg")), "width");
-  const double height = attribute(svg.substr(svg.find("<svg")), "height");
+  const std::string head = svg.substr(svg.find("<svg"), svg.find('>', svg.find("<svg")) - svg.find("<svg"));
+  const double width = attribute(head, "width");
+  const double height = attribute(head, "height");
   ASSERT_GT(width, 0) << figure;
   for (const auto& l : labels(svg)) {
     const double w = 0.6 * l.size * static_cast<double>(l.content.size());
@@ -147,13 +163,8 @@ TEST(Figures, TrailPanelsShareOneScaleWithABar) {
   for (const auto& b : bars) EXPECT_EQ(b, bars.front());
   // ant's 40 m trail spans four times the width of bug's 10 m one.
   const auto spread = [&](const std::string& colour) {
-    double lo = 1e9, hi = -1e9;
-    const std::regex dot("<circle cx=\"([-0-9.]+)\" cy=\"[-0-9.]+\" r=\"1\" fill=\"" + colour + "\"");
-    for (auto it = std::sregex_iterator(svg.begin(), svg.end(), dot); it != std::sregex_iterator(); ++it) {
-      lo = std::min(lo, std::stod((*it)[1]));
-      hi = std::max(hi, std::stod((*it)[1]));
-    }
-    return hi - lo;
+    const auto xs = dots_x(svg, colour);
+    return xs.empty() ? 0.0 : *std::max_element(xs.begin(), xs.end()) - *std::min_element(xs.begin(), xs.end());
   };
   EXPECT_NEAR(spread(scene.palette.colour("ant")) / spread(scene.palette.colour("bug")), 4.0, 0.05);
   EXPECT_NE(svg.find("the frame's origin"), std::string::npos) << "the origin marker is explained";
