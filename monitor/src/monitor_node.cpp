@@ -103,14 +103,7 @@ void MonitorNode::take_all(double wall_s) {
     }
     view_.on_status(status, wall_s);
     const auto& move = view_.robots().at(status.robot).outside_move;
-    if (move && move->wall_s == wall_s) {
-      if (move->moved_m && *move->moved_m < 0.05)
-        spdlog::info("{}: took {} as an outside Event; its Place stays", status.robot, move->event);
-      else if (move->moved_m)
-        spdlog::info("{}: its Place {} moved {:.1f} m by an outside Event", status.robot, move->event, *move->moved_m);
-      else
-        spdlog::info("{}: its Place {} was set by an outside Event", status.robot, move->event);
-    }
+    if (move && move->wall_s == wall_s) spdlog::info("{}: {}", status.robot, describe(*move));
   }
   msg::TrailMsg trail_msg;
   while (dds_->take(trail_msg)) {

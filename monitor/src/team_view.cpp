@@ -111,6 +111,12 @@ std::string wrap(const std::vector<std::string>& parts, const std::string& sep, 
 }
 }  // namespace
 
+std::string describe(const OutsideMove& m) {
+  if (!m.moved_m) return "its Place " + m.event + " was set by an outside Event";
+  if (*m.moved_m < 0.05) return "took " + m.event + " as an outside Event; its Place stays";
+  return "its Place " + m.event + " moved " + fmt("%.1f", *m.moved_m) + " m by an outside Event";
+}
+
 std::string render_console(const TeamView& view, double wall_now_s, const ConsoleOptions& options) {
   const auto stats = view.stats();
   std::size_t online = 0;
@@ -160,11 +166,7 @@ std::string render_console(const TeamView& view, double wall_now_s, const Consol
     cols[10].cells.push_back({r.status ? fmt("%.0f", r.status->stamp_s - r.status->last_event_s) : "-"});
     if (r.outside_move && wall_now_s - r.outside_move->wall_s <= options.note_for_s) {
       const auto& m = *r.outside_move;
-      const std::string what = !m.moved_m        ? "its Place " + m.event + " was set by an outside Event"
-                               : *m.moved_m < 0.05 ? "took " + m.event + " as an outside Event; its Place stays"
-                                                   : "its Place " + m.event + " moved " + fmt("%.1f", *m.moved_m) +
-                                                         " m by an outside Event";
-      notes.push_back(name + ": " + what + ", " + fmt("%.0f", wall_now_s - m.wall_s) + " s ago");
+      notes.push_back(name + ": " + describe(m) + ", " + fmt("%.0f", wall_now_s - m.wall_s) + " s ago");
     }
   }
   // Drop the least needed columns until the table fits the terminal.

@@ -21,6 +21,10 @@ struct OutsideMove {
   double wall_s = 0.0;             // when the monitor saw it
 };
 
+// "its Place home moved 3.2 m by an outside Event" (or was set by one, or
+// stays where it was): the console's note and the monitor's log line.
+std::string describe(const OutsideMove& move);
+
 struct RobotView {
   std::optional<core::report::StatusRow> status;   // the latest
   double status_wall_s = -std::numeric_limits<double>::infinity();
