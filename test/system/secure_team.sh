@@ -28,10 +28,13 @@ check "the keystore's private keys are their owner's alone" \
       "[ \$(stat -c %a '$work/run/keys/enclaves/ant/key.pem') = 600 ] && [ \$(stat -c %a '$work/run/keys/private/identity_ca.key.pem') = 600 ]"
 check "run.yaml names the keystore" "wait_for 10 \"grep -q 'keystore: $work/run/keys' '$work/run/run.yaml'\""
 
-"$bin/lost-ctl" --run "$work/run" --wait 20s status > "$work/status.txt" 2> "$work/status.err" || true
+# Late joiners (office: ant at 90 s of robot time) and each one's handshake take a while: ask again until all four answer.
+ctl_hears_four() {
+  "$bin/lost-ctl" --run "$work/run" --wait 20s status > "$work/status.txt" 2> "$work/status.err" || true
+  [ "$(grep -cE '^(tanis|bug|fly|ant) ' "$work/status.txt")" -eq 4 ]
+}
+check "lost-ctl --run (the operator enclave) hears the four agents (within 5 tries)" "wait_for 5 ctl_hears_four"
 cat "$work/status.txt"
-check "lost-ctl --run (the operator enclave) hears the four agents" \
-      "[ \$(grep -cE '^(tanis|bug|fly|ant) ' '$work/status.txt') -eq 4 ]"
 rc=0
 "$bin/lost-ctl" --domain $domain --team lost --profiles "$profiles" --participant-profile "$LOCAL_PROFILE" --wait 5s status \
   > "$work/intruder.txt" 2>&1 || rc=$?
@@ -54,6 +57,6 @@ cat "$work/out.txt"
 logged=$(($(wc -l < "$work/run/monitor/trips.csv") - 1))
 check "the secure team ran to its end (exit $rc) and the monitor logged its trips ($logged, at least 1)" \
       "[ $rc -eq 0 ] && [ $logged -ge 1 ]"
-[ "$fails" -eq 0 ] || { tail -5 "$work/err.txt" "$work/run/logs/"*.log; }
+[ "$fails" -eq 0 ] || { tail -n 5 "$work/err.txt" "$work/run/logs/"*.log; }
 echo "secure_team: $fails failed"
 [ "$fails" -eq 0 ]
