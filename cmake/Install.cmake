@@ -3,7 +3,9 @@
 #   /usr/lib/systemd/system       lost-agent@.service, lost-monitor.service
 #   /usr/share/lost/dds           profiles.xml (the units point FASTRTPS_DEFAULT_PROFILES_FILE here)
 #   /usr/share/lost/{maps,scenarios}
-#   /usr/share/doc/lost           README.md, docs/*.md, examples/ (an agent config, /etc/default/lost-monitor, ros2/: ROS 2 robots)
+#   /usr/share/doc/lost           README.md, docs/*.md, examples/ (an agent config, /etc/default/lost-monitor, ros2/: ROS 2 robots,
+#                                 systemd/: the units' DDS Security drop-ins)
+#   /etc/lost/keys                the keystore's enclaves for this host (made 0700, user lost, by postinst)
 #   /etc/lost/agents              one NAME.yaml per robot of this host (empty: enable nothing)
 #   /etc/default/lost-monitor     lost-monitor.service's options (a conffile)
 #   /usr/share/doc/lost/copyright the Debian copyright file (Apache-2.0)
@@ -28,6 +30,8 @@ install(FILES deploy/examples/lost-monitor.default DESTINATION ${CMAKE_INSTALL_F
 install(FILES deploy/examples/agent.yaml deploy/examples/lost-monitor.default DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
 install(FILES deploy/examples/ros2/turtlebot4-jazzy.yaml deploy/examples/ros2/turtlebot3-humble.yaml
               deploy/examples/ros2/gazebo-diff-drive.yaml DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples/ros2)
+install(FILES deploy/systemd/secure/lost-agent-keystore.conf deploy/systemd/secure/lost-monitor-keystore.conf
+        DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples/systemd)
 install(DIRECTORY DESTINATION ${CMAKE_INSTALL_FULL_SYSCONFDIR}/lost/agents)
 
 # CPack: a .deb that depends on Debian's runtime packages (dpkg-shlibdeps

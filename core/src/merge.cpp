@@ -28,6 +28,7 @@ std::string_view to_string(Reject r) {
     case Reject::implausible_scale: return "implausible_scale";
     case Reject::too_few_common_places: return "too_few_common_places";
     case Reject::throttled: return "throttled";
+    case Reject::forged_sender: return "forged_sender";
     case Reject::count_: break;
   }
   return "unknown";

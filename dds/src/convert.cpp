@@ -83,7 +83,7 @@ core::report::StatusRow from_msg(const msg::AgentStatus& m) {
 }
 
 
-msg::AgentStatus status_msg(const core::Agent& agent, double now, std::uint64_t throttled) {
+msg::AgentStatus status_msg(const core::Agent& agent, double now, const core::RejectCounts& at_edge) {
   msg::AgentStatus s;
   const auto& ev = agent.events();
   s.robot(agent.name());
@@ -106,8 +106,7 @@ msg::AgentStatus status_msg(const core::Agent& agent, double now, std::uint64_t 
   s.trails_merged(static_cast<std::uint32_t>(c.trails_merged));
   s.trail_crumbs(static_cast<std::uint32_t>(agent.trail().crumb_count()));
   for (std::size_t k = 0; k < c.rejected.size(); ++k) {
-    std::uint64_t count = c.rejected[k];
-    if (static_cast<core::Reject>(k) == core::Reject::throttled) count += throttled;
+    const std::uint64_t count = c.rejected[k] + at_edge[k];
     if (count == 0) continue;
     msg::RejectCount r;
     r.reason(std::string(core::to_string(static_cast<core::Reject>(k))));

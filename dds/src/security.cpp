@@ -24,6 +24,7 @@ using StorePtr = std::unique_ptr<X509_STORE, Deleter<X509_STORE, X509_STORE_free
 using StoreCtxPtr = std::unique_ptr<X509_STORE_CTX, Deleter<X509_STORE_CTX, X509_STORE_CTX_free>>;
 using Pkcs7Ptr = std::unique_ptr<PKCS7, Deleter<PKCS7, PKCS7_free>>;
 using KeyPtr = std::unique_ptr<EVP_PKEY, Deleter<EVP_PKEY, EVP_PKEY_free>>;
+using CrlPtr = std::unique_ptr<X509_CRL, Deleter<X509_CRL, X509_CRL_free>>;
 
 X509Ptr read_cert(const std::filesystem::path& file) {
   BioPtr bio(BIO_new_file(file.c_str(), "r"));
@@ -100,9 +101,30 @@ std::optional<std::string> check_enclave(const std::filesystem::path& dir) {
     if (!key) return (dir / "key.pem").string() + ": not a PEM private key";
     if (X509_check_private_key(cert.get(), key.get()) != 1) return (dir / "key.pem").string() + ": not the key of cert.pem";
   }
+  if (std::filesystem::exists(dir / kEnclaveCrl)) {
+    BioPtr bio(BIO_new_file((dir / kEnclaveCrl).c_str(), "r"));
+    CrlPtr crl(bio ? PEM_read_bio_X509_CRL(bio.get(), nullptr, nullptr, nullptr) : nullptr);
+    if (!crl) return (dir / kEnclaveCrl).string() + ": not a PEM certificate revocation list";
+    KeyPtr ca_key(X509_get_pubkey(identity_ca.get()));
+    if (X509_CRL_verify(crl.get(), ca_key.get()) != 1)
+      return (dir / kEnclaveCrl).string() + ": not signed by the identity CA (identity_ca.cert.pem)";
+    if (const ASN1_TIME* next = X509_CRL_get0_nextUpdate(crl.get()); next && X509_cmp_current_time(next) <= 0)
+      return (dir / kEnclaveCrl).string() + ": out of date (its next update has passed; lost-keys revoke writes a new one)";
+    X509_REVOKED* entry = nullptr;
+    if (X509_CRL_get0_by_cert(crl.get(), &entry, cert.get()) == 1)
+      return (dir / "cert.pem").string() + ": revoked (" + kEnclaveCrl + ")";
+  }
   for (const char* doc : {"governance.p7s", "permissions.p7s"})
     if (auto why = check_signed(dir / doc, permissions_ca.get())) return (dir / doc).string() + ": " + *why;
   return std::nullopt;
+}
+
+std::string enclave_identity(const std::filesystem::path& dir) {
+  X509Ptr cert = read_cert(dir / "cert.pem");
+  if (!cert) return {};
+  char cn[64] = {};
+  const int n = X509_NAME_get_text_by_NID(X509_get_subject_name(cert.get()), NID_commonName, cn, sizeof cn);
+  return n > 0 ? std::string(cn, static_cast<std::size_t>(n)) : std::string();
 }
 
 void secure_participant(eprosima::fastdds::dds::DomainParticipantQos& qos, const std::filesystem::path& dir) {
@@ -116,6 +138,8 @@ void secure_participant(eprosima::fastdds::dds::DomainParticipantQos& qos, const
   props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca", uri("permissions_ca.cert.pem"));
   props.emplace_back("dds.sec.access.builtin.Access-Permissions.governance", uri("governance.p7s"));
   props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions", uri("permissions.p7s"));
+  if (std::filesystem::exists(dir / kEnclaveCrl))
+    props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_crl", uri(kEnclaveCrl));
   props.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
 }
 

@@ -3,9 +3,11 @@
 #include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
+#include <openssl/sha.h>
 
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -15,9 +17,12 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <map>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 
+#include "lost/core/events.hpp"
 #include "lost/dds/interfaces.hpp"
 #include "lost/dds/profiles.hpp"
 #include "lost/dds/security.hpp"
@@ -36,17 +41,51 @@ struct TeamParticipant::Channel {
   fdds::DataReader* reader = nullptr;
 };
 
+std::string member_tag(const std::string& team, const std::string& name) {
+  const std::string text = team + "/" + name;
+  unsigned char digest[SHA256_DIGEST_LENGTH];
+  SHA256(reinterpret_cast<const unsigned char*>(text.data()), text.size(), digest);
+  static const char* hex = "0123456789abcdef";
+  std::string tag;
+  for (int i = 0; i < 8; ++i) tag += {hex[digest[i] >> 4], hex[digest[i] & 15]};
+  return tag;
+}
+
+// Each remote writer's TAG, from the partition TEAM/TAG that discovery
+// announces. Discovery calls it (its own thread) before it matches the writer
+// to a reader, so a sample's writer is always known when the sample is taken.
+class TeamParticipant::WriterTags : public fdds::DomainParticipantListener {
+ public:
+  explicit WriterTags(std::string team) : prefix_(std::move(team) + "/") {}
+  void on_publisher_discovery(fdds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) override {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (info.status == rtps::WriterDiscoveryInfo::REMOVED_WRITER) {
+      names_.erase(info.info.guid());
+      return;
+    }
+    std::string name;   // one partition TEAM/TAG, or none of ours
+    for (const auto& p : info.info.m_qos.m_partition.getNames())
+      if (p.size() > prefix_.size() && p.compare(0, prefix_.size(), prefix_) == 0) {
+        if (!name.empty()) return names_.erase(info.info.guid()), void();   // two names: none
+        name = p.substr(prefix_.size());
+      }
+    if (name.empty() || !core::is_plain_name(name)) names_.erase(info.info.guid());
+    else names_[info.info.guid()] = name;
+  }
+  std::string tag_of(const rtps::GUID_t& writer) const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = names_.find(writer);
+    return it == names_.end() ? std::string() : it->second;
+  }
+
+ private:
+  const std::string prefix_;
+  mutable std::mutex mutex_;
+  std::map<rtps::GUID_t, std::string> names_;
+};
+
 namespace {
 [[noreturn]] void fail(const std::string& what) { throw std::runtime_error("DDS: " + what); }
-
-template <class T>
-bool take_one(fdds::DataReader* reader, T& out) {
-  if (reader == nullptr) return false;
-  fdds::SampleInfo info;
-  while (reader->take_next_sample(&out, &info) == ReturnCode::RETCODE_OK)
-    if (info.valid_data) return true;   // skip disposal and unregistration notices
-  return false;
-}
 // Client of server 0 (the GUID prefix `fastdds discovery -i 0` takes) at "IPV4:PORT".
 void use_discovery_server(fdds::DomainParticipantQos& pqos, const std::string& address) {
   const auto colon = address.rfind(':');
@@ -84,6 +123,10 @@ void use_interfaces(fdds::DomainParticipantQos& pqos, const std::vector<std::str
 
 TeamParticipant::TeamParticipant(const ParticipantConfig& config, const Endpoints& endpoints) {
   route_fastdds_log();
+  if (!core::is_plain_name(config.team))
+    throw ConfigError("team '" + config.team + "': 1 to 32 letters, digits, '_', '-' or '.'");
+  if (!core::is_plain_name(config.name))
+    throw ConfigError("participant name '" + config.name + "': 1 to 32 letters, digits, '_', '-' or '.'");
   if (auto why = check_profiles(config.profiles_file, config.participant_profile)) throw ConfigError(*why);
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   if (!config.profiles_file.empty() && factory->load_XML_profiles_file(config.profiles_file) != ReturnCode::RETCODE_OK)
@@ -92,14 +135,21 @@ TeamParticipant::TeamParticipant(const ParticipantConfig& config, const Endpoint
   if (factory->get_participant_qos_from_profile(config.participant_profile, pqos) != ReturnCode::RETCODE_OK)
     throw ConfigError("no participant profile '" + config.participant_profile + "'" +
                       (config.profiles_file.empty() ? " (no profiles file given: FASTRTPS_DEFAULT_PROFILES_FILE or --profiles)" : ""));
-  pqos.name(config.name);
+  pqos.name(config.security_enclave.empty() ? config.name : member_tag(config.team, config.name));
   if (!config.discovery_server.empty()) use_discovery_server(pqos, config.discovery_server);
   if (!config.interfaces.empty()) use_interfaces(pqos, config.interfaces);
   if (!config.security_enclave.empty()) {
     if (auto why = check_enclave(config.security_enclave)) throw ConfigError(*why);
+    const bool writes = endpoints.trail_writer || endpoints.trip_writer || endpoints.status_writer || endpoints.event_writer;
+    if (writes && enclave_identity(config.security_enclave) != member_tag(config.team, config.name))
+      throw ConfigError((config.security_enclave / "cert.pem").string() + ": not the identity of " + config.name +
+                        " on team " + config.team + " (lost-keys add KEYSTORE " + config.name + " makes it)");
     secure_participant(pqos, config.security_enclave);
   }
-  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(config.domain), pqos);
+  team_ = config.team;
+  writer_tags_ = std::make_unique<WriterTags>(config.team);
+  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(config.domain), pqos, writer_tags_.get(),
+                                             fdds::StatusMask::none());   // discovery only: the readers' data stays theirs
   if (participant_ == nullptr) fail("cannot create a participant on domain " + std::to_string(config.domain));
 
   try {
@@ -113,11 +163,11 @@ TeamParticipant::TeamParticipant(const ParticipantConfig& config, const Endpoint
     const auto status_type = register_type(new msg::AgentStatusPubSubType());
     const auto event_type = register_type(new msg::TaskEventPubSubType());
 
-    // The team is the partition: teams on one network stay apart.
+    // Write as TEAM/NAME, read all of TEAM/*: see the header.
     fdds::PublisherQos pub_qos = fdds::PUBLISHER_QOS_DEFAULT;
-    pub_qos.partition().push_back(config.team.c_str());
+    pub_qos.partition().push_back((config.team + "/" + member_tag(config.team, config.name)).c_str());
     fdds::SubscriberQos sub_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
-    sub_qos.partition().push_back(config.team.c_str());
+    sub_qos.partition().push_back((config.team + "/*").c_str());
     publisher_ = participant_->create_publisher(pub_qos);
     subscriber_ = participant_->create_subscriber(sub_qos);
     if (publisher_ == nullptr || subscriber_ == nullptr) fail("cannot create publisher or subscriber");
@@ -149,12 +199,14 @@ TeamParticipant::TeamParticipant(const ParticipantConfig& config, const Endpoint
     make(event_, "lost/event", event_type, endpoints.event_writer, endpoints.event_reader, "lost_event_writer",
          "lost_event_reader");
   } catch (...) {
-    this->~TeamParticipant();
+    release();
     throw;
   }
 }
 
-TeamParticipant::~TeamParticipant() {
+TeamParticipant::~TeamParticipant() { release(); }
+
+void TeamParticipant::release() {
   for (Channel** c : {&trail_, &trip_, &status_, &event_}) {
     if (*c == nullptr) continue;
     if ((*c)->reader) {
@@ -198,10 +250,22 @@ bool TeamParticipant::wait(std::chrono::milliseconds timeout) {
   return waitset_->wait(active, eprosima::fastrtps::Duration_t(seconds, nanos)) == ReturnCode::RETCODE_OK;
 }
 
-bool TeamParticipant::take(msg::TrailMsg& out) { return take_one(trail_->reader, out); }
-bool TeamParticipant::take(msg::TripEvent& out) { return take_one(trip_->reader, out); }
-bool TeamParticipant::take(msg::AgentStatus& out) { return take_one(status_->reader, out); }
-bool TeamParticipant::take(msg::TaskEvent& out) { return take_one(event_->reader, out); }
+template <class T>
+bool TeamParticipant::take_from(Channel* channel, T& out, bool* by_its_robot) {
+  if (channel->reader == nullptr) return false;
+  fdds::SampleInfo info;
+  while (channel->reader->take_next_sample(&out, &info) == ReturnCode::RETCODE_OK) {
+    if (!info.valid_data) continue;   // skip disposal and unregistration notices
+    if (by_its_robot)
+      *by_its_robot = writer_tags_->tag_of(info.sample_identity.writer_guid()) == member_tag(team_, out.robot().to_string());
+    return true;
+  }
+  return false;
+}
+bool TeamParticipant::take(msg::TrailMsg& out, bool* by_its_robot) { return take_from(trail_, out, by_its_robot); }
+bool TeamParticipant::take(msg::TripEvent& out, bool* by_its_robot) { return take_from(trip_, out, by_its_robot); }
+bool TeamParticipant::take(msg::AgentStatus& out, bool* by_its_robot) { return take_from(status_, out, by_its_robot); }
+bool TeamParticipant::take(msg::TaskEvent& out) { return take_from(event_, out, nullptr); }
 
 int TeamParticipant::matched_trail_readers() const {
   if (!trail_->writer) return 0;

@@ -41,11 +41,12 @@ std::map<std::string, lost::core::report::StatusRow> hear_statuses(
   std::map<std::string, lost::core::report::StatusRow> latest;
   const auto deadline = Clock::now() + std::chrono::duration<double>(wait_s);
   lost::msg::AgentStatus m;
+  bool by_its_robot = false;
   while (Clock::now() < deadline && !enough(latest)) {
     p.wait(std::chrono::milliseconds(50));
-    while (p.take(m)) {
+    while (p.take(m, &by_its_robot)) {
       auto row = lost::dds::from_msg(m);
-      if (!lost::core::is_plain_name(row.robot)) continue;
+      if (!lost::core::is_plain_name(row.robot) || !by_its_robot) continue;   // not the member that wrote it
       latest[row.robot] = std::move(row);
     }
   }
@@ -148,11 +149,12 @@ int main(int argc, char** argv) {
   CLI::App app{"lost-ctl: operator tool for a LOST team"};
   app.require_subcommand(1);
   lost::dds::ParticipantConfig pc;
-  pc.name = "lost-ctl";
+  pc.name = "lost-ctl";   // what it publishes Events as, without security
   std::string wait = "10s";
   bool force = false;
   app.add_option("--domain", pc.domain, "DDS domain id")->check(CLI::Range(0, 232))->capture_default_str();
-  app.add_option("--team", pc.team, "the team (DDS partition)")->capture_default_str();
+  app.add_option("--team", pc.team, "the team (DDS partitions TEAM/*)")->capture_default_str()->check(
+      lost::common::validator_from(lost::core::is_plain_name, "a team name"));
   app.add_option("--profiles", pc.profiles_file,
                  "Fast DDS XML profiles (default: FASTRTPS_DEFAULT_PROFILES_FILE, else the installed or build tree's)");
   app.add_option("--discovery-server", pc.discovery_server, "IPV4:PORT of a Fast DDS discovery server");
@@ -185,6 +187,7 @@ int main(int argc, char** argv) {
   if (!run.empty())
     if (auto why = lost::dds::read_run_folder(run, pc)) return fail("--run: " + *why);
   pc.security_enclave = lost::dds::security_enclave_of(keystore, enclave, pc.security_enclave);
+  if (!pc.security_enclave.empty()) pc.name = pc.security_enclave.filename().string();   // it publishes as its identity
   pc.profiles_file = lost::dds::find_profiles(pc.profiles_file);
   const auto wait_s = lost::core::parse_duration(wait);
   if (!wait_s) return fail("--wait: " + wait_s.error().message);

@@ -62,7 +62,8 @@ int main(int argc, char** argv) {
   std::string scenario, log_level = "info", out = config.out_dir.string(), profiles;
   bool console_on = false, console_off = false;
   app.add_option("--domain", config.domain, "DDS domain id")->check(CLI::Range(0, 232))->capture_default_str();
-  app.add_option("--team", config.team, "the team (DDS partition)")->capture_default_str();
+  app.add_option("--team", config.team, "the team (DDS partitions TEAM/*)")->capture_default_str()->check(
+      lost::common::validator_from(lost::core::is_plain_name, "a team name"));
   app.add_option("--scenario", scenario, "scenario YAML: the task's Events and the map, for the efficiency");
   app.add_option("--out", out, "log folder")->capture_default_str();
   auto* on = app.add_flag("--console", console_on, "draw the console even when stdout is not a terminal (one line per update)");
@@ -73,8 +74,13 @@ int main(int argc, char** argv) {
                  "Fast DDS XML profiles (default: FASTRTPS_DEFAULT_PROFILES_FILE, else the installed or build tree's)");
   std::string keystore, enclave = "monitor";
   app.add_option("--keystore", keystore, "DDS Security: a lost-keys keystore (deploy/lost-keys)")->check(CLI::ExistingDirectory);
-  app.add_option("--enclave", enclave, "its enclave for this tool")->capture_default_str()->check(
+  auto* enclave_opt = app.add_option("--enclave", enclave, "its enclave for this tool")->capture_default_str()->check(
       lost::common::validator_from(lost::core::is_plain_name, "an enclave name"));
+  std::string enclave_dir;
+  app.add_option("--enclave-dir", enclave_dir,
+                 "DDS Security from this folder of enclave files (systemd's %d with LoadCredential=)")
+      ->excludes(enclave_opt)
+      ->excludes("--keystore");
   std::string run;
   auto* run_opt = app.add_option("--run", run, "attach to a lost-team run by its --out folder (its run.yaml: domain, team, profiles)")
                       ->check(CLI::ExistingDirectory);
@@ -144,7 +150,8 @@ int main(int argc, char** argv) {
     config.participant_profile = pc.participant_profile;
     config.discovery_server = pc.discovery_server;
   }
-  config.security_enclave = lost::dds::security_enclave_of(keystore, enclave, pc.security_enclave);
+  config.security_enclave =
+      enclave_dir.empty() ? lost::dds::security_enclave_of(keystore, enclave, pc.security_enclave) : std::filesystem::path(enclave_dir);
   config.profiles = lost::dds::find_profiles(profiles);
   const bool tty = ::isatty(STDOUT_FILENO) != 0;
   config.console = console_off                 ? lost::monitor::ConsoleMode::off

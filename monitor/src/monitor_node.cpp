@@ -62,11 +62,17 @@ void MonitorNode::reject(const std::string& robot, const std::string& what) {
 }
 
 void MonitorNode::take_all(double wall_s) {
+  // A sample's robot must be the member that wrote it (dds/team_participant.hpp).
+  bool by_its_robot = false;
   msg::TripEvent trip_msg;
-  while (dds_->take(trip_msg)) {
+  while (dds_->take(trip_msg, &by_its_robot)) {
     const auto trip = dds::from_msg(trip_msg);
     if (const auto bad = check_trip(trip)) {
       reject(trip.robot, "trip/" + std::string(to_string(*bad)));
+      continue;
+    }
+    if (!by_its_robot) {
+      reject("", "trip/forged_sender");
       continue;
     }
     switch (trips_.append(trip)) {
@@ -85,10 +91,14 @@ void MonitorNode::take_all(double wall_s) {
     }
   }
   msg::AgentStatus status_msg;
-  while (dds_->take(status_msg)) {
+  while (dds_->take(status_msg, &by_its_robot)) {
     const auto status = dds::from_msg(status_msg);
     if (const auto bad = check_status(status, core::TrailLimits{})) {
       reject(status.robot, "status/" + std::string(to_string(*bad)));
+      continue;
+    }
+    if (!by_its_robot) {
+      reject("", "status/forged_sender");
       continue;
     }
     ++counters_.statuses;
@@ -106,7 +116,7 @@ void MonitorNode::take_all(double wall_s) {
     if (move && move->wall_s == wall_s) spdlog::info("{}: {}", status.robot, describe(*move));
   }
   msg::TrailMsg trail_msg;
-  while (dds_->take(trail_msg)) {
+  while (dds_->take(trail_msg, &by_its_robot)) {
     const auto packet = dds::from_msg(trail_msg);
     if (config_.events.empty())   // no task given: learn the team's Events, plain names only
       for (const auto& p : packet.places)
@@ -114,6 +124,10 @@ void MonitorNode::take_all(double wall_s) {
     const auto checked = core::check_packet(packet, events_, core::TrailLimits{});
     if (!checked || !core::is_plain_name(packet.robot)) {
       reject(packet.robot, "trail/" + std::string(checked ? "bad_sender" : core::to_string(checked.error().code)));
+      continue;
+    }
+    if (!by_its_robot) {
+      reject("", "trail/forged_sender");
       continue;
     }
     for (const auto& c : packet.crumbs) {

@@ -172,13 +172,15 @@ core::Expected<AgentFileConfig, sim::FileError> load_agent_config(const std::fil
   if (overrides.domain) c.domain = *overrides.domain;
   if (overrides.log_level) c.log_level = *overrides.log_level;
   if (!core::is_plain_name(c.name)) return fail("name", "required: 1 to 32 letters, digits, '_', '-' or '.'");
-  if (c.team.empty() || c.team.size() > 64) return fail("team", "must be 1 to 64 characters");
+  if (!core::is_plain_name(c.team)) return fail("team", "1 to 32 letters, digits, '_', '-' or '.'");
   if (c.domain < 0 || c.domain > 232) return fail("domain", "must be in [0, 232]");
   if (c.robot.empty()) c.robot = c.name;
-  if (!security_keystore.empty()) {   // after --name: the enclave follows the robot
+  if (overrides.enclave_dir) c.security_enclave = *overrides.enclave_dir;
+  else if (!security_keystore.empty())   // after --name: the enclave follows the robot
     c.security_enclave = dds::enclave_dir(security_keystore, security_enclave_name.empty() ? c.name : security_enclave_name);
-    if (auto why = dds::check_enclave(c.security_enclave)) return fail("dds.security", *why);
-  }
+  if (!c.security_enclave.empty())
+    if (auto why = dds::check_enclave(c.security_enclave))
+      return fail(overrides.enclave_dir ? "--enclave-dir" : "dds.security", *why);
   return c;
 }
 

@@ -123,10 +123,15 @@ void AgentNode::stop() {
 void AgentNode::read_network() {
   msg::TrailMsg trail;
   msg::TaskEvent event;
+  bool by_its_robot = false;
   while (running_) {
     dds_->wait(std::chrono::milliseconds(100));
-    while (dds_->take(trail)) {
+    while (dds_->take(trail, &by_its_robot)) {
       core::TrailPacket packet = dds::from_msg(trail);
+      if (!by_its_robot) {   // a member writing as another (or an unknown writer)
+        ++forged_;
+        continue;
+      }
       if (packet.robot == config_.name) continue;   // own echo: its crumbs are already in the Trail
       if (!throttle_.admit(packet.robot, robot_time())) {
         ++throttled_;
@@ -140,7 +145,10 @@ void AgentNode::read_network() {
 }
 
 void AgentNode::publish_status(double now) {
-  msg::AgentStatus status = dds::status_msg(*agent_, now, throttled_);
+  core::RejectCounts at_edge{};
+  at_edge[static_cast<std::size_t>(core::Reject::throttled)] = throttled_;
+  at_edge[static_cast<std::size_t>(core::Reject::forged_sender)] = forged_;
+  msg::AgentStatus status = dds::status_msg(*agent_, now, at_edge);
   const drivers::BodyHealth health = driver_->health();
   if (!health.stop_reason.empty()) status.state("safety_stop");
   status.start_time(std::min(started_, now));

@@ -1,5 +1,5 @@
 // lost-agent: one robot as a process.
-//   lost-agent --config FILE [--name NAME] [--domain N] [--log-level LEVEL]
+//   lost-agent --config FILE [--name NAME] [--domain N] [--log-level LEVEL] [--enclave-dir DIR]
 // SIGINT and SIGTERM stop it cleanly (entities deleted, exit 0). Exit 2 on a
 // bad command line or config (its file, key or profile named); 1 when the
 // robot or the network fails.
@@ -22,6 +22,9 @@ int main(int argc, char** argv) {
   app.add_option("--name", overrides.name, "robot name (overrides the file)");
   app.add_option("--domain", overrides.domain, "DDS domain id (overrides the file)")->check(CLI::Range(0, 232));
   app.add_option("--log-level", overrides.log_level, "trace, debug, info, warn, error");
+  app.add_option("--enclave-dir", overrides.enclave_dir,
+                 "DDS Security from this folder of enclave files (systemd's %d with LoadCredential=), in place of the "
+                 "config's dds.security");
   if (const auto exit_code = lost::common::parse_command_line(app, argc, argv, "lost-agent")) return *exit_code;
   auto config = lost::agent::load_agent_config(config_file, overrides);
   if (!config) {

@@ -11,7 +11,7 @@ using namespace std::chrono_literals;
 
 namespace {
 // An AgentNode running in a thread at time scale 20, and a tool participant
-// on the same domain and team that talks to it.
+// (publishing as mallory) on the same domain and team that talks to it.
 struct RunningAgent {
   agent::AgentFileConfig config;
   std::unique_ptr<agent::AgentNode> node;
@@ -31,7 +31,7 @@ struct RunningAgent {
     dds::Endpoints e;
     e.event_writer = e.trail_writer = e.trip_reader = e.status_reader = true;
     tool = std::make_unique<dds::TeamParticipant>(
-        dds::ParticipantConfig{domain, "node-test", config.profiles.string(), "lost_participant_local", "tool", {}, {}}, e);
+        dds::ParticipantConfig{domain, "node-test", config.profiles.string(), "lost_participant_local", "mallory", {}, {}}, e);
     thread = std::thread([this] { node->run(); });
   }
   ~RunningAgent() {
@@ -74,7 +74,16 @@ TEST(AgentNode, AnEventFromOutsideCompletesATripPublishedOnLostTrip) {
   EXPECT_EQ(trip->to_event().to_string(), "source");
 }
 
-TEST(AgentNode, PublishesStatusAndThrottlesAFloodingSender) {
+// A status predicate: at least `count` trails rejected for `reason`.
+auto rejected_at_least(const std::string& reason, std::uint32_t count) {
+  return [=](const msg::AgentStatus& s) {
+    for (const auto& r : s.rejected())
+      if (r.reason().to_string() == reason && r.count() >= count) return true;
+    return false;
+  };
+}
+
+TEST(AgentNode, PublishesStatusThrottlesAFloodingSenderAndDropsAForgedOne) {
   RunningAgent a(67);
   std::this_thread::sleep_for(1s);
   // One sender at 1 kHz for 2 s of wall time (40 s of robot time), against a
@@ -88,14 +97,16 @@ TEST(AgentNode, PublishesStatusAndThrottlesAFloodingSender) {
     a.tool->write(dds::to_msg(flood));
     std::this_thread::sleep_for(1ms);
   }
-  auto status = a.wait_for<msg::AgentStatus>(
-      [](const msg::AgentStatus& s) {
-        for (const auto& r : s.rejected())
-          if (r.reason().to_string() == "throttled" && r.count() >= 20) return true;
-        return false;
-      },
-      15s);
+  auto status = a.wait_for<msg::AgentStatus>(rejected_at_least("throttled", 20), 15s);
   ASSERT_TRUE(status) << "no status showing the flood throttled";
+  // mallory's writer sending bug's trail: rejected as forged before the Agent.
+  flood.robot = "bug";
+  for (int i = 0; i < 5; ++i) {
+    a.tool->write(dds::to_msg(flood));
+    std::this_thread::sleep_for(200ms);   // within the rate: none throttled
+  }
+  const auto forged = a.wait_for<msg::AgentStatus>(rejected_at_least("forged_sender", 1), 15s);
+  ASSERT_TRUE(forged) << "no status counting bug's forged trail";
   EXPECT_EQ(status->robot().to_string(), "ant");
   EXPECT_EQ(status->goal().to_string(), "source");
   EXPECT_GE(status->places().size(), 1u);

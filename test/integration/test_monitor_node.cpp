@@ -19,7 +19,7 @@ namespace {
 struct MonitorScene {
   test::TempDir dir;
   monitor::MonitorConfig config;
-  std::unique_ptr<dds::TeamParticipant> team;
+  std::unique_ptr<dds::TeamParticipant> team;   // publishes as ant
   explicit MonitorScene(int domain) {
     config.domain = domain;
     config.team = "monitor-it";
@@ -30,7 +30,7 @@ struct MonitorScene {
     dds::Endpoints e;
     e.trail_writer = e.trip_writer = e.status_writer = true;
     team = std::make_unique<dds::TeamParticipant>(
-        dds::ParticipantConfig{domain, "monitor-it", LOST_DDS_PROFILES, "lost_participant_local", "team", {}, {}}, e);
+        dds::ParticipantConfig{domain, "monitor-it", LOST_DDS_PROFILES, "lost_participant_local", "ant", {}, {}}, e);
   }
   // Runs the monitor for `seconds` of wall time; returns its counters.
   monitor::MonitorCounters run_monitor(double seconds) {
@@ -51,6 +51,13 @@ TEST(MonitorNode, LogsTheTeamAndRejectsHostileSamples) {
   auto nan_trip = trip(9);
   nan_trip.end_s = std::nan("");
   ASSERT_TRUE(s.team->write(dds::to_msg(nan_trip)));
+  dds::Endpoints trips_only;
+  trips_only.trip_writer = true;
+  dds::TeamParticipant eve(dds::ParticipantConfig{68, "monitor-it", LOST_DDS_PROFILES, "lost_participant_local", "eve", {}, {}},
+                           trips_only);
+  auto forged_trip = trip(4);
+  forged_trip.robot = "bug";   // eve's writer, bug's name
+  ASSERT_TRUE(eve.write(dds::to_msg(forged_trip)));
 
   std::atomic<bool> monitor_done{false};
   std::thread traffic([&] {   // trails and statuses for as long as the monitor runs
@@ -59,6 +66,9 @@ TEST(MonitorNode, LogsTheTeamAndRejectsHostileSamples) {
                           {{"home", {0.5 * k, 0}, 4.0, 1.0 * k}}};
       s.team->write(dds::to_msg(p));
       p.crumbs[0].location = {std::nan(""), 0.0};
+      s.team->write(dds::to_msg(p));
+      p.crumbs[0].location = {1.0, 0.0};
+      p.robot = "bug";   // ant's writer, bug's name
       s.team->write(dds::to_msg(p));
       msg::AgentStatus st;
       st.robot("ant");
@@ -74,6 +84,8 @@ TEST(MonitorNode, LogsTheTeamAndRejectsHostileSamples) {
   EXPECT_EQ(counters.trips_written, 3u);
   EXPECT_EQ(counters.rejected.at("trip/non_finite"), 1u);
   EXPECT_GE(counters.rejected.at("trail/non_finite"), 5u);
+  EXPECT_EQ(counters.rejected.at("trip/forged_sender"), 1u) << "a trip of bug from eve's writer";
+  EXPECT_GE(counters.rejected.at("trail/forged_sender"), 5u);
   EXPECT_GE(counters.crumbs, 5u);
   EXPECT_GE(counters.statuses, 5u);
   std::ifstream in(s.config.out_dir / "trips.csv");
@@ -97,7 +109,7 @@ TEST(MonitorNode, TakesTheTripsOfMoreRobotsThanTheDefaultInstanceLimit) {
   e.trip_writer = e.status_writer = true;
   for (int r = 0; r < 14; ++r) {
     robots.push_back(std::make_unique<dds::TeamParticipant>(
-        dds::ParticipantConfig{67, "monitor-it", LOST_DDS_PROFILES, "lost_participant_local", "r", {}, {}}, e));
+        dds::ParticipantConfig{67, "monitor-it", LOST_DDS_PROFILES, "lost_participant_local", "r" + std::to_string(r), {}, {}}, e));
     auto t = trip(0);
     t.robot = "r" + std::to_string(r);
     ASSERT_TRUE(robots.back()->write(dds::to_msg(t)));

@@ -39,6 +39,11 @@ set_tests_properties(system.lost_team PROPERTIES LABELS system TIMEOUT 300)
 # DDS Security: lost-team --secure on domain 87; intruders without keys.
 add_test(NAME system.secure_team COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/secure_team.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(system.secure_team PROPERTIES LABELS system TIMEOUT 300)
+# ... and on the wire, domain 88: a capture of a secure trail holds nothing of it (tcpdump; exit 77 without).
+add_executable(wire_peer wire_peer.cpp)
+target_link_libraries(wire_peer PRIVATE lost::dds CLI11::CLI11 lost::warnings)
+add_test(NAME system.wire_secrecy COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wire_secrecy.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:wire_peer>)
+set_tests_properties(system.wire_secrecy PROPERTIES LABELS system TIMEOUT 300 SKIP_RETURN_CODE 77)
 
 # Multi-host: network namespaces as hosts (root with CAP_NET_ADMIN; skipped, exit 77, elsewhere).
 add_test(NAME system.netns_team

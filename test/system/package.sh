@@ -2,8 +2,9 @@
 # The Debian package and the systemd units: CPack builds the .deb; its control
 # fields name Debian's runtime packages; it holds the binaries, units,
 # profiles, scenarios and examples in FHS places; its postinst makes the
-# static `lost` user and enables nothing; the extracted binaries run; both
-# units pass systemd-analyze verify, and their offline exposure is "OK".
+# static `lost` user and /etc/lost/keys, and enables nothing; the extracted
+# binaries run; both units, alone and with their DDS Security drop-ins, pass
+# systemd-analyze verify, and their offline exposure is at most 2.0.
 # Usage: package.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
 source "$(dirname "$0")/testlib.sh"
@@ -24,7 +25,8 @@ done
 for f in /usr/bin/lost-agent /usr/bin/lost-monitor /usr/bin/lost-ctl /usr/bin/lost-sim /usr/bin/lost-team /usr/bin/lost-rosbot /usr/bin/lost-keys \
          /usr/lib/systemd/system/lost-agent@.service /usr/lib/systemd/system/lost-monitor.service \
          /usr/share/lost/dds/profiles.xml /usr/share/lost/scenarios/office.yaml /usr/share/lost/maps/office.pgm \
-         /usr/share/doc/lost/examples/agent.yaml /usr/share/doc/lost/examples/ros2/turtlebot4-jazzy.yaml /etc/lost/agents/; do
+         /usr/share/doc/lost/examples/agent.yaml /usr/share/doc/lost/examples/ros2/turtlebot4-jazzy.yaml /etc/lost/agents/ \
+         /usr/share/doc/lost/examples/systemd/lost-agent-keystore.conf /usr/share/doc/lost/examples/systemd/lost-monitor-keystore.conf; do
   check "holds $f" "grep -qx '$f' '$work/contents'"
 done
 for tool in lost-agent lost-monitor lost-ctl lost-sim lost-team lost-rosbot lost-keys; do
@@ -38,6 +40,8 @@ check "holds /etc/default/lost-monitor and the copyright file" \
 
 dpkg-deb -e "$deb" "$work/control.d"
 check "postinst makes the static lost user" "grep -q 'adduser --system --group' '$work/control.d/postinst'"
+check "postinst makes /etc/lost/keys the lost user's alone" \
+      "grep -q 'chown lost:lost /etc/lost/keys' '$work/control.d/postinst' && grep -q 'chmod 0700 /etc/lost/keys' '$work/control.d/postinst'"
 check "no maintainer script enables or starts a unit" \
       "! grep -hE 'systemctl +(enable|start)|deb-systemd-helper +enable' '$work'/control.d/post* '$work'/control.d/pre* 2>/dev/null"
 
@@ -54,12 +58,20 @@ check "the packaged example agent config names the packaged scenario" \
       "grep -q '/usr/share/lost/scenarios/office.yaml' '$work/root/usr/share/doc/lost/examples/agent.yaml'"
 
 # systemd-analyze verify needs the unit's executables: point a copy at the extracted ones.
+# With security: the unit and its drop-in as one file (the drop-in's empty ExecStart= resets the unit's).
 for unit in lost-agent@.service lost-monitor.service; do
   sed "s#/usr/bin/#$work/root/usr/bin/#g" "$work/root/usr/lib/systemd/system/$unit" > "$work/${unit/@/@bug}"
+  secure=${unit/lost-/lost-secure-}
+  cat "$work/root/usr/lib/systemd/system/$unit" "$work/root/usr/share/doc/lost/examples/systemd/${unit%%[@.]*}-keystore.conf" |
+    sed "s#/usr/bin/#$work/root/usr/bin/#g" > "$work/${secure/@/@bug}"
 done
 check "systemd-analyze verify passes for both units" \
       "systemd-analyze verify '$work/lost-agent@bug.service' '$work/lost-monitor.service'"
-for unit in lost-agent@bug.service lost-monitor.service; do
+check "systemd-analyze verify passes for both with their security drop-ins" \
+      "systemd-analyze verify '$work/lost-secure-agent@bug.service' '$work/lost-secure-monitor.service'"
+check "the agent's drop-in gives it every enclave file as a credential and --enclave-dir %d" \
+      "[ \$(grep -c '^LoadCredential=' '$work/lost-secure-agent@bug.service') -eq 7 ] && grep -q -- '--enclave-dir %d' '$work/lost-secure-agent@bug.service'"
+for unit in lost-agent@bug.service lost-monitor.service lost-secure-agent@bug.service lost-secure-monitor.service; do
   score=$(systemd-analyze security --offline=true "$work/$unit" 2>/dev/null | sed -n 's/.*Overall exposure level for .*: \([0-9.]*\) .*/\1/p')
   echo "exposure of $unit: $score"
   check "$unit is hardened (exposure $score <= 2.0)" "awk 'BEGIN{exit !($score <= 2.0)}'"

@@ -3,8 +3,9 @@
 # throwaway keystore (deploy/lost-keys) and runs four agents and the monitor
 # secure on domain 87. The team makes trips; lost-ctl --run takes its operator
 # enclave and hears every agent; a lost-ctl and a lost-monitor without keys,
-# on the same domain, team and profile, hear nothing; a tampered enclave stops
-# lost-monitor with exit 2 and one line naming the file.
+# on the same domain, team and profile, hear nothing; one given the monitor's
+# enclave as systemd credentials (--enclave-dir) hears it; a tampered enclave
+# stops lost-monitor with exit 2 and one line naming the file.
 # Usage: secure_team.sh SOURCE_DIR BIN_DIR
 set -euo pipefail
 source "$(dirname "$0")/testlib.sh"
@@ -43,6 +44,16 @@ timeout 10 "$bin/lost-monitor" --domain $domain --team lost --profiles "$profile
   --out "$work/eve" --duration 6s --no-console 2> "$work/eve.log" || true
 check "a lost-monitor without keys logs no crumb, status or trip" \
       "[ \$(wc -l < '$work/eve/crumbs.csv') -eq 1 ] && [ \$(wc -l < '$work/eve/status.csv') -eq 1 ] && [ \$(wc -l < '$work/eve/trips.csv') -eq 1 ]"
+
+# The enclave as systemd's LoadCredential= hands it over: its files, read-only, in one folder (--enclave-dir).
+mkdir "$work/creds"
+for f in identity_ca.cert.pem cert.pem key.pem permissions_ca.cert.pem governance.p7s permissions.p7s identity_crl.pem; do
+  install -m 0400 "$work/run/keys/enclaves/monitor/$f" "$work/creds/$f"
+done
+timeout 20 "$bin/lost-monitor" --domain $domain --team lost --profiles "$profiles" --participant-profile "$LOCAL_PROFILE" \
+  --enclave-dir "$work/creds" --out "$work/cred-mon" --duration 8s --no-console 2> "$work/cred-mon.log" || true
+check "a lost-monitor with --enclave-dir (the enclave as credentials) hears the team's statuses" \
+      "[ \$(wc -l < '$work/cred-mon/status.csv') -gt 1 ]"
 
 cp -r "$work/run/keys" "$work/spoilt"
 sed -i 's|<topic>lost/event</topic>|<topic>lost/trail</topic>|' "$work/spoilt/enclaves/monitor/permissions.p7s"

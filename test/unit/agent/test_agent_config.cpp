@@ -176,16 +176,28 @@ TEST(AgentConfigFile, Ros2DefaultsAreTheDocumentedOnes) {
 
 TEST(AgentConfigFile, ASecurityEnclaveFollowsTheRobotsNameAndIsCheckedWhenRead) {
   ConfigFile f("name: a\ndriver: {scenario: s.yaml}\ndds: {security: {keystore: keys}}\n");
-  auto c = load_agent_config(f.path, Overrides{std::string("bug"), {}, {}});
+  auto c = load_agent_config(f.path, Overrides{std::string("bug"), {}, {}, {}});
   ASSERT_FALSE(c) << "no keystore there";
   EXPECT_NE(c.error().code.what().find((f.path.parent_path() / "keys" / "enclaves" / "bug").string() + ": no such enclave"),
             std::string::npos)
       << c.error().code.what();
+  // --enclave-dir (systemd's credentials) takes its place, and is checked the same way.
+  auto d = load_agent_config(f.path, Overrides{{}, {}, {}, std::filesystem::path("/run/credentials/none")});
+  ASSERT_FALSE(d);
+  EXPECT_NE(d.error().code.what().find("--enclave-dir"), std::string::npos) << d.error().code.what();
+  EXPECT_NE(d.error().code.what().find("/run/credentials/none: no such enclave"), std::string::npos) << d.error().code.what();
+}
+
+TEST(AgentConfigFile, ATeamIsAPlainName) {
+  ConfigFile f("name: a\nteam: 'lab/*'\ndriver: {scenario: s.yaml}\n");
+  auto c = load_agent_config(f.path);
+  ASSERT_FALSE(c) << "a team name with a wildcard would reach into other partitions";
+  EXPECT_NE(c.error().code.what().find("team"), std::string::npos) << c.error().code.what();
 }
 
 TEST(AgentConfigFile, FlagsOverrideTheFile) {
   ConfigFile f(kGood);
-  auto c = load_agent_config(f.path, Overrides{std::string("ant"), 9, std::string("debug")});
+  auto c = load_agent_config(f.path, Overrides{std::string("ant"), 9, std::string("debug"), {}});
   ASSERT_TRUE(c);
   EXPECT_EQ(c->name, "ant");
   EXPECT_EQ(c->robot, "bug");   // the file names the body

@@ -18,6 +18,6 @@ core::report::StatusRow from_msg(const msg::AgentStatus& m);
 
 // The agent's status at robot time `now`; `throttled` (counted outside the
 // Agent, by the reader thread) adds to the Agent's own throttled count.
-msg::AgentStatus status_msg(const core::Agent& agent, double now, std::uint64_t throttled);
+msg::AgentStatus status_msg(const core::Agent& agent, double now, const core::RejectCounts& at_edge);
 
 }  // namespace lost::dds

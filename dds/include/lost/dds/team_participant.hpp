@@ -1,6 +1,13 @@
 #pragma once
-// One DDS participant on a team's partition, with the LOST topics and the
-// endpoints a role needs. Every entity is created and checked in the
+// One DDS participant of a team, with the LOST topics and the endpoints a
+// role needs. Its writers sit in the partition TEAM/TAG, TAG its own name's
+// member_tag(), and its readers in TEAM/*: teams on one network stay apart,
+// and a reader knows which member wrote each sample. With DDS Security the
+// grants bind TAG to the certificate (lost-keys), so a writer's partition is
+// its authenticated identity; take() tells the caller whether a trail, trip
+// or status came from the robot it names, and the caller rejects it if not.
+// Tags, not names, because a grant and a certificate cross the wire in the
+// clear during the security handshake: no robot's name is readable there. Every entity is created and checked in the
 // constructor, which throws std::runtime_error naming what failed; the
 // destructor deletes them all. QoS come from XML profiles, by name
 // (deploy/dds/profiles.xml); the code holds none.
@@ -9,6 +16,7 @@
 // thread wait() on the readers followed by take*() until it returns false.
 #include <chrono>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -28,10 +36,14 @@ namespace lost::dds {
 
 struct ParticipantConfig {
   int domain = 0;
-  std::string team = "lost";                        // the DDS partition
+  std::string team = "lost";                        // a plain name (core::is_plain_name): the partitions' first part
   std::string profiles_file;                        // empty: FASTRTPS_DEFAULT_PROFILES_FILE or defaults
   std::string participant_profile = "lost_participant";
-  std::string name = "lost";                        // participant name, for tools
+  // A plain name: what this participant publishes as (partition
+  // TEAM/member_tag(TEAM, NAME)), and its participant name, for tools (the
+  // tag instead, with security). A robot's is the robot's name; with
+  // security, its enclave's (a grant allows its own partition only).
+  std::string name = "lost";
   // "IPV4:PORT" of a Fast DDS discovery server (fastdds discovery -i 0): the
   // participant becomes its client, for networks without multicast. Empty:
   // the profile's discovery.
@@ -55,6 +67,10 @@ struct Endpoints {
   bool event_writer = false, event_reader = false;
 };
 
+// A member's pseudonym on the wire: 16 hex digits of SHA-256("TEAM/NAME").
+// It names the member's partition and, with security, its certificate.
+std::string member_tag(const std::string& team, const std::string& name);
+
 class TeamParticipant {
  public:
   TeamParticipant(const ParticipantConfig& config, const Endpoints& endpoints);
@@ -69,9 +85,12 @@ class TeamParticipant {
 
   // Blocks until a reader has data or the timeout passes; true if data may be there.
   bool wait(std::chrono::milliseconds timeout);
-  bool take(msg::TrailMsg& out);
-  bool take(msg::TripEvent& out);
-  bool take(msg::AgentStatus& out);
+  // The next sample; *by_its_robot says whether its writer publishes as the
+  // robot the sample names (its partition, as discovery announced it, is
+  // TEAM/member_tag(TEAM, robot)).
+  bool take(msg::TrailMsg& out, bool* by_its_robot = nullptr);
+  bool take(msg::TripEvent& out, bool* by_its_robot = nullptr);
+  bool take(msg::AgentStatus& out, bool* by_its_robot = nullptr);
   bool take(msg::TaskEvent& out);
 
   // Endpoints matched on lost/trail and lost/event (discovery done).
@@ -83,7 +102,12 @@ class TeamParticipant {
 
  private:
   struct Channel;
-  Channel* channel(const char* topic);
+  class WriterTags;
+  template <class T>
+  bool take_from(Channel* channel, T& out, bool* by_its_robot);
+  std::string team_;
+  void release();   // deletes every entity made so far (the destructor, or a constructor that failed)
+  std::unique_ptr<WriterTags> writer_tags_;   // outlives participant_, whose listener it is
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

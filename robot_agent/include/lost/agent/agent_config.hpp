@@ -105,6 +105,9 @@ struct Overrides {
   std::optional<std::string> name;
   std::optional<int> domain;
   std::optional<std::string> log_level;
+  // An enclave's files in one folder, e.g. systemd's credentials (%d, from
+  // LoadCredential=): DDS Security from there, in place of dds.security.
+  std::optional<std::filesystem::path> enclave_dir;
 };
 
 core::Expected<AgentFileConfig, sim::FileError> load_agent_config(const std::filesystem::path& path,

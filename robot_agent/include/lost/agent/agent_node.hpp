@@ -104,6 +104,7 @@ class AgentNode {
   BoundedQueue<std::string> events_{64};
   SenderThrottle throttle_;
   std::atomic<std::uint64_t> throttled_{0};
+  std::atomic<std::uint64_t> forged_{0};     // trails whose robot is not their writer's name
   std::atomic<bool> running_{false};
   std::mutex stop_mutex_;
   std::condition_variable stop_cv_;
