@@ -149,6 +149,7 @@ TEST(Security, TheGrantsAreEnforcedByTheLibrary) {
   lost::dds::Endpoints event_writer;
   event_writer.event_writer = true;
   EXPECT_THROW(lost::dds::TeamParticipant(config(93, keystore().enclave("ant")), event_writer), std::runtime_error);
+  EXPECT_THROW(lost::dds::TeamParticipant(config(93, keystore().enclave("monitor")), event_writer), std::runtime_error);
   EXPECT_NO_THROW(lost::dds::TeamParticipant(config(93, keystore().enclave("operator")), event_writer));
   lost::dds::Endpoints everything;
   everything.trail_reader = everything.trip_reader = everything.status_reader = everything.event_reader = true;

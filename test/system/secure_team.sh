@@ -5,7 +5,7 @@
 # enclave and hears every agent; a lost-ctl and a lost-monitor without keys,
 # on the same domain, team and profile, hear nothing; one given the monitor's
 # enclave as systemd credentials (--enclave-dir) hears it; a tampered enclave
-# stops lost-monitor with exit 2 and one line naming the file.
+# stops lost-monitor and lost-agent with exit 2 and one line naming the file.
 # Usage: secure_team.sh SOURCE_DIR BIN_DIR
 set -euo pipefail
 source "$(dirname "$0")/testlib.sh"
@@ -63,11 +63,30 @@ rc=0
 check "a tampered grant stops lost-monitor with exit 2, one line naming the file" \
       "[ $rc -eq 2 ] && [ \$(wc -l < '$work/spoilt.err') -eq 1 ] && grep -q 'enclaves/monitor/permissions.p7s: its signature' '$work/spoilt.err' && [ ! -e '$work/spoilt-out' ]"
 
+sed -i 's|<topic>lost/event</topic>|<topic>lost/trip</topic>|' "$work/spoilt/enclaves/tanis/permissions.p7s"
+sed "s|$work/run/keys|$work/spoilt|" "$work/run/agents/tanis.yaml" > "$work/spoilt-tanis.yaml"
+rc=0
+timeout 10 "$bin/lost-agent" --config "$work/spoilt-tanis.yaml" 2> "$work/spoilt-agent.err" || rc=$?
+check "a tampered grant stops lost-agent with exit 2, one line naming the file" \
+      "[ $rc -eq 2 ] && [ \$(wc -l < '$work/spoilt-agent.err') -eq 1 ] && grep -q 'enclaves/tanis/permissions.p7s: its signature' '$work/spoilt-agent.err'"
+
 rc=0; wait $team || rc=$?
 cat "$work/out.txt"
 logged=$(($(wc -l < "$work/run/monitor/trips.csv") - 1))
-check "the secure team ran to its end (exit $rc) and the monitor logged its trips ($logged, at least 1)" \
-      "[ $rc -eq 0 ] && [ $logged -ge 1 ]"
+# Every trip an agent's last status counts is in trips.csv, each robot's indices without a gap.
+gaps=$(python3 - "$work/run/monitor" <<'PY'
+import csv, sys
+trips, counted = {}, {}
+for row in csv.DictReader(open(sys.argv[1] + "/trips.csv")):
+    trips.setdefault(row["robot"], set()).add(int(row["index"]))
+for row in csv.DictReader(open(sys.argv[1] + "/status.csv")):
+    counted[row["robot"]] = int(row["trips"])
+print(sum(1 for r, n in counted.items() if not set(range(n)) <= trips.get(r, set()))
+      + sum(1 for r, got in trips.items() if got != set(range(len(got)))))
+PY
+)
+check "the secure team ran to its end (exit $rc) and the monitor logged all its trips ($logged, at least 1; robots with a gap: $gaps)" \
+      "[ $rc -eq 0 ] && [ $logged -ge 1 ] && [ '$gaps' = 0 ]"
 [ "$fails" -eq 0 ] || { tail -n 5 "$work/err.txt" "$work/run/logs/"*.log; }
 echo "secure_team: $fails failed"
 [ "$fails" -eq 0 ]
