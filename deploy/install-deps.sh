@@ -18,6 +18,7 @@ packages=(
   tcpdump                                     # the off-host guard (test/system/offhost_guard.sh)
   python3 python3-yaml time                   # deploy/lost-team, bench/ scripts (and /usr/bin/time), make_maps.py
   cyclonedds-dev cyclonedds-tools             # a second DDS (and its idlc): the ROS 2 wire types are tested against it
+  clang libfuzzer-14-dev                      # the fuzz preset: test/fuzz's libFuzzer targets
 )
 
 missing=()

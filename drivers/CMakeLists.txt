@@ -8,6 +8,7 @@ add_library(lost_sim_world STATIC
   sim/src/distance_field.cpp
   sim/src/map.cpp
   sim/src/params_yaml.cpp
+  sim/src/read_file.cpp
   sim/src/scenario.cpp
   sim/src/shortest_path.cpp
   sim/src/sim_driver.cpp

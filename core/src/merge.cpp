@@ -29,6 +29,7 @@ std::string_view to_string(Reject r) {
     case Reject::too_few_common_places: return "too_few_common_places";
     case Reject::throttled: return "throttled";
     case Reject::forged_sender: return "forged_sender";
+    case Reject::undecodable: return "undecodable";
     case Reject::count_: break;
   }
   return "unknown";

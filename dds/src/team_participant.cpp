@@ -26,7 +26,7 @@
 #include "lost/dds/interfaces.hpp"
 #include "lost/dds/profiles.hpp"
 #include "lost/dds/security.hpp"
-#include "lost/msg/lostPubSubTypes.h"
+#include "lost/dds/wire_types.hpp"
 
 namespace lost::dds {
 
@@ -56,32 +56,35 @@ std::string member_tag(const std::string& team, const std::string& name) {
 // to a reader, so a sample's writer is always known when the sample is taken.
 class TeamParticipant::WriterTags : public fdds::DomainParticipantListener {
  public:
-  explicit WriterTags(std::string team) : prefix_(std::move(team) + "/") {}
+  explicit WriterTags(std::string team) : team_(std::move(team)) {}
   void on_publisher_discovery(fdds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) override {
     const std::lock_guard<std::mutex> lock(mutex_);
-    if (info.status == rtps::WriterDiscoveryInfo::REMOVED_WRITER) {
-      names_.erase(info.info.guid());
-      return;
-    }
-    std::string name;   // one partition TEAM/TAG, or none of ours
-    for (const auto& p : info.info.m_qos.m_partition.getNames())
-      if (p.size() > prefix_.size() && p.compare(0, prefix_.size(), prefix_) == 0) {
-        if (!name.empty()) return names_.erase(info.info.guid()), void();   // two names: none
-        name = p.substr(prefix_.size());
-      }
-    if (name.empty() || !core::is_plain_name(name)) names_.erase(info.info.guid());
-    else names_[info.info.guid()] = name;
+    const auto tag = info.status == rtps::WriterDiscoveryInfo::REMOVED_WRITER ? std::string() : tag_in(info.info);
+    if (tag.empty()) tags_.erase(info.info.guid());
+    else tags_[info.info.guid()] = tag;
   }
-  std::string tag_of(const rtps::GUID_t& writer) const {
+  // Whether `writer` publishes as `robot` (its partition is TEAM/member_tag(TEAM, robot)).
+  bool wrote_as(const rtps::GUID_t& writer, const std::string& robot) const {
     const std::lock_guard<std::mutex> lock(mutex_);
-    const auto it = names_.find(writer);
-    return it == names_.end() ? std::string() : it->second;
+    const auto it = tags_.find(writer);
+    return it != tags_.end() && it->second == member_tag(team_, robot);
   }
 
  private:
-  const std::string prefix_;
+  // The TAG of the writer's one partition TEAM/TAG; empty for none, or for more than one.
+  std::string tag_in(const rtps::WriterProxyData& writer) const {
+    const std::string prefix = team_ + "/";
+    std::string tag;
+    for (const auto& p : writer.m_qos.m_partition.getNames()) {
+      if (p.size() <= prefix.size() || p.compare(0, prefix.size(), prefix) != 0) continue;
+      if (!tag.empty()) return {};
+      tag = p.substr(prefix.size());
+    }
+    return core::is_plain_name(tag) ? tag : std::string();
+  }
+  const std::string team_;
   mutable std::mutex mutex_;
-  std::map<rtps::GUID_t, std::string> names_;
+  std::map<rtps::GUID_t, std::string> tags_;
 };
 
 namespace {
@@ -146,24 +149,25 @@ TeamParticipant::TeamParticipant(const ParticipantConfig& config, const Endpoint
                         " on team " + config.team + " (lost-keys add KEYSTORE " + config.name + " makes it)");
     secure_participant(pqos, config.security_enclave);
   }
-  team_ = config.team;
   writer_tags_ = std::make_unique<WriterTags>(config.team);
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(config.domain), pqos, writer_tags_.get(),
                                              fdds::StatusMask::none());   // discovery only: the readers' data stays theirs
   if (participant_ == nullptr) fail("cannot create a participant on domain " + std::to_string(config.domain));
 
   try {
-    auto register_type = [&](fdds::TopicDataType* t) {
+    auto register_type = [&](auto* t, const Refusals*& refusals) {
+      refusals = t;
       fdds::TypeSupport type(t);
       if (type.register_type(participant_) != ReturnCode::RETCODE_OK) fail("cannot register type " + type.get_type_name());
       return type.get_type_name();
     };
-    const auto trail_type = register_type(new msg::TrailMsgPubSubType());
-    const auto trip_type = register_type(new msg::TripEventPubSubType());
-    const auto status_type = register_type(new msg::AgentStatusPubSubType());
-    const auto event_type = register_type(new msg::TaskEventPubSubType());
+    // The participant owns the types (TypeSupport); refusals_ reads their counts while it lives.
+    const auto trail_type = register_type(new TrailMsgType(), refusals_[0]);
+    const auto trip_type = register_type(new TripEventType(), refusals_[1]);
+    const auto status_type = register_type(new AgentStatusType(), refusals_[2]);
+    const auto event_type = register_type(new TaskEventType(), refusals_[3]);
 
-    // Write as TEAM/NAME, read all of TEAM/*: see the header.
+    // Write as TEAM/TAG, read all of TEAM/*: see the header.
     fdds::PublisherQos pub_qos = fdds::PUBLISHER_QOS_DEFAULT;
     pub_qos.partition().push_back((config.team + "/" + member_tag(config.team, config.name)).c_str());
     fdds::SubscriberQos sub_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
@@ -256,8 +260,7 @@ bool TeamParticipant::take_from(Channel* channel, T& out, bool* by_its_robot) {
   fdds::SampleInfo info;
   while (channel->reader->take_next_sample(&out, &info) == ReturnCode::RETCODE_OK) {
     if (!info.valid_data) continue;   // skip disposal and unregistration notices
-    if (by_its_robot)
-      *by_its_robot = writer_tags_->tag_of(info.sample_identity.writer_guid()) == member_tag(team_, out.robot().to_string());
+    if (by_its_robot) *by_its_robot = writer_tags_->wrote_as(info.sample_identity.writer_guid(), out.robot().to_string());
     return true;
   }
   return false;
@@ -266,6 +269,13 @@ bool TeamParticipant::take(msg::TrailMsg& out, bool* by_its_robot) { return take
 bool TeamParticipant::take(msg::TripEvent& out, bool* by_its_robot) { return take_from(trip_, out, by_its_robot); }
 bool TeamParticipant::take(msg::AgentStatus& out, bool* by_its_robot) { return take_from(status_, out, by_its_robot); }
 bool TeamParticipant::take(msg::TaskEvent& out) { return take_from(event_, out, nullptr); }
+
+std::uint64_t TeamParticipant::undecodable() const {
+  std::uint64_t n = 0;
+  for (const Refusals* r : refusals_)
+    if (r) n += r->refused();
+  return n;
+}
 
 int TeamParticipant::matched_trail_readers() const {
   if (!trail_->writer) return 0;

@@ -1,5 +1,7 @@
 #include "lost/monitor/csv.hpp"
 
+#include "lost/monitor/validate.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -105,7 +107,9 @@ std::optional<rep::TripRow> parse_trip(const std::vector<std::string>& f) {
   const auto index = count(f[1]);
   const auto start = number(f[4]), end = number(f[5]), distance = number(f[7]);
   if (!index || !start || !end || !distance || *index > 0xffffffffULL) return std::nullopt;
-  return rep::TripRow{f[0], static_cast<std::uint32_t>(*index), f[2], f[3], *start, *end, *distance};
+  rep::TripRow trip{f[0], static_cast<std::uint32_t>(*index), f[2], f[3], *start, *end, *distance};
+  if (check_trip(trip)) return std::nullopt;   // a log on disk is as untrusted as the network
+  return trip;
 }
 
 std::string status_line(const rep::StatusRow& s, double recv_s) {
@@ -145,10 +149,11 @@ std::optional<rep::StatusRow> parse_status(const std::vector<std::string>& f) {
     std::string event, xs, ys, extra;
     if (!(one >> event >> xs >> ys) || (one >> extra)) return std::nullopt;
     const auto x = number(xs), y = number(ys);
-    if (!x || !y) return std::nullopt;
+    if (!x || !y || s.places.size() >= core::TrailLimits{}.max_places) return std::nullopt;
     s.places.push_back({event, {*x, *y}});
     pos = end + 1;
   }
+  if (check_status(s, core::TrailLimits{})) return std::nullopt;
   return s;
 }
 

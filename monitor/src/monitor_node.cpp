@@ -118,16 +118,16 @@ void MonitorNode::take_all(double wall_s) {
   msg::TrailMsg trail_msg;
   while (dds_->take(trail_msg, &by_its_robot)) {
     const auto packet = dds::from_msg(trail_msg);
+    if (!by_its_robot) {   // before it teaches the monitor any Event
+      reject("", "trail/forged_sender");
+      continue;
+    }
     if (config_.events.empty())   // no task given: learn the team's Events, plain names only
       for (const auto& p : packet.places)
         if (core::is_plain_name(p.event) && events_.size() < core::TrailLimits{}.max_places) events_.intern(p.event);
     const auto checked = core::check_packet(packet, events_, core::TrailLimits{});
     if (!checked || !core::is_plain_name(packet.robot)) {
       reject(packet.robot, "trail/" + std::string(checked ? "bad_sender" : core::to_string(checked.error().code)));
-      continue;
-    }
-    if (!by_its_robot) {
-      reject("", "trail/forged_sender");
       continue;
     }
     for (const auto& c : packet.crumbs) {
@@ -173,6 +173,7 @@ void MonitorNode::run() {
   crumbs_.flush(true);
   statuses_.flush(true);
   draw(wall_now(), true);
+  if (const auto n = dds_->undecodable()) counters_.rejected["undecodable"] = n;   // dropped inside DDS, counted there
   std::uint64_t rejected = 0;
   std::string reasons;
   for (const auto& [what, n] : counters_.rejected) {

@@ -5,6 +5,7 @@
 #include "lost/dds/profiles.hpp"
 #include "lost/dds/run_folder.hpp"
 #include "lost/sim/params_yaml.hpp"
+#include "lost/sim/read_file.hpp"
 #include "lost/sim/yaml_keys.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -83,11 +84,11 @@ core::Expected<AgentFileConfig, sim::FileError> load_agent_config(const std::fil
   auto fail = [&](std::string field, std::string message) {
     return core::Error<sim::FileError>{sim::FileError{path.string(), std::move(field), std::move(message)}, {}};
   };
+  const auto text = sim::read_file(path, "an agent config", sim::kMaxYamlBytes);
+  if (!text) return text.error();
   YAML::Node doc;
   try {
-    doc = YAML::LoadFile(path.string());
-  } catch (const YAML::BadFile&) {
-    return fail("", "cannot open the config file");
+    doc = YAML::Load(*text);
   } catch (const YAML::Exception& e) {
     return fail("", std::string("not valid YAML: ") + e.what());
   }

@@ -148,6 +148,7 @@ void AgentNode::publish_status(double now) {
   core::RejectCounts at_edge{};
   at_edge[static_cast<std::size_t>(core::Reject::throttled)] = throttled_;
   at_edge[static_cast<std::size_t>(core::Reject::forged_sender)] = forged_;
+  at_edge[static_cast<std::size_t>(core::Reject::undecodable)] = dds_->undecodable();
   msg::AgentStatus status = dds::status_msg(*agent_, now, at_edge);
   const drivers::BodyHealth health = driver_->health();
   if (!health.stop_reason.empty()) status.state("safety_stop");

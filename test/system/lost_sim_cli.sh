@@ -13,7 +13,8 @@ check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((f
 # Bad arguments and scenarios: non-zero exit and one clear line.
 for args in "" "--scenario /nonexistent.yaml" "--scenario $deploy/scenarios/office.yaml --duration 3parsecs" \
             "--scenario $deploy/scenarios/office.yaml --policy greedy" "--scenario $deploy/scenarios/office.yaml --loss 2" \
-            "--scenario $deploy/scenarios/office.yaml --robots 0" "--scenario $deploy/scenarios/office.yaml --bogus"; do
+            "--scenario $deploy/scenarios/office.yaml --robots 0" "--scenario $deploy/scenarios/office.yaml --bogus" \
+            "--scenario $deploy/scenarios"; do
   set +e
   "$sim" $args > "$work/out" 2> "$work/err"
   rc=$?

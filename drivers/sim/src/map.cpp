@@ -1,5 +1,7 @@
 #include "lost/sim/map.hpp"
 
+#include "lost/sim/read_file.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -53,8 +55,13 @@ bool parse_positive(const std::string& s, long max, long& out) {
 }  // namespace
 
 Expected<GreyImage, FileError> read_pgm(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return fail(path, "", "cannot open the image");
+  const auto bytes = read_file(path, "a PGM image", kMaxImageBytes);
+  if (!bytes) return bytes.error();
+  return parse_pgm(*bytes, path);
+}
+
+Expected<GreyImage, FileError> parse_pgm(const std::string& bytes, const std::filesystem::path& path) {
+  std::istringstream in(bytes);
   std::string magic, tw, th, tmax;
   if (!next_token(in, magic) || (magic != "P5" && magic != "P2"))
     return fail(path, "", "not a PGM image (expected P5 or P2 magic)");
@@ -68,12 +75,12 @@ Expected<GreyImage, FileError> read_pgm(const std::filesystem::path& path) {
   const auto n = static_cast<std::size_t>(width * height);
   img.pixels.resize(n);
   if (magic == "P5") {
-    const std::size_t bytes = maxval > 255 ? 2 : 1;
-    std::vector<unsigned char> raw(n * bytes);
+    const std::size_t pixel_bytes = maxval > 255 ? 2 : 1;
+    std::vector<unsigned char> raw(n * pixel_bytes);
     in.read(reinterpret_cast<char*>(raw.data()), static_cast<std::streamsize>(raw.size()));
     if (static_cast<std::size_t>(in.gcount()) != raw.size()) return fail(path, "", "truncated PGM pixel data");
     for (std::size_t i = 0; i < n; ++i) {
-      const long v = bytes == 2 ? (raw[2 * i] << 8) | raw[2 * i + 1] : raw[i];
+      const long v = pixel_bytes == 2 ? (raw[2 * i] << 8) | raw[2 * i + 1] : raw[i];
       img.pixels[i] = static_cast<std::uint8_t>(std::min(v, maxval) * 255 / maxval);
     }
   } else {
@@ -94,11 +101,11 @@ Expected<GreyImage, FileError> read_pgm(const std::filesystem::path& path) {
 }
 
 Expected<OccupancyMap, FileError> load_map(const std::filesystem::path& yaml_path) {
+  const auto text = read_file(yaml_path, "a map file", kMaxYamlBytes);
+  if (!text) return text.error();
   YAML::Node doc;
   try {
-    doc = YAML::LoadFile(yaml_path.string());
-  } catch (const YAML::BadFile&) {
-    return fail(yaml_path, "", "cannot open the map file");
+    doc = YAML::Load(*text);
   } catch (const YAML::Exception& e) {
     return fail(yaml_path, "", std::string("not valid YAML: ") + e.what());
   }

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "lost/sim/distance_field.hpp"
+#include "lost/sim/read_file.hpp"
 #include "lost/sim/yaml_keys.hpp"
 
 namespace lost::sim {
@@ -41,11 +42,11 @@ Expected<Scenario, FileError> load_scenario(const std::filesystem::path& path, c
   auto fail = [&](std::string field, std::string message) {
     return Error<FileError>{FileError{path.string(), std::move(field), std::move(message)}, {}};
   };
+  const auto text = read_file(path, "a scenario file", kMaxYamlBytes);
+  if (!text) return text.error();
   YAML::Node doc;
   try {
-    doc = YAML::LoadFile(path.string());
-  } catch (const YAML::BadFile&) {
-    return fail("", "cannot open the scenario file");
+    doc = YAML::Load(*text);
   } catch (const YAML::Exception& e) {
     return fail("", std::string("not valid YAML: ") + e.what());
   }

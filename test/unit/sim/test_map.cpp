@@ -4,7 +4,11 @@
 #include <filesystem>
 #include <fstream>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include "lost/sim/map.hpp"
+#include "lost/sim/read_file.hpp"
 
 using namespace lost::sim;
 namespace fs = std::filesystem;
@@ -113,4 +117,30 @@ TEST(LoadMap, MissingYamlFile) {
   auto map = load_map("/nonexistent/m.yaml");
   ASSERT_FALSE(map);
   EXPECT_NE(map.error().code.what().find("/nonexistent/m.yaml"), std::string::npos);
+}
+
+// Whatever a path names, every loader answers with one FileError naming it:
+// a directory (reading one throws inside yaml-cpp), a FIFO (it would never
+// end), a file over the limit.
+TEST(ReadFile, RefusesWhatIsNotAWholeRegularFileNamingIt) {
+  MapFiles f;
+  const auto reason = [](const fs::path& p, std::size_t max = kMaxYamlBytes) {
+    const auto text = read_file(p, "a map file", max);
+    return text ? std::string("(read)") : text.error().code.what();
+  };
+  EXPECT_EQ(reason(f.dir / "img"), (f.dir / "img").string() + ": is a directory, not a map file");
+  EXPECT_EQ(reason(f.dir / "none.yaml"), (f.dir / "none.yaml").string() + ": cannot open a map file: no such file");
+  ASSERT_EQ(::mkfifo((f.dir / "fifo").c_str(), 0600), 0);
+  EXPECT_EQ(reason(f.dir / "fifo"), (f.dir / "fifo").string() + ": not a regular file, so not a map file");
+  const auto big = f.write("big.yaml", std::string(100, 'x'));
+  EXPECT_NE(reason(big, 99).find("too large for a map file (100 bytes; at most 99)"), std::string::npos) << reason(big, 99);
+  EXPECT_EQ(read_file(big, "a map file", 100).value(), std::string(100, 'x'));
+  // Through the loaders: a directory as a map, and as a map's image.
+  auto map = load_map(f.dir / "img");
+  ASSERT_FALSE(map);
+  EXPECT_NE(map.error().code.what().find("is a directory"), std::string::npos) << map.error().code.what();
+  map = load_map(f.yaml("image: img\nresolution: 0.5\norigin: [0, 0, 0]\n"));
+  ASSERT_FALSE(map);
+  EXPECT_EQ(map.error().code.field, "image");
+  EXPECT_NE(map.error().code.what().find("is a directory, not a PGM image"), std::string::npos) << map.error().code.what();
 }

@@ -59,6 +59,7 @@ enum class Reject : std::uint8_t {
   too_few_common_places, // pessimistic policy and fewer than two common Places
   throttled,             // the sender exceeds the receive rate limit (robot_agent/)
   forged_sender,         // the robot field is not the name its writer publishes as (dds/team_participant.hpp)
+  undecodable,           // bytes that are not a sample of the topic's type (dds/wire_types.hpp)
   count_
 };
 constexpr std::size_t kRejectKinds = static_cast<std::size_t>(Reject::count_);

@@ -85,7 +85,7 @@ class Trail {
 
   // Moves every crumb through `t` (the Places stay: they are the anchors).
   // Receipt order, and so decay, is kept.
-  void transform_all(const class Similarity2& t);
+  void transform_all(const struct Similarity2& t);
   // Moves every crumb to `where(crumb)`, keeping receipt order.
   template <class F>
   void move_all(F&& where);

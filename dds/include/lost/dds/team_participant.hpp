@@ -15,6 +15,7 @@
 // Use: construct, then write*() from any one thread, and in the reading
 // thread wait() on the readers followed by take*() until it returns false.
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -33,6 +34,8 @@ class WaitSet;
 }  // namespace eprosima::fastdds::dds
 
 namespace lost::dds {
+
+class Refusals;   // wire_types.hpp
 
 struct ParticipantConfig {
   int domain = 0;
@@ -93,6 +96,10 @@ class TeamParticipant {
   bool take(msg::AgentStatus& out, bool* by_its_robot = nullptr);
   bool take(msg::TaskEvent& out);
 
+  // Samples of any topic whose bytes were not a sample of its type (dds/wire_types.hpp):
+  // dropped before any take(), counted here.
+  std::uint64_t undecodable() const;
+
   // Endpoints matched on lost/trail and lost/event (discovery done).
   int matched_trail_readers() const;
   int matched_trail_writers() const;
@@ -103,9 +110,9 @@ class TeamParticipant {
  private:
   struct Channel;
   class WriterTags;
+  const Refusals* refusals_[4] = {};   // the four topics' types
   template <class T>
   bool take_from(Channel* channel, T& out, bool* by_its_robot);
-  std::string team_;
   void release();   // deletes every entity made so far (the destructor, or a constructor that failed)
   std::unique_ptr<WriterTags> writer_tags_;   // outlives participant_, whose listener it is
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;

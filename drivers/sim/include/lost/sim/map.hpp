@@ -64,7 +64,14 @@ struct GreyImage {
   int width = 0, height = 0;
   std::vector<std::uint8_t> pixels;
 };
+// P5 (binary, 8 or 16 bits) or P2 (text) PGM; parse_pgm() reads one already
+// in memory, `path` naming it in errors.
 core::Expected<GreyImage, FileError> read_pgm(const std::filesystem::path& path);
+core::Expected<GreyImage, FileError> parse_pgm(const std::string& bytes, const std::filesystem::path& path);
+
+// What the loaders read at most: a YAML file users write, and a map's image.
+inline constexpr std::size_t kMaxYamlBytes = std::size_t{1} << 20;
+inline constexpr std::size_t kMaxImageBytes = std::size_t{512} << 20;
 
 core::Expected<OccupancyMap, FileError> load_map(const std::filesystem::path& yaml_path);
 
