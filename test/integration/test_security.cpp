@@ -164,7 +164,11 @@ namespace fdds = eprosima::fastdds::dds;
 // partitions: Fast DDS itself, without TeamParticipant's own checks.
 bool library_allows_writer(int domain, const fs::path& enclave, const std::vector<std::string>& partitions) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
-  fdds::DomainParticipantQos qos;
+  fdds::DomainParticipantQos qos;   // the loopback-only profile, as every test's: nothing leaves the host
+  if (factory->load_XML_profiles_file(LOST_DDS_PROFILES) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK ||
+      factory->get_participant_qos_from_profile("lost_participant_local", qos) !=
+          eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
+    return false;
   lost::dds::secure_participant(qos, enclave);
   fdds::DomainParticipant* p = factory->create_participant(domain, qos);
   if (p == nullptr) return false;
