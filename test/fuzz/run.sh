@@ -4,6 +4,8 @@
 # SECONDS of fuzzing from that corpus into a scratch copy (the checked-in one
 # is not changed; a new finding is printed with the file to keep).
 #   test/fuzz/run.sh [SECONDS] [TARGET...]     (make fuzz FUZZ_SECONDS=N)
+# With LOST_FUZZ_RUNS=N, each target instead runs N inputs, however long that
+# takes: the long run the README's figures come from (bench/fuzz_long.sh).
 # Prints a table: target, executions, seconds, coverage (edges), result.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -36,9 +38,11 @@ for t in "${targets[@]}"; do
   fi
   mkdir -p "$work/$t.corpus"
   cp "$corpus"/* "$work/$t.corpus/"
-  echo "== $t: fuzz $seconds s" >&2
+  budget=(-max_total_time="$seconds") budget_said="$seconds s"
+  [ -n "${LOST_FUZZ_RUNS:-}" ] && budget=(-runs="$LOST_FUZZ_RUNS") budget_said="$LOST_FUZZ_RUNS inputs"
+  echo "== $t: fuzz $budget_said" >&2
   rc=0
-  (cd "$work" && "$exe" -timeout=1 -rss_limit_mb=2048 -max_total_time="$seconds" -print_final_stats=1 \
+  (cd "$work" && "$exe" -timeout=1 -rss_limit_mb=2048 "${budget[@]}" -print_final_stats=1 \
      -artifact_prefix="$findings/$t-" "$work/$t.corpus" > "$work/$t.log" 2>&1) || rc=$?
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/$t.log" | tail -1 || true)
   edges=$( (grep -o 'cov: [0-9]*' "$work/$t.log" || true) | tail -1 | cut -d' ' -f2)

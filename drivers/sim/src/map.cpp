@@ -71,11 +71,18 @@ Expected<GreyImage, FileError> parse_pgm(const std::string& bytes, const std::fi
   if (!next_token(in, tmax) || !parse_positive(tmax, 65535, maxval)) return fail(path, "", "bad PGM maxval");
   if (width * height > 200'000'000) return fail(path, "", "image too large");
 
-  GreyImage img{static_cast<int>(width), static_cast<int>(height), {}};
+  // The header alone must not size the buffers: a 20-byte file may claim
+  // 200 M pixels. What is left of the file bounds what it can hold: P5 stores
+  // one or two bytes a pixel, P2 at least a digit and a separator.
   const auto n = static_cast<std::size_t>(width * height);
+  const std::size_t pixel_bytes = maxval > 255 ? 2 : 1;
+  const auto header_end = in.tellg();
+  const std::size_t left = header_end < 0 ? 0 : bytes.size() - static_cast<std::size_t>(header_end);
+  if (magic == "P5" ? left < n * pixel_bytes : left + 1 < 2 * n) return fail(path, "", "truncated PGM pixel data");
+
+  GreyImage img{static_cast<int>(width), static_cast<int>(height), {}};
   img.pixels.resize(n);
   if (magic == "P5") {
-    const std::size_t pixel_bytes = maxval > 255 ? 2 : 1;
     std::vector<unsigned char> raw(n * pixel_bytes);
     in.read(reinterpret_cast<char*>(raw.data()), static_cast<std::streamsize>(raw.size()));
     if (static_cast<std::size_t>(in.gcount()) != raw.size()) return fail(path, "", "truncated PGM pixel data");

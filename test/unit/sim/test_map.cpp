@@ -113,6 +113,20 @@ TEST(LoadMap, RejectsTruncatedAndForeignImages) {
   EXPECT_EQ(map.error().code.field, "image");
 }
 
+// The header cannot make the parser allocate what the file does not hold (a
+// 22-byte file claiming 200 M pixels once took the fuzzer past its 1-s limit);
+// the tightest P2, one digit and one separator a pixel, still reads.
+TEST(ParsePgm, RefusesAHeaderClaimingMorePixelsThanTheFileHolds) {
+  for (const std::string bytes : {"P5 10000 20000 255\n\x01\x02\x03", "P2 10000 20000 255\n1 2 3\n", "P5 2 2 65535\n1234567"}) {
+    const auto img = parse_pgm(bytes, "m.pgm");
+    ASSERT_FALSE(img) << bytes;
+    EXPECT_EQ(img.error().code.what(), "m.pgm: truncated PGM pixel data") << bytes;
+  }
+  const auto tight = parse_pgm("P2 3 1 255\n1 2 3", "m.pgm");
+  ASSERT_TRUE(tight) << tight.error().code.what();
+  EXPECT_EQ(tight->pixels, (std::vector<std::uint8_t>{1, 2, 3}));
+}
+
 TEST(LoadMap, MissingYamlFile) {
   auto map = load_map("/nonexistent/m.yaml");
   ASSERT_FALSE(map);

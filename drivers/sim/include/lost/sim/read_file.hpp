@@ -1,9 +1,9 @@
 #pragma once
-// The one way the loaders read a file users give (scenarios, maps and their
-// images, agent configs): whole, into memory, with a FileError naming the file
-// for what std::ifstream and yaml-cpp would otherwise abort or mislead on, such
-// as a directory (reading one throws inside yaml-cpp), a special file that
-// never ends, or a file too large for what it claims to be.
+// The one way the loaders read a file a user gives (scenarios, maps and their
+// images, agent configs): whole, into memory, or a FileError that names the
+// file. It refuses what std::ifstream and yaml-cpp handle badly: a directory
+// (yaml-cpp throws on one), a special file that never ends, and a file larger
+// than its kind can be.
 #include <cstddef>
 #include <filesystem>
 #include <string>
