@@ -36,9 +36,15 @@ void FrameTracker::observe(const std::string& robot, double t, const std::vector
       estimate->rotation_deg -= 360.0 * std::round(jump / 360.0);
     }
     tr.current = estimate;
-    if (name == robot && (!tr.last_sample_t || t - *tr.last_sample_t >= period_s_)) {
+    if (tr.period_s == 0.0) tr.period_s = period_s_;
+    if (name == robot && (!tr.last_sample_t || t - *tr.last_sample_t >= tr.period_s)) {
       tr.samples.push_back(report::DriftSample{t, estimate->rotation_deg});
       tr.last_sample_t = t;
+      if (tr.samples.size() >= kMaxSamples) {
+        for (std::size_t i = 1; 2 * i < tr.samples.size(); ++i) tr.samples[i] = tr.samples[2 * i];
+        tr.samples.resize((tr.samples.size() + 1) / 2);
+        tr.period_s *= 2.0;
+      }
     }
   }
 }

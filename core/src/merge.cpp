@@ -30,6 +30,7 @@ std::string_view to_string(Reject r) {
     case Reject::throttled: return "throttled";
     case Reject::forged_sender: return "forged_sender";
     case Reject::undecodable: return "undecodable";
+    case Reject::not_an_operator: return "not_an_operator";
     case Reject::count_: break;
   }
   return "unknown";

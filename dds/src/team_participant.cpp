@@ -69,6 +69,11 @@ class TeamParticipant::WriterTags : public fdds::DomainParticipantListener {
     const auto it = tags_.find(writer);
     return it != tags_.end() && it->second == member_tag(team_, robot);
   }
+  std::string tag_of(const rtps::GUID_t& writer) const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = tags_.find(writer);
+    return it == tags_.end() ? std::string() : it->second;
+  }
 
  private:
   // The TAG of the writer's one partition TEAM/TAG; empty for none, or for more than one.
@@ -254,21 +259,34 @@ bool TeamParticipant::wait(std::chrono::milliseconds timeout) {
   return waitset_->wait(active, eprosima::fastrtps::Duration_t(seconds, nanos)) == ReturnCode::RETCODE_OK;
 }
 
-template <class T>
-bool TeamParticipant::take_from(Channel* channel, T& out, bool* by_its_robot) {
+// The next valid sample, and its writer's GUID (Guid: rtps::GUID_t, which the header does not name).
+template <class T, class Guid>
+bool TeamParticipant::take_from(Channel* channel, T& out, Guid& writer) {
   if (channel->reader == nullptr) return false;
   fdds::SampleInfo info;
   while (channel->reader->take_next_sample(&out, &info) == ReturnCode::RETCODE_OK) {
     if (!info.valid_data) continue;   // skip disposal and unregistration notices
-    if (by_its_robot) *by_its_robot = writer_tags_->wrote_as(info.sample_identity.writer_guid(), out.robot().to_string());
+    writer = info.sample_identity.writer_guid();
     return true;
   }
   return false;
 }
-bool TeamParticipant::take(msg::TrailMsg& out, bool* by_its_robot) { return take_from(trail_, out, by_its_robot); }
-bool TeamParticipant::take(msg::TripEvent& out, bool* by_its_robot) { return take_from(trip_, out, by_its_robot); }
-bool TeamParticipant::take(msg::AgentStatus& out, bool* by_its_robot) { return take_from(status_, out, by_its_robot); }
-bool TeamParticipant::take(msg::TaskEvent& out) { return take_from(event_, out, nullptr); }
+template <class T>
+bool TeamParticipant::take_named(Channel* channel, T& out, bool* by_its_robot) {
+  rtps::GUID_t writer;
+  if (!take_from(channel, out, writer)) return false;
+  if (by_its_robot) *by_its_robot = writer_tags_->wrote_as(writer, out.robot().to_string());
+  return true;
+}
+bool TeamParticipant::take(msg::TrailMsg& out, bool* by_its_robot) { return take_named(trail_, out, by_its_robot); }
+bool TeamParticipant::take(msg::TripEvent& out, bool* by_its_robot) { return take_named(trip_, out, by_its_robot); }
+bool TeamParticipant::take(msg::AgentStatus& out, bool* by_its_robot) { return take_named(status_, out, by_its_robot); }
+bool TeamParticipant::take(msg::TaskEvent& out, std::string* writer_tag) {
+  rtps::GUID_t writer;
+  if (!take_from(event_, out, writer)) return false;
+  if (writer_tag) *writer_tag = writer_tags_->tag_of(writer);
+  return true;
+}
 
 std::uint64_t TeamParticipant::undecodable() const {
   std::uint64_t n = 0;

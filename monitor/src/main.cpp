@@ -1,6 +1,6 @@
 // lost-monitor: the team's log and live console.
 //
-//   lost-monitor [--domain N] [--team NAME] [--scenario FILE] [--out DIR] [--console|--no-console]
+//   lost-monitor [--domain N] [--team NAME] [--scenario FILE] [--robots A,B] [--out DIR] [--console|--no-console]
 //                [--duration D] [--profiles FILE] [--participant-profile NAME] [--run LOST_TEAM_OUT]
 //                [--discovery-server IPV4:PORT] [--reference ROBOT] [--log-level LEVEL]
 //   lost-monitor report DIR [--scenario FILE] [--reference ROBOT] [--out DIR]
@@ -85,6 +85,10 @@ int main(int argc, char** argv) {
   auto* run_opt = app.add_option("--run", run, "attach to a lost-team run by its --out folder (its run.yaml: domain, team, profiles)")
                       ->check(CLI::ExistingDirectory);
   app.add_option("--reference", config.reference, "frame reference robot (default: the first with two Places)");
+  app.add_option("--robots", config.robots,
+                 "the team's robots (tanis,bug,...): samples of any other are rejected as not_in_team (default: any)")
+      ->delimiter(',')
+      ->check(lost::common::validator_from(lost::core::is_plain_name, "a robot name"));
   app.add_option("--discovery-server", config.discovery_server, "IPV4:PORT of a Fast DDS discovery server");
   app.add_option("--participant-profile", config.participant_profile, "participant profile")->capture_default_str();
   app.add_option("--interfaces", config.interfaces, "only these network interfaces, by name or IPv4 address (wlan0,10.0.0.5)")

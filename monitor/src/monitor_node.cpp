@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 #include <systemd/sd-daemon.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -40,7 +41,8 @@ MonitorNode::MonitorNode(const MonitorConfig& config)
       crumbs_(config.out_dir / "crumbs.csv", kCrumbsHeader),
       statuses_(config.out_dir / "status.csv", kStatusHeader),
       view_(core::FrameTracker(core::TrailLimits{}, config.reference)),
-      events_(config.events) {
+      events_(config.events),
+      digest_(config.warn_interval_s) {
   // The history the logs hold comes back first, so the console and the
   // figures start where the last monitor stopped.
   for (const auto& record : statuses_.existing().records)
@@ -61,6 +63,17 @@ void MonitorNode::reject(const std::string& robot, const std::string& what) {
   spdlog::debug("rejected a sample from '{}': {}", robot, what);
 }
 
+bool MonitorNode::in_team(const std::string& robot) const {
+  return config_.robots.empty() || std::find(config_.robots.begin(), config_.robots.end(), robot) != config_.robots.end();
+}
+
+void MonitorNode::warn_rejections(double wall_s) {
+  if (const auto n = dds_->undecodable()) counters_.rejected["undecodable"] = n;   // dropped inside DDS, counted there
+  auto totals = counters_.rejected;
+  if (counters_.trips_conflict) totals["trip/conflict"] = counters_.trips_conflict;   // kept the first; not a rejection
+  for (const auto& line : digest_.lines(wall_s, totals)) spdlog::warn("{}", line);
+}
+
 void MonitorNode::take_all(double wall_s) {
   // A sample's robot must be the member that wrote it (dds/team_participant.hpp).
   bool by_its_robot = false;
@@ -75,6 +88,10 @@ void MonitorNode::take_all(double wall_s) {
       reject("", "trip/forged_sender");
       continue;
     }
+    if (!in_team(trip.robot)) {
+      reject("", "trip/not_in_team");
+      continue;
+    }
     switch (trips_.append(trip)) {
       case TripLog::Outcome::written:
         ++counters_.trips_written;
@@ -83,10 +100,10 @@ void MonitorNode::take_all(double wall_s) {
                      trip.duration_s(), trip.distance_m);
         break;
       case TripLog::Outcome::duplicate: ++counters_.trips_duplicate; break;
-      case TripLog::Outcome::conflict:
-        ++counters_.trips_conflict;
-        spdlog::warn("trip {} #{} arrived again with other times; kept the first (does the agent keep a state_dir?)",
-                     trip.robot, trip.index);
+      case TripLog::Outcome::conflict:   // told in the digest, as trip/conflict
+        if (++counters_.trips_conflict == 1)
+          spdlog::warn("trip {} #{} arrived again with other times; kept the first (does the agent keep a state_dir?)",
+                       trip.robot, trip.index);
         break;
     }
   }
@@ -99,6 +116,10 @@ void MonitorNode::take_all(double wall_s) {
     }
     if (!by_its_robot) {
       reject("", "status/forged_sender");
+      continue;
+    }
+    if (!in_team(status.robot)) {
+      reject("", "status/not_in_team");
       continue;
     }
     ++counters_.statuses;
@@ -118,8 +139,8 @@ void MonitorNode::take_all(double wall_s) {
   msg::TrailMsg trail_msg;
   while (dds_->take(trail_msg, &by_its_robot)) {
     const auto packet = dds::from_msg(trail_msg);
-    if (!by_its_robot) {   // before it teaches the monitor any Event
-      reject("", "trail/forged_sender");
+    if (!by_its_robot || !in_team(packet.robot)) {   // before it teaches the monitor any Event
+      reject("", by_its_robot ? "trail/not_in_team" : "trail/forged_sender");
       continue;
     }
     if (config_.events.empty())   // no task given: learn the team's Events, plain names only
@@ -165,6 +186,7 @@ void MonitorNode::run() {
       crumbs_.flush(false);
       statuses_.flush(false);
       draw(now, false);
+      warn_rejections(now);
       sd_notify(0, "WATCHDOG=1");
       next_draw = now + 1.0;
     }
@@ -173,7 +195,7 @@ void MonitorNode::run() {
   crumbs_.flush(true);
   statuses_.flush(true);
   draw(wall_now(), true);
-  if (const auto n = dds_->undecodable()) counters_.rejected["undecodable"] = n;   // dropped inside DDS, counted there
+  warn_rejections(wall_now());
   std::uint64_t rejected = 0;
   std::string reasons;
   for (const auto& [what, n] : counters_.rejected) {

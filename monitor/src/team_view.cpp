@@ -15,8 +15,20 @@ const core::Vec2* place_of(const rep::StatusRow& s, const std::string& event) {
 }
 }  // namespace
 
+RobotView* TeamView::robot(const std::string& name) {
+  const auto it = robots_.find(name);
+  if (it != robots_.end()) return &it->second;
+  if (robots_.size() >= kMaxRobots) {
+    ++ignored_;
+    return nullptr;
+  }
+  return &robots_[name];
+}
+
 void TeamView::on_status(const rep::StatusRow& status, double wall_s) {
-  RobotView& r = robots_[status.robot];
+  RobotView* known = robot(status.robot);
+  if (known == nullptr) return;
+  RobotView& r = *known;
   // An Event from outside, taken since the last status: did it move a Place?
   if (r.status && !status.outside_event.empty() &&
       (status.outside_event != r.status->outside_event || status.outside_event_s != r.status->outside_event_s)) {
@@ -40,13 +52,21 @@ void TeamView::on_status(const rep::StatusRow& status, double wall_s) {
 }
 
 void TeamView::on_trip(const rep::TripRow& trip) {
-  ++robots_[trip.robot].trips;
+  RobotView* r = robot(trip.robot);
+  if (r == nullptr) return;
+  ++r->trips;
   trips_.push_back(trip);
   robot_time_ = std::max(robot_time_, trip.end_s);
 }
 
-void TeamView::on_crumb(const std::string& robot) { ++robots_[robot].crumbs; }
-void TeamView::on_reject(const std::string& robot) { ++robots_[robot].rejected; }
+void TeamView::on_crumb(const std::string& name) {
+  if (RobotView* r = robot(name)) ++r->crumbs;
+}
+void TeamView::on_reject(const std::string& robot) {
+  // Only a robot the view knows: hostile samples may name any robot, and each
+  // new name would otherwise be a row, without bound.
+  if (const auto it = robots_.find(robot); it != robots_.end()) ++it->second.rejected;
+}
 
 std::vector<rep::RobotLife> TeamView::lives() const {
   std::vector<rep::RobotLife> out;

@@ -49,6 +49,19 @@ std::vector<std::string> interface_list(const YAML::Node& node) {
   }
   return out;
 }
+// dds.operators: a list of names (core::is_plain_name).
+std::vector<std::string> name_list(const YAML::Node& node, const std::string& key) {
+  if (!node.IsSequence()) throw KeyError{key, "must be a list of names"};
+  if (node.size() > 64) throw KeyError{key, "must hold at most 64 entries"};
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const std::string field = key + "[" + std::to_string(i) + "]";
+    if (!node[i].IsScalar() || !core::is_plain_name(node[i].as<std::string>()))
+      throw KeyError{field, "must be a name: 1-32 letters, digits, '_', '-', '.'"};
+    out.push_back(node[i].as<std::string>());
+  }
+  return out;
+}
 // driver: with kind ros2: ros2::Ros2Params, each key by its name (README).
 ros2::Ros2Params ros2_params(const YAML::Node& d) {
   ros2::Ros2Params p;
@@ -133,7 +146,8 @@ core::Expected<AgentFileConfig, sim::FileError> load_agent_config(const std::fil
     if (const YAML::Node n = doc["reading"]) c.reading = sim::read_reading_params(n);
     if (const YAML::Node d = doc["dds"]) {
       only_keys(d, "dds",
-                {"profiles", "participant_profile", "ros2_participant_profile", "discovery_server", "interfaces", "security"});
+                {"profiles", "participant_profile", "ros2_participant_profile", "discovery_server", "interfaces", "operators",
+                 "security"});
       if (d["profiles"]) c.profiles = relative_to(path, value<std::string>(d, "profiles", "dds", ""));
       c.participant_profile = value<std::string>(d, "participant_profile", "dds", c.participant_profile);
       c.ros2_participant_profile = value<std::string>(d, "ros2_participant_profile", "dds", c.ros2_participant_profile);
@@ -141,6 +155,7 @@ core::Expected<AgentFileConfig, sim::FileError> load_agent_config(const std::fil
       if (!c.discovery_server.empty() && !valid_server_address(c.discovery_server))
         throw KeyError{"dds.discovery_server", "'" + c.discovery_server + "' is not IPV4:PORT"};
       if (const YAML::Node i = d["interfaces"]) c.interfaces = interface_list(i);
+      if (const YAML::Node o = d["operators"]) c.operators = name_list(o, "dds.operators");
       if (const YAML::Node sec = d["security"]) {
         only_keys(sec, "dds.security", {"keystore", "enclave"});
         const auto keystore = value<std::string>(sec, "keystore", "dds.security", "");

@@ -84,6 +84,7 @@ AgentNode::AgentNode(const AgentFileConfig& config)
     trip_index_ = TripCounter(config_.state_dir / (config_.name + ".trip"));
   }
 
+  for (const auto& name : config_.operators) operator_tags_.insert(dds::member_tag(config_.team, name));
   dds::Endpoints endpoints;
   endpoints.trail_writer = endpoints.trail_reader = true;
   endpoints.trip_writer = endpoints.status_writer = endpoints.event_reader = true;
@@ -123,6 +124,7 @@ void AgentNode::stop() {
 void AgentNode::read_network() {
   msg::TrailMsg trail;
   msg::TaskEvent event;
+  std::string event_writer;
   bool by_its_robot = false;
   while (running_) {
     dds_->wait(std::chrono::milliseconds(100));
@@ -139,17 +141,38 @@ void AgentNode::read_network() {
       }
       trails_.push(std::move(packet));
     }
-    while (dds_->take(event))
-      if (event.robot().to_string() == config_.name) events_.push(event.event().to_string());
+    while (dds_->take(event, &event_writer)) {
+      if (event.robot().to_string() != config_.name) continue;
+      if (!operator_tags_.count(event_writer)) {   // a flood of Events from anyone would fake trips
+        ++not_operator_;
+        continue;
+      }
+      events_.push(event.event().to_string());
+    }
   }
 }
 
-void AgentNode::publish_status(double now) {
+core::RejectCounts AgentNode::rejected_at_edge() const {
   core::RejectCounts at_edge{};
   at_edge[static_cast<std::size_t>(core::Reject::throttled)] = throttled_;
   at_edge[static_cast<std::size_t>(core::Reject::forged_sender)] = forged_;
   at_edge[static_cast<std::size_t>(core::Reject::undecodable)] = dds_->undecodable();
-  msg::AgentStatus status = dds::status_msg(*agent_, now, at_edge);
+  at_edge[static_cast<std::size_t>(core::Reject::not_an_operator)] = not_operator_;
+  return at_edge;
+}
+
+void AgentNode::warn_rejections() {
+  const core::RejectCounts at_edge = rejected_at_edge();
+  common::RejectionTotals totals;
+  for (std::size_t k = 0; k < core::kRejectKinds; ++k)
+    if (const auto n = at_edge[k] + agent_->counters().rejected[k]) totals[std::string(core::to_string(static_cast<core::Reject>(k)))] = n;
+  if (outside_ignored_) totals["outside_event_not_the_goal"] = outside_ignored_;
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+  for (const auto& line : digest_.lines(wall, totals)) spdlog::warn("{}", line);
+}
+
+void AgentNode::publish_status(double now) {
+  msg::AgentStatus status = dds::status_msg(*agent_, now, rejected_at_edge());
   const drivers::BodyHealth health = driver_->health();
   if (!health.stop_reason.empty()) status.state("safety_stop");
   status.start_time(std::min(started_, now));
@@ -208,8 +231,9 @@ void AgentNode::run() {
     for (auto& e : events_.drain()) {
       // The task takes only its goal's Event (or, knowing none, any of its own).
       const auto id = agent_->events().find(e);
-      if (!id || !agent_->task().accepts(*id)) {
-        spdlog::warn("Event '{}' from outside ignored: the goal is {}", e, agent_->events().name(agent_->task().goal()));
+      if (!id || !agent_->task().accepts(*id)) {   // the first said whole; the rest in the digest
+        if (++outside_ignored_ == 1)
+          spdlog::warn("Event '{}' from outside ignored: the goal is {}", e, agent_->events().name(agent_->task().goal()));
         continue;
       }
       outside_event_ = e;
@@ -244,6 +268,7 @@ void AgentNode::run() {
     }
     if (reading.time >= next_status) {
       publish_status(reading.time);
+      warn_rejections();
       show_mind();
       next_status = reading.time + 1.0;
     }

@@ -52,28 +52,6 @@ struct RunningAgent {
 };
 }  // namespace
 
-TEST(AgentNode, AnEventFromOutsideCompletesATripPublishedOnLostTrip) {
-  RunningAgent a(66);
-  std::this_thread::sleep_for(1s);   // discovery
-  // An Event addressed to another robot is not this one's: no trip.
-  msg::TaskEvent give;
-  give.robot("bug");
-  give.event("source");
-  ASSERT_TRUE(a.tool->write(give));
-  EXPECT_FALSE(a.wait_for<msg::TripEvent>([](const msg::TripEvent&) { return true; }, 2s));
-  // The operator gives ant resource: its goal (source) is experienced and a trip ends.
-  give.robot("ant");
-  std::optional<msg::TripEvent> trip;
-  for (int i = 0; i < 10 && !trip; ++i) {
-    ASSERT_TRUE(a.tool->write(give));
-    trip = a.wait_for<msg::TripEvent>([](const msg::TripEvent& t) { return t.robot().to_string() == "ant"; }, 1s);
-  }
-  ASSERT_TRUE(trip);
-  EXPECT_EQ(trip->index(), 0u);
-  EXPECT_EQ(trip->from_event().to_string(), "home");
-  EXPECT_EQ(trip->to_event().to_string(), "source");
-}
-
 // A status predicate: at least `count` trails rejected for `reason`.
 auto rejected_at_least(const std::string& reason, std::uint32_t count) {
   return [=](const msg::AgentStatus& s) {
@@ -81,6 +59,40 @@ auto rejected_at_least(const std::string& reason, std::uint32_t count) {
       if (r.reason().to_string() == reason && r.count() >= count) return true;
     return false;
   };
+}
+
+// Only an operator's Events move the task: the same Event from mallory, a
+// member that is not one of ant's operators, is refused and counted.
+TEST(AgentNode, AnEventFromAnOperatorCompletesATripPublishedOnLostTrip) {
+  RunningAgent a(66);
+  dds::Endpoints e;
+  e.event_writer = true;
+  dds::TeamParticipant ctl(
+      dds::ParticipantConfig{66, "node-test", a.config.profiles.string(), "lost_participant_local", "lost-ctl", {}, {}}, e);
+  std::this_thread::sleep_for(1s);   // discovery
+  msg::TaskEvent give;
+  give.robot("ant");
+  give.event("source");
+  for (int i = 0; i < 5; ++i) ASSERT_TRUE(a.tool->write(give));
+  const auto refused = a.wait_for<msg::AgentStatus>(rejected_at_least("not_an_operator", 5), 15s);
+  ASSERT_TRUE(refused) << "no status counting mallory's Events as not_an_operator";
+  EXPECT_EQ(refused->trips(), 0u);
+  EXPECT_EQ(refused->outside_event().to_string(), "");
+  // An Event addressed to another robot is not this one's: no trip.
+  give.robot("bug");
+  ASSERT_TRUE(ctl.write(give));
+  EXPECT_FALSE(a.wait_for<msg::TripEvent>([](const msg::TripEvent&) { return true; }, 2s));
+  // The operator gives ant resource: its goal (source) is experienced and a trip ends.
+  give.robot("ant");
+  std::optional<msg::TripEvent> trip;
+  for (int i = 0; i < 10 && !trip; ++i) {
+    ASSERT_TRUE(ctl.write(give));
+    trip = a.wait_for<msg::TripEvent>([](const msg::TripEvent& t) { return t.robot().to_string() == "ant"; }, 1s);
+  }
+  ASSERT_TRUE(trip);
+  EXPECT_EQ(trip->index(), 0u);
+  EXPECT_EQ(trip->from_event().to_string(), "home");
+  EXPECT_EQ(trip->to_event().to_string(), "source");
 }
 
 TEST(AgentNode, PublishesStatusThrottlesAFloodingSenderAndDropsAForgedOne) {

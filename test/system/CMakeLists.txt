@@ -69,3 +69,13 @@ add_test(NAME system.duration_grammar
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/duration_grammar.py ${PROJECT_SOURCE_DIR}/deploy/lost-team
                  ${PROJECT_SOURCE_DIR}/test/data/durations.txt)
 set_tests_properties(system.duration_grammar PROPERTIES LABELS system TIMEOUT 60)
+
+# Hostile input against a live team (domain 79): lost_attack floods every
+# topic while four agents work; the trip rate, memory and the monitor's
+# counters are checked. Under the sanitizers, the attacked run alone: a team
+# that slow makes no trip rate worth comparing.
+add_executable(lost_attack lost_attack.cpp)
+target_link_libraries(lost_attack PRIVATE lost::dds CLI11::CLI11 lost::warnings)
+add_test(NAME system.attack_team COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/attack_team.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin 79
+                                         $<$<BOOL:${LOST_SANITIZE}>:--attack-only>)
+set_tests_properties(system.attack_team PROPERTIES LABELS system TIMEOUT 600)

@@ -36,7 +36,7 @@ lost_unit_test(test_dds_edge dds/test_interfaces.cpp dds/test_profiles.cpp dds/t
 target_link_libraries(test_dds_edge PRIVATE lost::dds)
 target_compile_definitions(test_dds_edge PRIVATE LOST_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml")
 
-lost_unit_test(test_common common/test_files.cpp)
+lost_unit_test(test_common common/test_files.cpp common/test_rejection_digest.cpp)
 target_link_libraries(test_common PRIVATE lost::common)
 
 lost_unit_test(test_ros2

@@ -119,7 +119,8 @@ Expected<OccupancyMap, FileError> load_map(const std::filesystem::path& yaml_pat
   if (!doc.IsMap()) return fail(yaml_path, "", "expected a YAML mapping of map_server keys");
   static const char* known[] = {"image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh", "mode"};
   for (const auto& kv : doc) {
-    const auto key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) return fail(yaml_path, "", "a key that is not a name");
+    const auto key = kv.first.Scalar();
     if (std::find(std::begin(known), std::end(known), key) == std::end(known))
       return fail(yaml_path, key, "unknown key");
   }

@@ -38,7 +38,7 @@ template <class P>
 void read_fields(const YAML::Node& node, const std::string& where, const std::vector<Field<P>>& fields, P& p) {
   if (!node.IsMap()) throw KeyError{where, "expected a mapping"};
   for (const auto& kv : node) {
-    const auto key = kv.first.as<std::string>();
+    const auto key = yaml::key_name(kv.first, where);
     const auto f = std::find_if(fields.begin(), fields.end(), [&](const Field<P>& x) { return key == x.key; });
     if (f == fields.end()) throw KeyError{where + "." + key, "unknown key"};
     if (f->flag != nullptr)

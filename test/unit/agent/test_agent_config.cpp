@@ -97,6 +97,17 @@ TEST(AgentConfigFile, UsesEveryInterfaceUnlessTold) {
   EXPECT_TRUE(c->interfaces.empty());
 }
 
+TEST(AgentConfigFile, TakesEventsFromLostCtlAndTheOperatorEnclaveUnlessTold) {
+  ConfigFile f(kGood);
+  auto c = load_agent_config(f.path);
+  ASSERT_TRUE(c) << c.error().code.what();
+  EXPECT_EQ(c->operators, (std::vector<std::string>{"lost-ctl", "operator"}));
+  ConfigFile g("name: bug\ndriver: {scenario: s.yaml}\ndds: {operators: [dock-1]}\n");
+  c = load_agent_config(g.path);
+  ASSERT_TRUE(c) << c.error().code.what();
+  EXPECT_EQ(c->operators, (std::vector<std::string>{"dock-1"}));
+}
+
 TEST(AgentConfigFile, ReadsTheInterfacesByNameOrAddress) {
   ConfigFile f("name: bug\ndriver: {scenario: s.yaml}\ndds: {interfaces: [wlan0, 192.168.1.5]}\n");
   auto c = load_agent_config(f.path);
@@ -290,7 +301,10 @@ INSTANTIATE_TEST_SUITE_P(
                                 "name: a\ndriver: {scenario: s.yaml}\ndds: {security: {keystore: k, enclave: 'a b'}}\n",
                                 "dds.security.enclave"},
                       BadConfig{"security_no_enclave", "name: a\ndriver: {scenario: s.yaml}\ndds: {security: {keystore: keys}}\n",
-                                "dds.security"}),
+                                "dds.security"},
+                      BadConfig{"operator_not_a_name", "name: a\ndriver: {scenario: s.yaml}\ndds: {operators: [ctl, 'a b']}\n",
+                                "dds.operators[1]"},
+                      BadConfig{"key_not_a_name", "name: a\ndriver: {scenario: s.yaml}\ndds: {[]: 1}\n", "dds"}),
     [](const ::testing::TestParamInfo<BadConfig>& param_info) { return std::string(param_info.param.name); });
 
 TEST(SenderThrottle, AdmitsABurstThenTheRatePerSender) {

@@ -41,3 +41,18 @@ TEST(Frames, TrackerUnwrapsASteadyTurnAndSamplesByPeriod) {
   ASSERT_EQ(series[0].size(), 201u);
   for (std::size_t i = 0; i < series[0].size(); ++i) EXPECT_NEAR(series[0][i].rotation_deg, 2.0 * i, 1e-6);
 }
+
+// A status stream whose clock runs far ahead (hostile, or a very long run)
+// cannot grow a series without bound: it thins, and still spans the run.
+TEST(Frames, ASeriesStaysBoundedAndSpansTheWholeRun) {
+  FrameTracker tracker(TrailLimits{}, "ref", 10.0);
+  tracker.observe("ref", 0.0, turned(0.0));
+  const int n = 100000;
+  for (int i = 0; i < n; ++i) tracker.observe("fly", 10.0 * i, turned(1e-3 * i));
+  const auto fly = tracker.series()[0];
+  EXPECT_LE(fly.size(), FrameTracker::kMaxSamples);
+  EXPECT_GE(fly.size(), FrameTracker::kMaxSamples / 4);
+  EXPECT_EQ(fly.front().t_s, 0.0);
+  EXPECT_GE(fly.back().t_s, 10.0 * (n - 1) - 10.0 * 64);   // within the last doubled period
+  for (std::size_t i = 1; i < fly.size(); ++i) EXPECT_LT(fly[i - 1].t_s, fly[i].t_s);
+}

@@ -89,6 +89,24 @@ TEST(TeamView, FramesAndLivesFromStatuses) {
   EXPECT_DOUBLE_EQ(view.robots().at("bug").distance_m(), 65.0);
 }
 
+// Samples may name any robot: the view holds at most kMaxRobots, and a
+// rejection never makes a row of its own.
+TEST(TeamView, HoldsABoundedTeamWhateverTheSamplesName) {
+  TeamView view;
+  for (std::size_t i = 0; i < TeamView::kMaxRobots + 10; ++i) {
+    lost::core::report::TripRow trip{"r" + std::to_string(i), 0, "home", "source", 0.0, 10.0, 1.0};
+    view.on_trip(trip);
+    view.on_crumb(trip.robot);
+  }
+  EXPECT_EQ(view.robots().size(), TeamView::kMaxRobots);
+  EXPECT_EQ(view.ignored(), 20u);
+  EXPECT_EQ(view.trips().size(), TeamView::kMaxRobots);
+  view.on_reject("r0");
+  view.on_reject("eve");
+  EXPECT_EQ(view.robots().at("r0").rejected, 1u);
+  EXPECT_EQ(view.robots().count("eve"), 0u);
+}
+
 namespace {
 // The HandMadeLog's team in a TeamView, as the monitor folds it.
 struct ConsoleScene {

@@ -97,7 +97,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadMap{"bad_negate", "image: img/m.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 2\n", "negate"},
         BadMap{"bad_thresholds", "image: img/m.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nfree_thresh: 0.9\n", "free_thresh"},
         BadMap{"unknown_key", "image: img/m.pgm\nresolution: 0.1\norigin: [0, 0, 0]\ncolour: red\n", "colour"},
-        BadMap{"not_yaml", "image: [unclosed\n", "YAML"}),
+        BadMap{"not_yaml", "image: [unclosed\n", "YAML"},
+        BadMap{"key_not_a_name", "[]: 1\n", "a key that is not a name"}),
     [](const ::testing::TestParamInfo<BadMap>& param_info) { return std::string(param_info.param.name); });
 
 TEST(LoadMap, RejectsTruncatedAndForeignImages) {

@@ -37,7 +37,10 @@ class FrameTracker {
       : limits_(limits), reference_(std::move(reference)), period_s_(sample_period_s) {}
 
   // A robot's Places at its robot time t. Samples the robot's frame at most
-  // once per sample period of its own time.
+  // once per sample period of its own time; a series that reaches
+  // kMaxSamples keeps every other sample and doubles its period from then on,
+  // so it spans the whole run in bounded memory, whatever times a status claims.
+  static constexpr std::size_t kMaxSamples = 4096;
   void observe(const std::string& robot, double t, const std::vector<NamedPlace>& places);
 
   const std::string& reference() const { return reference_; }
@@ -52,6 +55,7 @@ class FrameTracker {
     std::optional<FrameEstimate> current;
     std::vector<report::DriftSample> samples;
     std::optional<double> last_sample_t;
+    double period_s = 0.0;
   };
   TrailLimits limits_;
   std::string reference_;

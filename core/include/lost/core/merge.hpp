@@ -60,6 +60,7 @@ enum class Reject : std::uint8_t {
   throttled,             // the sender exceeds the receive rate limit (robot_agent/)
   forged_sender,         // the robot field is not the name its writer publishes as (dds/team_participant.hpp)
   undecodable,           // bytes that are not a sample of the topic's type (dds/wire_types.hpp)
+  not_an_operator,       // a task Event from a writer that is not one of the robot's operators (robot_agent/)
   count_
 };
 constexpr std::size_t kRejectKinds = static_cast<std::size_t>(Reject::count_);

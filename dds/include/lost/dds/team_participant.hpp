@@ -94,7 +94,9 @@ class TeamParticipant {
   bool take(msg::TrailMsg& out, bool* by_its_robot = nullptr);
   bool take(msg::TripEvent& out, bool* by_its_robot = nullptr);
   bool take(msg::AgentStatus& out, bool* by_its_robot = nullptr);
-  bool take(msg::TaskEvent& out);
+  // The next Event; *writer_tag is its writer's TAG (member_tag() of the name
+  // it publishes as), empty when discovery did not announce one.
+  bool take(msg::TaskEvent& out, std::string* writer_tag = nullptr);
 
   // Samples of any topic whose bytes were not a sample of its type (dds/wire_types.hpp):
   // dropped before any take(), counted here.
@@ -111,8 +113,10 @@ class TeamParticipant {
   struct Channel;
   class WriterTags;
   const Refusals* refusals_[4] = {};   // the four topics' types
+  template <class T, class Guid>
+  bool take_from(Channel* channel, T& out, Guid& writer);
   template <class T>
-  bool take_from(Channel* channel, T& out, bool* by_its_robot);
+  bool take_named(Channel* channel, T& out, bool* by_its_robot);
   void release();   // deletes every entity made so far (the destructor, or a constructor that failed)
   std::unique_ptr<WriterTags> writer_tags_;   // outlives participant_, whose listener it is
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;

@@ -7,7 +7,8 @@
 //   node.stop();                // from another thread (main's signal wait)
 //
 // One thread: run() takes samples, validates them at the edge (rejections are
-// counted by reason and never reach a log), and redraws about once a second.
+// counted by reason and never reach a data log; the process log has a digest
+// of them every warn_interval_s), and redraws about once a second.
 #include <atomic>
 #include <filesystem>
 #include <map>
@@ -18,6 +19,7 @@
 
 #include "lost/core/events.hpp"
 #include "lost/common/files.hpp"
+#include "lost/common/rejection_digest.hpp"
 #include "lost/dds/team_participant.hpp"
 #include "lost/monitor/logs.hpp"
 #include "lost/monitor/team_view.hpp"
@@ -36,11 +38,14 @@ struct MonitorConfig {
   std::filesystem::path security_enclave;            // a lost-keys enclave (DDS Security); empty: none
   std::filesystem::path out_dir = "lost-monitor-out";
   std::vector<std::string> events;                   // the task's Events (--scenario); empty: any plain name
+  std::vector<std::string> robots;                   // the team's robots (--robots); others' samples are
+                                                     // rejected as not_in_team. Empty: any member
   std::optional<double> optimal_trip_s;              // from --scenario
   std::string reference;                             // frame reference robot; empty: the first with two Places
   ConsoleMode console = ConsoleMode::off;
   double duration_s = 0.0;                           // wall seconds; 0: until stopped
   double status_log_period_s = 10.0;                 // robot time between a robot's logged statuses
+  double warn_interval_s = 10.0;                     // wall time between digests of the rejections
 };
 
 struct MonitorCounters {
@@ -63,6 +68,8 @@ class MonitorNode {
  private:
   void take_all(double wall_s);
   void reject(const std::string& robot, const std::string& what);
+  bool in_team(const std::string& robot) const;
+  void warn_rejections(double wall_s);
   void draw(double wall_s, bool final);
 
   MonitorConfig config_;
@@ -77,6 +84,7 @@ class MonitorNode {
   core::EventSet events_;
   std::map<std::string, std::optional<core::report::StatusRow>> last_logged_;
   MonitorCounters counters_;
+  common::RejectionDigest digest_;
   std::atomic<bool> running_{false};   // run() sees stop() within one waitset timeout (100 ms)
 };
 

@@ -40,12 +40,16 @@ struct RobotView {
 
 class TeamView {
  public:
+  // As many robots as a team's DDS readers keep apart (deploy/dds/profiles.xml):
+  // samples of robots beyond it, from logs that say otherwise, are ignored.
+  static constexpr std::size_t kMaxRobots = 1024;
+
   explicit TeamView(core::FrameTracker frames = core::FrameTracker{}) : frames_(std::move(frames)) {}
 
   void on_status(const core::report::StatusRow& status, double wall_s);
   void on_trip(const core::report::TripRow& trip);
   void on_crumb(const std::string& robot);
-  void on_reject(const std::string& robot);
+  void on_reject(const std::string& robot);   // counted only for a robot already seen
 
   const std::map<std::string, RobotView>& robots() const { return robots_; }
   const core::FrameTracker& frames() const { return frames_; }
@@ -55,9 +59,12 @@ class TeamView {
   // Each robot's life for Table I: its first to last status, and its distance.
   std::vector<core::report::RobotLife> lives() const;
   core::report::TeamStats stats() const;
+  std::uint64_t ignored() const { return ignored_; }   // samples of robots beyond kMaxRobots
 
  private:
+  RobotView* robot(const std::string& name);   // nullptr: new, and no room
   std::map<std::string, RobotView> robots_;
+  std::uint64_t ignored_ = 0;
   std::vector<core::report::TripRow> trips_;
   core::FrameTracker frames_;
   double robot_time_ = 0.0;

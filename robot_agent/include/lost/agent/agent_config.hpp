@@ -55,6 +55,9 @@
 //     interfaces: []             the only network interfaces the team's traffic uses, by name (wlan0)
 //                                or IPv4 address (192.168.1.5); UDPv4 on them replaces the profile's
 //                                transports. Empty: the profile's (every interface for lost_participant)
+//     operators: [lost-ctl, operator]   whose task Events (lost/event) the agent takes: the names
+//                                their writers publish as (lost-ctl's without security, its enclave's
+//                                with it). An Event from any other writer is rejected as not_an_operator
 //     security:                  DDS Security (deploy/lost-keys; docs/deployment.md); absent: off
 //       keystore: ""             a lost-keys keystore, relative to this file
 //       enclave: ""              its enclave for this agent (default: the robot's name); a missing,
@@ -94,6 +97,7 @@ struct AgentFileConfig {
   std::string ros2_participant_profile = "ros2_participant";
   std::string discovery_server;
   std::vector<std::string> interfaces;   // dds.interfaces: names or IPv4 addresses; empty: all
+  std::vector<std::string> operators = {"lost-ctl", "operator"};   // dds.operators
   std::filesystem::path security_enclave;   // dds.security: KEYSTORE/enclaves/ENCLAVE; empty: no security
   std::string log_level = "info";
   double max_trails_per_s = 2.0;

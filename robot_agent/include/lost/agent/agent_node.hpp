@@ -9,9 +9,11 @@
 // Threads: run() is the control thread and the only one that touches the
 // Agent and the Driver. A reader thread waits on the DDS WaitSet, takes
 // samples, drops the robot's own echo, throttles each sender to
-// max_trails_per_s of robot time, and hands trails and Events over through
-// bounded queues (the oldest go first when full, counted). The control loop
-// never waits on the network.
+// max_trails_per_s of robot time, takes task Events only from the config's
+// operators, and hands trails and Events over through bounded queues (the
+// oldest go first when full, counted). The control loop never waits on the
+// network. Rejections reach the log as a digest every 10 s of wall time
+// (common/rejection_digest.hpp), never a line per sample.
 #include <atomic>
 #include <condition_variable>
 #include <deque>
@@ -19,10 +21,12 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include "lost/agent/agent_config.hpp"
 #include "lost/agent/trip_counter.hpp"
+#include "lost/common/rejection_digest.hpp"
 #include "lost/dds/team_participant.hpp"
 #include "lost/core/agent.hpp"
 #include "lost/drivers/driver.hpp"
@@ -88,7 +92,9 @@ class AgentNode {
  private:
   double scaled_wall_time() const;
   void read_network();
+  core::RejectCounts rejected_at_edge() const;   // by the reader thread, before the Agent
   void publish_status(double now);
+  void warn_rejections();
   void show_mind();
   void wait_for_robot_time(double t);
 
@@ -105,6 +111,10 @@ class AgentNode {
   SenderThrottle throttle_;
   std::atomic<std::uint64_t> throttled_{0};
   std::atomic<std::uint64_t> forged_{0};     // trails whose robot is not their writer's name
+  std::atomic<std::uint64_t> not_operator_{0};   // Events from a writer not in dds.operators
+  std::set<std::string> operator_tags_;      // dds::member_tag() of each of dds.operators
+  common::RejectionDigest digest_{10.0};
+  std::uint64_t outside_ignored_ = 0;        // operators' Events that were not the goal (run loop)
   std::atomic<bool> running_{false};
   std::mutex stop_mutex_;
   std::condition_variable stop_cv_;

@@ -23,11 +23,18 @@ inline std::string field_name(const std::string& where, const std::string& key) 
   return where.empty() ? key : where + "." + key;
 }
 
+// A mapping's key as text; KeyError when it is a sequence or a mapping
+// (`[]: 1` is valid YAML, and as<std::string>() throws on it).
+inline std::string key_name(const YAML::Node& key, const std::string& where) {
+  if (!key.IsScalar()) throw KeyError{where, "has a key that is not a name"};
+  return key.Scalar();
+}
+
 // Throws KeyError naming the first key of `node` not in `keys`.
 inline void only_keys(const YAML::Node& node, const std::string& where, std::initializer_list<const char*> keys) {
   if (!node.IsMap()) throw KeyError{where, "expected a mapping"};
   for (const auto& kv : node) {
-    const auto key = kv.first.as<std::string>();
+    const auto key = key_name(kv.first, where);
     if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; }))
       throw KeyError{field_name(where, key), "unknown key"};
   }
