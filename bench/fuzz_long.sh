@@ -11,6 +11,6 @@ wire=${1:-10000000}
 file=${2:-1000000}
 cmake --preset fuzz > /dev/null && cmake --build --preset fuzz > /dev/null
 rc=0
-LOST_FUZZ_RUNS=$wire bash "$root/test/fuzz/run.sh" 0 fuzz_trail_msg fuzz_team_msgs || rc=1
+LOST_FUZZ_RUNS=$wire bash "$root/test/fuzz/run.sh" 0 fuzz_trail_msg fuzz_team_msgs fuzz_ros2_msgs || rc=1
 LOST_FUZZ_RUNS=$file bash "$root/test/fuzz/run.sh" 0 fuzz_pgm fuzz_map_yaml fuzz_scenario_yaml fuzz_agent_config fuzz_logs || rc=1
 exit "$rc"

@@ -26,6 +26,7 @@ add_library(lost_ros2_driver STATIC
   ros2/src/odometry_increments.cpp
   ros2/src/ros2_driver.cpp
   ros2/src/ros2_node.cpp
+  ros2/src/wire_types.cpp
   ros2/src/ros2_params.cpp
   ros2/src/safety_stop.cpp
   ros2/src/scan_adapter.cpp)

@@ -21,6 +21,8 @@ add_library(lost_idl STATIC ${gen_sources} ${gen_headers})
 add_library(lost::idl ALIAS lost_idl)
 target_include_directories(lost_idl SYSTEM PUBLIC $<BUILD_INTERFACE:${gen_dir}> $<BUILD_INTERFACE:${gen_dir}/lost/msg>)
 target_link_libraries(lost_idl PUBLIC fastrtps fastcdr)
+# lost/wire/checked_type.hpp: the generated types, checked against hostile bytes (ours, not generated).
+target_include_directories(lost_idl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 set_target_properties(lost_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # ROS 2 messages for drivers/ros2 (idl/ros2/*.idl, rmw_fastrtps's type names),
@@ -46,4 +48,5 @@ add_library(lost::ros2_idl ALIAS lost_ros2_idl)
 # Included as "lost/ros2/nav_msgs.h"; the generated files include each other by bare name.
 target_include_directories(lost_ros2_idl SYSTEM PUBLIC $<BUILD_INTERFACE:${gen_dir}> $<BUILD_INTERFACE:${ros2_dir}>)
 target_link_libraries(lost_ros2_idl PUBLIC fastrtps fastcdr)
+target_include_directories(lost_ros2_idl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 set_target_properties(lost_ros2_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -20,3 +20,8 @@ lost_fuzz_target(fuzz_logs lost::monitor)                   # 4. trips.csv and s
 # The wire targets' seeds, from real samples (run by hand when the IDL changes).
 add_executable(make_wire_seeds make_wire_seeds.cpp)
 target_link_libraries(make_wire_seeds PRIVATE lost::dds lost::warnings)
+lost_fuzz_target(fuzz_ros2_msgs lost::ros2_driver)          # 5. the ROS 2 driver's Odometry and LaserScan samples
+
+# The ROS 2 target's seeds: an Odometry and three lasers' scans.
+add_executable(make_ros2_seeds make_ros2_seeds.cpp)
+target_link_libraries(make_ros2_seeds PRIVATE lost::ros2_driver lost::warnings)

@@ -13,7 +13,7 @@ root=$(cd "$here/../.." && pwd)
 bin=${LOST_FUZZ_BIN:-$root/build-fuzz/bin}
 seconds=${1:-20}; shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(fuzz_trail_msg fuzz_team_msgs fuzz_pgm fuzz_map_yaml fuzz_scenario_yaml fuzz_agent_config fuzz_logs)
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_trail_msg fuzz_team_msgs fuzz_ros2_msgs fuzz_pgm fuzz_map_yaml fuzz_scenario_yaml fuzz_agent_config fuzz_logs)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 findings=${LOST_FUZZ_FINDINGS:-$root/build-fuzz/findings}   # crash, leak and timeout inputs are kept here

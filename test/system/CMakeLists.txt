@@ -72,10 +72,8 @@ set_tests_properties(system.duration_grammar PROPERTIES LABELS system TIMEOUT 60
 
 # Hostile input against a live team (domain 79): lost_attack floods every
 # topic while four agents work; the trip rate, memory and the monitor's
-# counters are checked. Under the sanitizers, the attacked run alone: a team
-# that slow makes no trip rate worth comparing.
+# counters are checked.
 add_executable(lost_attack lost_attack.cpp)
 target_link_libraries(lost_attack PRIVATE lost::dds CLI11::CLI11 lost::warnings)
-add_test(NAME system.attack_team COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/attack_team.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin 79
-                                         $<$<BOOL:${LOST_SANITIZE}>:--attack-only>)
+add_test(NAME system.attack_team COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/attack_team.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin 79)
 set_tests_properties(system.attack_team PROPERTIES LABELS system TIMEOUT 600)

@@ -43,5 +43,6 @@ lost_unit_test(test_ros2
   ros2/test_odometry_increments.cpp
   ros2/test_scan_adapter.cpp
   ros2/test_ros2_params.cpp
-  ros2/test_real_lasers.cpp)
+  ros2/test_real_lasers.cpp
+  ros2/test_wire_types.cpp)
 target_link_libraries(test_ros2 PRIVATE lost::ros2_driver lost::sim_world)

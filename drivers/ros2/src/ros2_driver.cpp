@@ -13,6 +13,7 @@
 #include "lost/ros2/rosgraph_msgsPubSubTypes.h"
 #include "lost/ros2/sensor_msgsPubSubTypes.h"
 #include "lost/ros2/std_msgsPubSubTypes.h"
+#include "lost/ros2/wire_types.hpp"
 
 namespace lost::ros2 {
 
@@ -49,11 +50,16 @@ std::optional<drivers::DriverFailure> Ros2Driver::configure() {
       cmd_writer_ = node_->add_writer(dds_topic(ns, params_.cmd_vel), new gm::Twist_PubSubType(), "ros2_command_writer");
     path_writer_ = node_->add_writer(dds_topic(ns, "lost/trail"), new nm::Path_PubSubType(), "ros2_view_writer");
     hint_writer_ = node_->add_writer(dds_topic(ns, "lost/hint"), new gm::PoseStamped_PubSubType(), "ros2_view_writer");
-    odom_reader_ = node_->add_reader(dds_topic(ns, params_.odom), new nm::Odometry_PubSubType(), "ros2_sensor_reader");
-    scan_reader_ = node_->add_reader(dds_topic(ns, params_.scan), new sm::LaserScan_PubSubType(), "ros2_sensor_reader");
-    event_reader_ = node_->add_reader(dds_topic(ns, params_.events), new stdm::String_PubSubType(), "ros2_event_reader");
-    if (params_.use_sim_time)
-      clock_reader_ = node_->add_reader("rt/clock", new rosgraph_msgs::msg::dds_::Clock_PubSubType(), "ros2_sensor_reader");
+    // Checked types (wire_types.hpp); the participant owns them, refusals_ reads their counts while it lives.
+    auto checked = [&](auto* type) {
+      refusals_.push_back(type);
+      return type;
+    };
+    refusals_.clear();
+    odom_reader_ = node_->add_reader(dds_topic(ns, params_.odom), checked(new OdometryType()), "ros2_sensor_reader");
+    scan_reader_ = node_->add_reader(dds_topic(ns, params_.scan), checked(new LaserScanType()), "ros2_sensor_reader");
+    event_reader_ = node_->add_reader(dds_topic(ns, params_.events), checked(new StringType()), "ros2_event_reader");
+    if (params_.use_sim_time) clock_reader_ = node_->add_reader("rt/clock", checked(new ClockType()), "ros2_sensor_reader");
   } catch (const std::exception& e) {
     node_.reset();
     return drivers::DriverFailure{drivers::DriverError::device, e.what()};
@@ -233,10 +239,14 @@ drivers::BodyHealth Ros2Driver::health() const {
   const OdomCounters& c = odometry_.counters();
   drivers::BodyHealth h;
   h.stop_reason = stop_reason_;
+  std::uint64_t undecodable = 0;
+  if (node_)
+    for (const wire::Refusals* r : refusals_) undecodable += r->refused();
   for (const auto& [name, count] : {std::pair<const char*, std::uint64_t>{"odom_not_finite", c.not_finite},
                                     {"odom_backwards", c.backwards}, {"odom_jump", c.jumps},
                                     {"scan_rejected", scans_rejected_}, {"event_rejected", events_rejected_},
-                                    {"clock_restart", clock_restarts_}, {"safety_stop", safety_stops_}})
+                                    {"clock_restart", clock_restarts_}, {"safety_stop", safety_stops_},
+                                    {"undecodable", undecodable}})
     if (count > 0) h.faults.emplace_back(name, count);
   return h;
 }

@@ -33,9 +33,11 @@ class DataReader;
 class WaitSet;
 }  // namespace eprosima::fastdds::dds
 
-namespace lost::dds {
+namespace lost::wire {
+class Refusals;   // lost/wire/checked_type.hpp
+}  // namespace lost::wire
 
-class Refusals;   // wire_types.hpp
+namespace lost::dds {
 
 struct ParticipantConfig {
   int domain = 0;
@@ -112,7 +114,7 @@ class TeamParticipant {
  private:
   struct Channel;
   class WriterTags;
-  const Refusals* refusals_[4] = {};   // the four topics' types
+  const wire::Refusals* refusals_[4] = {};   // the four topics' types
   template <class T, class Guid>
   bool take_from(Channel* channel, T& out, Guid& writer);
   template <class T>

@@ -25,10 +25,12 @@
 #include <memory>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 #include "lost/drivers/driver.hpp"
 #include "lost/ros2/odometry_increments.hpp"
 #include "lost/ros2/ros2_node.hpp"
+#include "lost/wire/checked_type.hpp"
 #include "lost/ros2/ros2_params.hpp"
 #include "lost/ros2/safety_stop.hpp"
 
@@ -63,6 +65,7 @@ class Ros2Driver : public drivers::Driver {
   std::chrono::milliseconds first_input_wait_;
   Clock::time_point start_ = Clock::now();
   std::unique_ptr<Ros2Node> node_;
+  std::vector<const wire::Refusals*> refusals_;   // the readers' checked types, owned by node_'s participant
   Ros2Node::Writer* cmd_writer_ = nullptr;
   Ros2Node::Writer* path_writer_ = nullptr;
   Ros2Node::Writer* hint_writer_ = nullptr;
