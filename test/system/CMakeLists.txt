@@ -72,8 +72,9 @@ set_tests_properties(system.duration_grammar PROPERTIES LABELS system TIMEOUT 60
 
 # Hostile input against a live team (domain 79): lost_attack floods every
 # topic while four agents work; the trip rate, memory and the monitor's
-# counters are checked.
+# counters are checked (memory not under the sanitizers: see the script).
 add_executable(lost_attack lost_attack.cpp)
 target_link_libraries(lost_attack PRIVATE lost::dds CLI11::CLI11 lost::warnings)
-add_test(NAME system.attack_team COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/attack_team.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin 79)
+add_test(NAME system.attack_team COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/attack_team.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin 79
+                                         $<$<BOOL:${LOST_SANITIZE}>:--sanitized>)
 set_tests_properties(system.attack_team PROPERTIES LABELS system TIMEOUT 600)

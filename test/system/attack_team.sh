@@ -16,10 +16,14 @@
 #   - the agents counted the forged trails and the Events of a non-operator;
 #   - the warnings are a digest (a line per reason per interval), not a line
 #     per sample.
-# Usage: attack_team.sh SOURCE_DIR BIN_DIR DOMAIN
+# Usage: attack_team.sh SOURCE_DIR BIN_DIR DOMAIN [--sanitized]
+#   --sanitized (the asan preset): memory is shown, not checked. ASan keeps
+#   freed memory in quarantine (up to 256 MB), so a flood of samples, each
+#   allocated and freed, grows every process by tens of MB that no leak holds.
 set -euo pipefail
 source "$(dirname "$0")/testlib.sh"
 src=$(cd "$1" && pwd) bin=$(cd "$2" && pwd) domain=$3
+sanitized=${4:-}
 PHASE=${ATTACK_PHASE_S:-60}        # wall seconds per run
 RATE=${ATTACK_RATE:-5000}
 MIN_SHARE=${ATTACK_MIN_SHARE:-0}
@@ -94,7 +98,9 @@ if [ "$compare" = 1 ]; then
   check "the attacked team made at least $MIN_SHARE of the undisturbed trips ($attacked against $calm)" \
         "python3 -c 'import sys; sys.exit(0 if $attacked >= $MIN_SHARE * $calm else 1)'"
 fi
-check "no process grew by more than 10 MB under attack:${grown:- none did}" "[ -z '$grown' ]"
+if [ "$sanitized" != "--sanitized" ]; then
+  check "no process grew by more than 10 MB under attack:${grown:- none did}" "[ -z '$grown' ]"
+fi
 strangers=$(tail -n +2 "$work/attacked/monitor/trips.csv" | cut -d, -f1 | sort -u | grep -vxE 'tanis|bug|fly|ant' || true)
 check "the trip log holds the team's robots only (others: ${strangers:-none})" "[ -z '$strangers' ]"
 stop_line=$(grep 'monitor stopped' "$mlog" || true)
