@@ -17,6 +17,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <deque>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -57,11 +58,23 @@ std::string member_tag(const std::string& team, const std::string& name) {
 class TeamParticipant::WriterTags : public fdds::DomainParticipantListener {
  public:
   explicit WriterTags(std::string team) : team_(std::move(team)) {}
+  // A removed writer's tag stays a while: its last samples may still wait in
+  // a reader (lost-ctl writes an Event and exits at once). GUIDs are never
+  // reused, so only the count of kept ones needs a bound.
   void on_publisher_discovery(fdds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) override {
     const std::lock_guard<std::mutex> lock(mutex_);
-    const auto tag = info.status == rtps::WriterDiscoveryInfo::REMOVED_WRITER ? std::string() : tag_in(info.info);
-    if (tag.empty()) tags_.erase(info.info.guid());
-    else tags_[info.info.guid()] = tag;
+    const rtps::GUID_t& guid = info.info.guid();
+    if (info.status == rtps::WriterDiscoveryInfo::REMOVED_WRITER) {
+      removed_.push_back(guid);
+      if (removed_.size() > kKeptRemoved) {
+        tags_.erase(removed_.front());
+        removed_.pop_front();
+      }
+      return;
+    }
+    const auto tag = tag_in(info.info);
+    if (tag.empty()) tags_.erase(guid);
+    else tags_[guid] = tag;
   }
   // Whether `writer` publishes as `robot` (its partition is TEAM/member_tag(TEAM, robot)).
   bool wrote_as(const rtps::GUID_t& writer, const std::string& robot) const {
@@ -87,9 +100,11 @@ class TeamParticipant::WriterTags : public fdds::DomainParticipantListener {
     }
     return core::is_plain_name(tag) ? tag : std::string();
   }
+  static constexpr std::size_t kKeptRemoved = 1024;
   const std::string team_;
   mutable std::mutex mutex_;
   std::map<rtps::GUID_t, std::string> tags_;
+  std::deque<rtps::GUID_t> removed_;   // oldest first
 };
 
 namespace {
