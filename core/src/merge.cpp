@@ -50,8 +50,12 @@ Expected<CheckedTrail, Reject> check_packet(const TrailPacket& packet, const Eve
     if (!in_range(p.location, limits)) return fail(Reject::out_of_range);
     const auto id = events.find(p.event);
     if (!id) return fail(Reject::unknown_event);
-    for (const auto& seen : out.places)
+    for (const auto& seen : out.places) {
       if (seen.event == *id) return fail(Reject::duplicate_place);
+      // Two Events where the sender stood still: a receiver that shares one of
+      // them would fit a translation on it and take the other as a lure.
+      if ((seen.location - p.location).norm() < limits.min_place_separation_m) return fail(Reject::degenerate_places);
+    }
     out.places.push_back(Place{*id, p.location, 0.0});
   }
   for (const auto& c : packet.crumbs) {

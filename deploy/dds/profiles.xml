@@ -146,13 +146,21 @@
     </data_writer>
     <data_reader profile_name="lost_trail_reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
         <!-- One instance per robot: Fast DDS's default of 10 would drop the
-             eleventh team-mate's trails. 0 is unlimited. -->
+             eleventh team-mate's trails. 0 is unlimited. An instance is the
+             robot's name, whoever writes it: a writer forging that name
+             shares the robot's instance, and at depth 1 each forged sample
+             replaced the robot's own before the reader took it (a flood
+             lost three of four robots every trail of the fourth). At depth
+             32 a real trail survives 31 forgeries of its name between two
+             takes; the reader drops the forged ones (forged_sender). Fast
+             DDS takes no bound on all samples with unlimited instances: the
+             reader's loop, which takes everything, keeps the history short. -->
+        <historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos>
         <resourceLimitsQos>
           <max_samples>0</max_samples>
           <max_instances>0</max_instances>
-          <max_samples_per_instance>1</max_samples_per_instance>
+          <max_samples_per_instance>32</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
       <qos>
@@ -208,11 +216,13 @@
     </data_writer>
     <data_reader profile_name="lost_status_reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <!-- Depth 8, not 1: as for trails, so that forged statuses in a
+             robot's name do not replace its own before they are taken. -->
+        <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
         <resourceLimitsQos>
           <max_samples>0</max_samples>
           <max_instances>0</max_instances>
-          <max_samples_per_instance>1</max_samples_per_instance>
+          <max_samples_per_instance>8</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
       <qos>
@@ -235,7 +245,9 @@
     </data_writer>
     <data_reader profile_name="lost_event_reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
+        <!-- One instance for every robot's Events: an operator's Event must
+             outlast a flood of others' until the agent takes it. -->
+        <historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>

@@ -129,17 +129,17 @@ void AgentNode::read_network() {
   while (running_) {
     dds_->wait(std::chrono::milliseconds(100));
     while (dds_->take(trail, &by_its_robot)) {
-      core::TrailPacket packet = dds::from_msg(trail);
       if (!by_its_robot) {   // a member writing as another (or an unknown writer)
         ++forged_;
         continue;
       }
-      if (packet.robot == config_.name) continue;   // own echo: its crumbs are already in the Trail
-      if (!throttle_.admit(packet.robot, robot_time())) {
+      const std::string robot = trail.robot().to_string();
+      if (robot == config_.name) continue;   // own echo: its crumbs are already in the Trail
+      if (!throttle_.admit(robot, robot_time())) {
         ++throttled_;
         continue;
       }
-      trails_.push(std::move(packet));
+      trails_.push(dds::from_msg(trail));
     }
     while (dds_->take(event, &event_writer)) {
       if (event.robot().to_string() != config_.name) continue;
@@ -161,8 +161,7 @@ core::RejectCounts AgentNode::rejected_at_edge() const {
   return at_edge;
 }
 
-void AgentNode::warn_rejections() {
-  const core::RejectCounts at_edge = rejected_at_edge();
+void AgentNode::warn_rejections(const core::RejectCounts& at_edge) {
   common::RejectionTotals totals;
   for (std::size_t k = 0; k < core::kRejectKinds; ++k)
     if (const auto n = at_edge[k] + agent_->counters().rejected[k]) totals[std::string(core::to_string(static_cast<core::Reject>(k)))] = n;
@@ -171,8 +170,8 @@ void AgentNode::warn_rejections() {
   for (const auto& line : digest_.lines(wall, totals)) spdlog::warn("{}", line);
 }
 
-void AgentNode::publish_status(double now) {
-  msg::AgentStatus status = dds::status_msg(*agent_, now, rejected_at_edge());
+void AgentNode::publish_status(double now, const core::RejectCounts& at_edge) {
+  msg::AgentStatus status = dds::status_msg(*agent_, now, at_edge);
   const drivers::BodyHealth health = driver_->health();
   if (!health.stop_reason.empty()) status.state("safety_stop");
   status.start_time(std::min(started_, now));
@@ -267,18 +266,28 @@ void AgentNode::run() {
       spdlog::info("trip {}: {} -> {} in {:.1f} s, {:.1f} m", row.index, row.from, row.to, row.duration_s(), row.distance_m);
     }
     if (reading.time >= next_status) {
-      publish_status(reading.time);
-      warn_rejections();
+      const core::RejectCounts at_edge = rejected_at_edge();
+      publish_status(reading.time, at_edge);
+      warn_rejections(at_edge);
       show_mind();
       next_status = reading.time + 1.0;
     }
     sd_notify(0, "WATCHDOG=1");
 
     wait_for_robot_time(next_step += period);
-    next_step = std::max(next_step, robot_time());   // fell behind: no burst
+    if (const double behind = robot_time() - next_step; behind > 0.0) {   // fell behind: no burst
+      next_step += behind;
+      if (behind >= period) {
+        ++late_steps_;
+        late_s_ += behind;
+      }
+    }
   }
   if (reader_.joinable()) reader_.join();
   driver_->deactivate();
+  if (late_steps_ > 0)   // the host could not keep this time scale: the body was steered in coarser steps
+    spdlog::warn("{} of its steps began late, by {:.1f} s of robot time in all (time scale {})", late_steps_, late_s_,
+                 config_.time_scale);
   spdlog::info("agent {} stopped after {} trips", config_.name, agent_->task().trips());
 }
 

@@ -5,22 +5,14 @@
 // finite and within what the base can move; an adapted scan is the
 // controller's layout with finite ranges within the cap.
 #include <cmath>
-#include <cstring>
 
 #include "fuzz_files.hpp"
+#include "fuzz_wire.hpp"
 #include "lost/ros2/convert.hpp"
 #include "lost/ros2/odometry_increments.hpp"
 #include "lost/ros2/wire_types.hpp"
 
 namespace {
-template <class Type, class Msg>
-bool deserialize(const std::uint8_t* data, std::size_t size, Msg& out) {
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(size));
-  if (size > 0) std::memcpy(payload.data, data, size);
-  payload.length = static_cast<std::uint32_t>(size);
-  Type type;
-  return type.deserialize(&payload, &out);
-}
 constexpr double kSpeed = 0.5, kTurn = 1.5;   // the driver's default limits
 }  // namespace
 
@@ -32,7 +24,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static lost::ros2::OdometryIncrements odometry(kSpeed, kTurn);
   if (!scan) {
     nav_msgs::msg::dds_::Odometry_ m;
-    if (!deserialize<lost::ros2::OdometryType>(data, size, m)) return 0;
+    if (!lost::fuzz::deserialize<lost::ros2::OdometryType>(data, size, m)) return 0;
     odometry.add(lost::ros2::seconds(m.header().stamp()), lost::ros2::planar(m.pose().pose()));
     const auto motion = odometry.take();
     using I = lost::ros2::OdometryIncrements;
@@ -41,7 +33,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     LOST_FUZZ_ASSERT(std::abs(motion.turn) <= kTurn * I::kMaxInterval + I::kSlackTurn + 1e-9);
   } else {
     sensor_msgs::msg::dds_::LaserScan_ m;
-    if (!deserialize<lost::ros2::LaserScanType>(data, size, m)) return 0;
+    if (!lost::fuzz::deserialize<lost::ros2::LaserScanType>(data, size, m)) return 0;
     lost::drivers::LaserScan out;
     if (lost::ros2::adapt_scan(lost::ros2::raw_scan(m), out)) return 0;
     LOST_FUZZ_ASSERT(out.ranges.size() == static_cast<std::size_t>(lost::ros2::kBeams));

@@ -6,9 +6,9 @@
 // into an Agent's step. Nothing a check lets through may be non-finite or
 // carry a name a log cannot hold.
 #include <cmath>
-#include <cstring>
 
 #include "fuzz_files.hpp"
+#include "fuzz_wire.hpp"
 #include "lost/core/events.hpp"
 #include "lost/core/agent.hpp"
 #include "lost/dds/convert.hpp"
@@ -16,17 +16,6 @@
 #include "lost/monitor/team_view.hpp"
 #include "lost/monitor/validate.hpp"
 #include "lost/dds/wire_types.hpp"
-
-namespace {
-template <class Msg, class Type>
-bool deserialize(const std::uint8_t* data, std::size_t size, Msg& out) {
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(size));
-  if (size > 0) std::memcpy(payload.data, data, size);
-  payload.length = static_cast<std::uint32_t>(size);
-  Type type;
-  return type.deserialize(&payload, &out);
-}
-}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
@@ -37,7 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static lost::monitor::TeamView view;
   if (kind == 0) {
     lost::msg::TripEvent m;
-    if (!deserialize<lost::msg::TripEvent, lost::dds::TripEventType>(data, size, m)) return 0;
+    if (!lost::fuzz::deserialize<lost::dds::TripEventType>(data, size, m)) return 0;
     const auto trip = lost::dds::from_msg(m);
     if (lost::monitor::check_trip(trip)) return 0;
     LOST_FUZZ_ASSERT(lost::core::is_plain_name(trip.robot) && lost::core::is_plain_name(trip.from));
@@ -47,14 +36,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     view.on_trip(trip);
   } else if (kind == 1) {
     lost::msg::AgentStatus m;
-    if (!deserialize<lost::msg::AgentStatus, lost::dds::AgentStatusType>(data, size, m)) return 0;
+    if (!lost::fuzz::deserialize<lost::dds::AgentStatusType>(data, size, m)) return 0;
     const auto status = lost::dds::from_msg(m);
     if (lost::monitor::check_status(status, lost::core::TrailLimits{})) return 0;
     LOST_FUZZ_ASSERT(lost::core::is_plain_name(status.robot));
     view.on_status(status, 100.0);
   } else {
     lost::msg::TaskEvent m;
-    if (!deserialize<lost::msg::TaskEvent, lost::dds::TaskEventType>(data, size, m)) return 0;
+    if (!lost::fuzz::deserialize<lost::dds::TaskEventType>(data, size, m)) return 0;
     // An agent hands the Events that name it to its Agent, which takes its goal's alone.
     lost::core::AgentConfig config;
     config.name = "ant";

@@ -6,12 +6,12 @@
 // finite with d >= 0, no more crumbs than it may keep, receipt times in decay
 // order, at most TrailLimits' Places, each finite.
 #include <cmath>
-#include <cstring>
 #include <numbers>
 #include <string>
 #include <vector>
 
 #include "fuzz_files.hpp"
+#include "fuzz_wire.hpp"
 #include "lost/core/agent.hpp"
 #include "lost/dds/convert.hpp"
 #include "lost/dds/wire_types.hpp"
@@ -28,12 +28,8 @@ lost::core::AgentConfig receiver() {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(size));
-  if (size > 0) std::memcpy(payload.data, data, size);
-  payload.length = static_cast<std::uint32_t>(size);
-  lost::msg::TrailMsg m;
-  lost::dds::TrailMsgType type;   // as every reader's participant registers it
-  if (!type.deserialize(&payload, &m)) return 0;
+  lost::msg::TrailMsg m;   // through the type every reader's participant registers
+  if (!lost::fuzz::deserialize<lost::dds::TrailMsgType>(data, size, m)) return 0;
 
   static const lost::core::AgentConfig config = receiver();
   lost::core::Agent agent(config, 0.0);

@@ -1,4 +1,4 @@
-# DDS inside one process. Each test uses its own domain id (60 to 69 here; 71 and up are system tests).
+# DDS inside one process. Each test uses its own DDS domain id (60 to 69 and 97 here; 71 and up are system tests).
 add_executable(test_dds test_team_participant.cpp test_interfaces.cpp)
 target_link_libraries(test_dds PRIVATE lost::dds GTest::gtest GTest::gtest_main lost::warnings)
 target_compile_definitions(test_dds PRIVATE LOST_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml")

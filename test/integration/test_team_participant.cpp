@@ -160,6 +160,39 @@ TEST(HostileTrails, AreRejectedCountedAndLeaveTheTrailAsItWas) {
   EXPECT_EQ(receiver.trail().places()[0].location, source_before);
 }
 
+// A DDS instance is the robot's name, whoever writes it: an intruder's
+// trails naming bug share bug's instance in the reader's history. bug's own
+// trail, written first, must still be taken (and known as bug's) after 20
+// forgeries land before the reader takes anything; at the depth of 1 it had,
+// the last forgery replaced it.
+TEST(HostileTrails, AMembersTrailOutlivesForgeriesOfItsNameBeforeTheTake) {
+  constexpr int kDomain = 97;
+  const auto config = [](const char* name) {
+    return dds::ParticipantConfig{kDomain, "it-team", LOST_DDS_PROFILES, "lost_participant_local", name, {}, {}};
+  };
+  dds::TeamParticipant bug(config("bug"), trail_writer());
+  dds::TeamParticipant mallory(config("mallory"), trail_writer());
+  dds::TeamParticipant ant(config("ant"), trail_reader());
+  const auto until = std::chrono::steady_clock::now() + 10s;
+  while (ant.matched_trail_writers() < 2 && std::chrono::steady_clock::now() < until) std::this_thread::sleep_for(20ms);
+  ASSERT_EQ(ant.matched_trail_writers(), 2) << "no discovery on domain " << kDomain;
+  std::this_thread::sleep_for(300ms);   // both writers' partitions are known to the reader
+
+  ASSERT_TRUE(bug.write(dds::to_msg(paper_trail("bug"))));
+  std::this_thread::sleep_for(100ms);
+  core::TrailPacket lure = paper_trail("bug");
+  lure.crumbs[0].d = 0.0;
+  for (int i = 0; i < 20; ++i) ASSERT_TRUE(mallory.write(dds::to_msg(lure)));
+  std::this_thread::sleep_for(500ms);   // everything has landed; nothing is taken yet
+
+  int own = 0, forged = 0;
+  msg::TrailMsg m;
+  bool by_its_robot = false;
+  while (ant.take(m, &by_its_robot)) ++(by_its_robot ? own : forged);
+  EXPECT_EQ(own, 1) << "bug's own trail was replaced by forgeries of its name";
+  EXPECT_GE(forged, 1);
+}
+
 TEST(TripHistory, ALateReaderGetsEveryTripBack) {
   // lost/trip is reliable and transient-local: a monitor that starts late still gets the trips.
   dds::Endpoints w;

@@ -6,9 +6,10 @@
 #   - no process died, and the attack really ran at its rate;
 #   - the team still makes trips; with ATTACK_MIN_SHARE > 0, an undisturbed
 #     run comes first and the attacked trips must reach that share of its
-#     trips (the measurement: ATTACK_PHASE_S=600 ATTACK_MIN_SHARE=0.9; a
-#     60-s run under ctest's parallel load is too noisy for a share: 4
-#     trips against 12 once, 28 against 38 over 90 s alone);
+#     trips (the measurement: ATTACK_PHASE_S=600 ATTACK_MIN_SHARE=0.9, 375
+#     trips against 355; a 60-s run is too noisy for a share: the first
+#     trip's time decides it, and three attacked 60-s runs in a row made 8,
+#     9 and 28 trips);
 #   - no agent's or the monitor's memory grew by more than 10 MB from 20 s
 #     into the attack to its end;
 #   - the trip log holds the team's robots only: every forged trip, for a
@@ -17,6 +18,7 @@
 #   - the warnings are a digest (a line per reason per interval), not a line
 #     per sample.
 # Usage: attack_team.sh SOURCE_DIR BIN_DIR DOMAIN [--sanitized]
+#   ATTACK_KEEP=DIR copies the run's files (configs, logs, the monitor's) there.
 #   --sanitized (the asan preset): memory is shown, not checked. ASan keeps
 #   freed memory in quarantine (up to 256 MB), so a flood of samples, each
 #   allocated and freed, grows every process by tens of MB that no leak holds.
@@ -31,7 +33,7 @@ work=$(mktemp -d)
 cleanup() {
   pkill -KILL -f "$work/" 2>/dev/null || true
   [ -n "${attacker:-}" ] && kill -KILL "$attacker" 2>/dev/null || true
-  rm -rf "$work"
+  [ -n "${ATTACK_KEEP:-}" ] && cp -r "$work" "$ATTACK_KEEP"; rm -rf "$work"
 }
 trap cleanup EXIT
 robots=tanis,bug,fly,ant
@@ -65,10 +67,17 @@ run_team attacked > "$work/attacked.rc" &
 team=$!
 for _ in $(seq 1 30); do [ -n "$(pgrep -f "lost-monitor .*$work/attacked/monitor")" ] && break; sleep 0.5; done
 # At the lowest priority: the attack is what arrives from the network, and on
-# this one host its own generating must not take the team's CPU.
-nice -n 19 "$bin/lost_attack" --domain "$domain" --profiles "$src/deploy/dds/profiles.xml" --participant-profile "$LOCAL_PROFILE" \
+# this one host its own generating must not take the team's CPU. With the
+# kernel's autogroups (Debian's default), nice acts only within a session, and
+# lost-team starts each agent in a session of its own: so the attacker gets a
+# session too, whose autogroup is then set to nice 19. Measured without it:
+# agents' steps waited up to 96 ms for a CPU (perf sched) while the attacker's
+# sending thread ran for 52 ms straight.
+setsid nice -n 19 "$bin/lost_attack" --domain "$domain" --profiles "$src/deploy/dds/profiles.xml" --participant-profile "$LOCAL_PROFILE" \
   --robots "$robots" --rate "$RATE" --seconds $((PHASE - 5)) > "$work/attack.txt" 2>&1 &
 attacker=$!
+sleep 0.2
+echo 19 2> /dev/null > "/proc/$attacker/autogroup" || true   # no autogroups: nice alone
 sleep 20
 declare -A before
 for who in tanis bug fly ant monitor; do before[$who]=$(rss_kb attacked "$who"); done

@@ -89,15 +89,21 @@ check "lost-ctl status lists the three agents (the restarted fly within 10 tries
       "wait_for 10 'ctl_status && [ \$(grep -cE \"^(tanis|bug|fly) \" \"$work/status.txt\") -eq 3 ]'"
 cat "$work/status.txt"
 # An agent takes only its goal's Event: give tanis its goal, as a dock sensor would.
-# Its goal changes with each trip: read it again before each try.
+# Its goal changes with each trip, and the status it was read from may be stale
+# by the time the Event lands (tanis then ignores it, as not its goal): so each
+# try reads the goal again, sends it, and waits up to 10 s for the monitor to
+# log that tanis took it.
+took_outside() {
+  grep -qE "tanis: (its Place $1 (moved [0-9.]+ m|was set) by|took $1 as) an outside Event" "$work/monitor.log"
+}
 give_goal() {
   ctl_status && goal=$(awk '$1 == "tanis" {print $4}' "$work/status.txt") &&
     "$ctl" --domain "$domain" --team "$team" --profiles "$profiles" --participant-profile "$LOCAL_PROFILE" \
-      event tanis "$goal" 2> /dev/null | grep -q "sent $goal to tanis"
+      event tanis "$goal" 2> /dev/null | grep -q "sent $goal to tanis" &&
+    wait_for 10 "took_outside $goal"
 }
-check "lost-ctl event reaches the agents (tanis's goal, within 5 tries)" "wait_for 5 give_goal"
-check "the monitor logs that tanis took $goal as an outside Event (within 30 s)" \
-      "wait_for 30 \"grep -qE 'tanis: (its Place $goal (moved [0-9.]+ m|was set) by|took $goal as) an outside Event' '$work/monitor.log'\""
+check "lost-ctl event reaches tanis, and the monitor logs that tanis took its goal as an outside Event (within 5 tries)" \
+      "wait_for 5 give_goal"
 refuse_other() {
   ctl_status && goal=$(awk '$1 == "tanis" {print $4}' "$work/status.txt") || return 1
   local other=home rc=0

@@ -3,7 +3,8 @@
 # throwaway keystore (deploy/lost-keys) and runs four agents and the monitor
 # secure on domain 87. The team makes trips; lost-ctl --run takes its operator
 # enclave and hears every agent; a lost-ctl and a lost-monitor without keys,
-# on the same domain, team and profile, hear nothing; one given the monitor's
+# on the same domain, team and profile, hear nothing, and lost_attack's flood
+# reaches no member; one given the monitor's
 # enclave as systemd credentials (--enclave-dir) hears it; a tampered enclave
 # stops lost-monitor and lost-agent with exit 2 and one line naming the file.
 # Usage: secure_team.sh SOURCE_DIR BIN_DIR
@@ -44,6 +45,14 @@ timeout 10 "$bin/lost-monitor" --domain $domain --team lost --profiles "$profile
   --out "$work/eve" --duration 6s --no-console 2> "$work/eve.log" || true
 check "a lost-monitor without keys logs no crumb, status or trip" \
       "[ \$(wc -l < '$work/eve/crumbs.csv') -eq 1 ] && [ \$(wc -l < '$work/eve/status.csv') -eq 1 ] && [ \$(wc -l < '$work/eve/trips.csv') -eq 1 ]"
+
+# A participant without keys publishing everything an attacker would (trails,
+# trips, statuses and Events, forged and invented) reaches no member: checked
+# at the end, in the counters of the monitor and the agents.
+rc=0
+"$bin/lost_attack" --domain $domain --team lost --profiles "$profiles" --participant-profile "$LOCAL_PROFILE" \
+  --robots tanis,bug,fly,ant --rate 1000 --seconds 8 > "$work/attack.txt" 2>&1 || rc=$?
+check "lost_attack without keys ran on the team's domain ($(tail -1 "$work/attack.txt"))" "[ $rc -eq 0 ]"
 
 # The enclave as systemd's LoadCredential= hands it over: its files, read-only, in one folder (--enclave-dir).
 mkdir "$work/creds"
@@ -87,6 +96,13 @@ PY
 )
 check "the secure team ran to its end (exit $rc) and the monitor logged all its trips ($logged, at least 1; robots with a gap: $gaps)" \
       "[ $rc -eq 0 ] && [ $logged -ge 1 ] && [ '$gaps' = 0 ]"
+strangers=$(tail -n +2 "$work/run/monitor/trips.csv" | cut -d, -f1 | sort -u | grep -vxE 'tanis|bug|fly|ant' || true)
+check "the trip log holds the team's robots only (others: ${strangers:-none})" "[ -z '$strangers' ]"
+stop_line=$(grep 'monitor stopped' "$work/run/logs/monitor.log" || true)
+check "the monitor rejected nothing as forged or outside the team: the attacker's samples never reached it" \
+      "[ -n '$stop_line' ] && ! echo '$stop_line' | grep -qE 'forged_sender|not_in_team|undecodable'"
+check "no agent counted a forged trail, a stranger's Event or a throttled sender" \
+      "! grep -qE 'samples as (forged_sender|not_an_operator|throttled|undecodable)' '$work/run/logs/'{tanis,bug,fly,ant}.log"
 [ "$fails" -eq 0 ] || { tail -n 5 "$work/err.txt" "$work/run/logs/"*.log; }
 echo "secure_team: $fails failed"
 [ "$fails" -eq 0 ]

@@ -35,8 +35,8 @@ std::optional<std::string> adapt_scan(const RawScan& in, drivers::LaserScan& out
       ++s.ignored;
       continue;
     }
-    if (r == -std::numeric_limits<float>::infinity())
-      value = std::max(in.range_min, 0.01);
+    if (r == -std::numeric_limits<float>::infinity())   // REP 117: too close to measure; never beyond the cap
+      value = std::min(std::max(in.range_min, 0.01), range_max);
     else if (r == std::numeric_limits<float>::infinity() || r >= range_max)
       value = range_max;
     else

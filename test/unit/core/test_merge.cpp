@@ -177,6 +177,21 @@ INSTANTIATE_TEST_SUITE_P(
                  [](TrailPacket& p) { p.places[1].location = {20.0, 10.0}; }}),
     [](const ::testing::TestParamInfo<BadInput>& param_info) { return std::string(param_info.param.name); });
 
+// A receiver that knows one Place fits a translation on it alone; a sender
+// whose two Places coincide would then place its other Event (and a crumb of
+// small d for it) wherever it likes.
+TEST(CheckPacket, RefusesCoincidingPlacesEvenWhenOnlyOneIsCommon) {
+  TwoFrames f;
+  f.receiver_knows({"A"});
+  TrailPacket p = f.paper_trail();
+  p.places[1].location = p.places[0].location + Vec2{0.3, 0.0};
+  auto checked = check_packet(p, f.events, f.limits);
+  ASSERT_FALSE(checked);
+  EXPECT_EQ(checked.error().code, Reject::degenerate_places);
+  p.places[1].location = p.places[0].location + Vec2{0.6, 0.0};   // half a metre apart is still experience
+  EXPECT_TRUE(check_packet(p, f.events, f.limits));
+}
+
 TEST(CheckPacket, RejectsOversizeBeforeReadingContents) {
   TwoFrames f;
   TrailPacket p = f.paper_trail();

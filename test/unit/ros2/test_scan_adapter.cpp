@@ -92,6 +92,16 @@ TEST(ScanAdapter, RangesFollowRep117) {
   for (float r : out.ranges) EXPECT_TRUE(std::isfinite(r));
 }
 
+// Found by fuzz_ros2_msgs: a range_min beyond the cap made a "too close" beam
+// read farther than the controller's range.
+TEST(ScanAdapter, ATooCloseBeamStaysWithinTheCapWhateverRangeMinSays) {
+  std::vector<float> ranges(361, 2.0f);
+  ranges[100] = -kInf;
+  drivers::LaserScan out;
+  ASSERT_FALSE(ros2::adapt_scan(ros2::RawScan{-kPi / 2, kPi / 360, 50.0, 100.0, ranges}, out));
+  EXPECT_EQ(out.ranges[100], static_cast<float>(ros2::kRangeCap));
+}
+
 TEST(ScanAdapter, ACoarseLaserFillsEveryBeamWithTheNearestObstacle) {
   // 36 beams 10 degrees apart, from -180: each covers 20 half-degree beams.
   std::vector<float> ranges(36, 3.0f);

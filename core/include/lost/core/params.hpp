@@ -27,6 +27,9 @@ struct TrailLimits {
   std::size_t max_crumbs = 16;       // matches lost.idl MAX_CRUMBS
   double max_coordinate_m = 1.0e6;   // |x|, |y| beyond this is not an odometric position
   double min_baseline_m = 2.0;       // common Places closer than this make the transform ill-conditioned
+  double min_place_separation_m = 0.5;  // a sender's Places of two Events closer than this (under a
+                                        // robot's width) are no experience but a lie: refused before any
+                                        // transform, even one fit on a single common Place
   double max_abs_log_scale = 0.2;    // odometric frames differ in scale by a few percent, not 20%
 };
 

@@ -93,8 +93,9 @@ class AgentNode {
   double scaled_wall_time() const;
   void read_network();
   core::RejectCounts rejected_at_edge() const;   // by the reader thread, before the Agent
-  void publish_status(double now);
-  void warn_rejections();
+  // Each second: the status and the digest, from one count of the rejections at the edge.
+  void publish_status(double now, const core::RejectCounts& at_edge);
+  void warn_rejections(const core::RejectCounts& at_edge);
   void show_mind();
   void wait_for_robot_time(double t);
 
@@ -123,6 +124,10 @@ class AgentNode {
   double started_ = 0.0;                     // the first step's time
   std::string outside_event_;                // the last Event taken from lost/event
   double outside_event_time_ = 0.0;
+  // Steps that began a whole period or more late (the host was too busy), and the
+  // robot time they lost: a starved agent steers in longer, coarser steps.
+  std::uint64_t late_steps_ = 0;
+  double late_s_ = 0.0;
 };
 
 }  // namespace lost::agent
