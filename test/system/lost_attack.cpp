@@ -329,7 +329,9 @@ int main(int argc, char** argv) {
         while (p.trip_in->take_next_sample(&trip, &info) == ReturnCode_t::RETCODE_OK)
           if (info.valid_data && trip.robot() != kSelf && attack.captured_trips.size() < 256) attack.captured_trips.push_back(trip);
       }
-      for (; total < due; ++total) {
+      // A starved attacker falls behind its rate: it catches up in bursts of
+      // at most a second's samples, so that it still stops at its time.
+      for (const std::uint64_t burst_end = std::min(due, total + static_cast<std::uint64_t>(rate)); total < burst_end; ++total) {
         switch (attack.pick(4)) {
           case 0: { auto m = attack.trail(kind, seq++); p.trail->write(&m); break; }
           case 1: { auto m = attack.trip(kind); p.trip->write(&m); break; }
