@@ -54,7 +54,7 @@ enum class Reject : std::uint8_t {
   negative_distance,     // d < 0
   unknown_event,         // an Event the team's task does not have
   duplicate_place,       // two Places for one Event (violates II-A.4)
-  degenerate_places,     // common Places too close for a well-conditioned transform, or a sender's own coinciding
+  degenerate_places,     // common Places too close for a well-conditioned transform, or two of the sender's Places that coincide
   implausible_scale,     // |ln scale| over the gate
   too_few_common_places, // pessimistic policy and fewer than two common Places
   throttled,             // the sender exceeds the receive rate limit (robot_agent/)
