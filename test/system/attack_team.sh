@@ -6,10 +6,10 @@
 #   - no process died, and the attack really ran at its rate;
 #   - the team still makes trips; with ATTACK_MIN_SHARE > 0, an undisturbed
 #     run comes first and the attacked trips must reach that share of its
-#     trips (the measurement: ATTACK_PHASE_S=600 ATTACK_MIN_SHARE=0.9, 375
-#     trips against 355; a 60-s run is too noisy for a share: the first
-#     trip's time decides it, and three attacked 60-s runs in a row made 8,
-#     9 and 28 trips);
+#     trips (the measurement: ATTACK_NICE=10 ATTACK_PHASE_S=600
+#     ATTACK_MIN_SHARE=0.9, three pairs at 97.5% to 103.9%; a 60-s run is
+#     too noisy for a share: the first trip's time decides it, and three
+#     attacked 60-s runs in a row made 8, 9 and 28 trips);
 #   - no agent's or the monitor's memory grew by more than 10 MB from 20 s
 #     into the attack to its end;
 #   - the trip log holds the team's robots only: every forged trip, for a
@@ -19,6 +19,8 @@
 #     per sample.
 # Usage: attack_team.sh SOURCE_DIR BIN_DIR DOMAIN [--sanitized]
 #   ATTACK_KEEP=DIR copies the run's files (configs, logs, the monitor's) there.
+#   ATTACK_NICE=N (default 19) is the attacker's nice: at 19 on 2 cores it
+#   delivered 4326 samples a second of 5000 beside the team; at 10, 5000.
 #   --sanitized (the asan preset): memory is shown, not checked. ASan keeps
 #   freed memory in quarantine (up to 256 MB), so a flood of samples, each
 #   allocated and freed, grows every process by tens of MB that no leak holds.
@@ -28,6 +30,7 @@ src=$(cd "$1" && pwd) bin=$(cd "$2" && pwd) domain=$3
 sanitized=${4:-}
 PHASE=${ATTACK_PHASE_S:-60}        # wall seconds per run
 RATE=${ATTACK_RATE:-5000}
+NICE=${ATTACK_NICE:-19}            # the attacker's autogroup nice (see below)
 MIN_SHARE=${ATTACK_MIN_SHARE:-0}
 work=$(mktemp -d)
 cleanup() {
@@ -73,11 +76,11 @@ for _ in $(seq 1 30); do [ -n "$(pgrep -f "lost-monitor .*$work/attacked/monitor
 # session too, whose autogroup is then set to nice 19. Measured without it:
 # agents' steps waited up to 96 ms for a CPU (perf sched) while the attacker's
 # sending thread ran for 52 ms straight.
-setsid nice -n 19 "$bin/lost_attack" --domain "$domain" --profiles "$src/deploy/dds/profiles.xml" --participant-profile "$LOCAL_PROFILE" \
+setsid nice -n "$NICE" "$bin/lost_attack" --domain "$domain" --profiles "$src/deploy/dds/profiles.xml" --participant-profile "$LOCAL_PROFILE" \
   --robots "$robots" --rate "$RATE" --seconds $((PHASE - 5)) > "$work/attack.txt" 2>&1 &
 attacker=$!
 sleep 0.2
-echo 19 2> /dev/null > "/proc/$attacker/autogroup" || true   # no autogroups: nice alone
+echo "$NICE" 2> /dev/null > "/proc/$attacker/autogroup" || true   # no autogroups: nice alone
 sleep 20
 declare -A before
 for who in tanis bug fly ant monitor; do before[$who]=$(rss_kb attacked "$who"); done
