@@ -69,11 +69,11 @@ fi
 run_team attacked > "$work/attacked.rc" &
 team=$!
 for _ in $(seq 1 30); do [ -n "$(pgrep -f "lost-monitor .*$work/attacked/monitor")" ] && break; sleep 0.5; done
-# At the lowest priority: the attack is what arrives from the network, and on
+# At a low priority: the attack is what arrives from the network, and on
 # this one host its own generating must not take the team's CPU. With the
 # kernel's autogroups (Debian's default), nice acts only within a session, and
 # lost-team starts each agent in a session of its own: so the attacker gets a
-# session too, whose autogroup is then set to nice 19. Measured without it:
+# session too, whose autogroup is then set to NICE. Measured without it:
 # agents' steps waited up to 96 ms for a CPU (perf sched) while the attacker's
 # sending thread ran for 52 ms straight.
 setsid nice -n "$NICE" "$bin/lost_attack" --domain "$domain" --profiles "$src/deploy/dds/profiles.xml" --participant-profile "$LOCAL_PROFILE" \
