@@ -3,6 +3,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <utility>
 
 
 namespace lost::dds {
@@ -23,16 +24,21 @@ std::string trimmed(std::string s) {
 }
 }  // namespace
 
-std::string find_profiles(const std::string& given) {
-  if (!given.empty()) return given;
-  if (const char* env = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE"); env && *env) return env;
+FoundProfiles find_profiles(const std::string& given) {
+  if (!given.empty()) return {given, "--profiles"};
+  if (const char* env = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE"); env && *env)
+    return {env, "FASTRTPS_DEFAULT_PROFILES_FILE"};
   const auto exe = executable_dir();
-  for (const auto& candidate : {exe / "../share/lost/dds/profiles.xml", std::filesystem::path("/usr/share/lost/dds/profiles.xml"),
-                                exe / "../../deploy/dds/profiles.xml"}) {
+  if (exe.empty()) return {"", "none found"};
+  const std::pair<std::filesystem::path, const char*> candidates[] = {
+      {exe / "../../deploy/dds/profiles.xml", "the source tree"},
+      {exe / "../share/lost/dds/profiles.xml", "installed"},
+      {"/usr/share/lost/dds/profiles.xml", "installed"}};
+  for (const auto& [candidate, from] : candidates) {
     std::error_code ec;
-    if (!exe.empty() && std::filesystem::is_regular_file(candidate, ec)) return std::filesystem::weakly_canonical(candidate, ec).string();
+    if (std::filesystem::is_regular_file(candidate, ec)) return {std::filesystem::weakly_canonical(candidate, ec).string(), from};
   }
-  return "";
+  return {"", "none found"};
 }
 
 std::optional<std::string> read_run_folder(const std::filesystem::path& dir, ParticipantConfig& config) {

@@ -156,7 +156,7 @@ int main(int argc, char** argv) {
   app.add_option("--team", pc.team, "the team (DDS partitions TEAM/*)")->capture_default_str()->check(
       lost::common::validator_from(lost::core::is_plain_name, "a team name"));
   app.add_option("--profiles", pc.profiles_file,
-                 "Fast DDS XML profiles (default: FASTRTPS_DEFAULT_PROFILES_FILE, else the installed or build tree's)");
+                 "Fast DDS XML profiles (default: FASTRTPS_DEFAULT_PROFILES_FILE, else the source tree's beside a build tree, else the installed)");
   app.add_option("--discovery-server", pc.discovery_server, "IPV4:PORT of a Fast DDS discovery server");
   app.add_option("--participant-profile", pc.participant_profile, "participant profile")->capture_default_str();
   app.add_option("--interfaces", pc.interfaces, "only these network interfaces, by name or IPv4 address (wlan0,10.0.0.5)")
@@ -188,14 +188,18 @@ int main(int argc, char** argv) {
     if (auto why = lost::dds::read_run_folder(run, pc)) return fail("--run: " + *why);
   pc.security_enclave = lost::dds::security_enclave_of(keystore, enclave, pc.security_enclave);
   if (!pc.security_enclave.empty()) pc.name = pc.security_enclave.filename().string();   // it publishes as its identity
-  pc.profiles_file = lost::dds::find_profiles(pc.profiles_file);
+  const auto found_profiles = lost::dds::find_profiles(pc.profiles_file);
+  pc.profiles_file = found_profiles.path;
   const auto wait_s = lost::core::parse_duration(wait);
   if (!wait_s) return fail("--wait: " + wait_s.error().message);
   if (*ev) {
     if (!lost::core::is_plain_name(robot)) return fail("ROBOT '" + robot + "': 1 to 32 letters, digits, '_', '-' or '.'");
     if (!lost::core::is_plain_name(event)) return fail("EVENT '" + event + "': 1 to 32 letters, digits, '_', '-' or '.'");
   }
-  lost::common::setup_logging("lost-ctl", spdlog::level::warn);
+  // The profiles are always named (the one line at info); the rest is quiet unless it goes wrong.
+  lost::common::setup_logging("lost-ctl", spdlog::level::info);
+  spdlog::info("DDS profiles: {} ({})", found_profiles.path.empty() ? "none" : found_profiles.path, found_profiles.from);
+  spdlog::set_level(spdlog::level::warn);
   try {
     if (*ev) return send_event(pc, robot, event, *wait_s, force);
     if (*st) return print_status(pc, *wait_s);

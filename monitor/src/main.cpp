@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
   on->excludes(off);
   app.add_option("--duration", duration, "stop after this wall time (90s, 20min, 3h); default: run until a signal");
   app.add_option("--profiles", profiles,
-                 "Fast DDS XML profiles (default: FASTRTPS_DEFAULT_PROFILES_FILE, else the installed or build tree's)");
+                 "Fast DDS XML profiles (default: FASTRTPS_DEFAULT_PROFILES_FILE, else the source tree's beside a build tree, else the installed)");
   std::string keystore, enclave = "monitor";
   app.add_option("--keystore", keystore, "DDS Security: a lost-keys keystore (deploy/lost-keys)")->check(CLI::ExistingDirectory);
   auto* enclave_opt = app.add_option("--enclave", enclave, "its enclave for this tool")->capture_default_str()->check(
@@ -156,7 +156,8 @@ int main(int argc, char** argv) {
   }
   config.security_enclave =
       enclave_dir.empty() ? lost::dds::security_enclave_of(keystore, enclave, pc.security_enclave) : std::filesystem::path(enclave_dir);
-  config.profiles = lost::dds::find_profiles(profiles);
+  const auto found_profiles = lost::dds::find_profiles(profiles);
+  config.profiles = found_profiles.path;
   const bool tty = ::isatty(STDOUT_FILENO) != 0;
   config.console = console_off                 ? lost::monitor::ConsoleMode::off
                    : tty                       ? lost::monitor::ConsoleMode::table
@@ -168,6 +169,7 @@ int main(int argc, char** argv) {
   if (!config.security_enclave.empty())
     if (auto why = lost::dds::check_enclave(config.security_enclave)) return fail(*why);
 
+  spdlog::info("DDS profiles: {} ({})", found_profiles.path.empty() ? "none" : found_profiles.path, found_profiles.from);
   const sigset_t stop_signals = lost::common::block_stop_signals();
   lost::common::log_terminate();
   try {

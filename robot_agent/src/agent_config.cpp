@@ -175,7 +175,11 @@ core::Expected<AgentFileConfig, sim::FileError> load_agent_config(const std::fil
   } catch (const YAML::Exception& e) {
     return fail("", std::string("malformed: ") + e.what());
   }
-  if (c.profiles.empty()) c.profiles = dds::find_profiles("");
+  if (c.profiles.empty()) {
+    const auto found = dds::find_profiles("");
+    c.profiles = found.path;
+    c.profiles_from = found.from;
+  }
   if (!c.profiles.empty()) {
     if (const auto names = dds::participant_profiles(c.profiles.string()); !names.error.empty())
       return fail("dds.profiles", names.error);

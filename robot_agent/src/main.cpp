@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   lost::common::setup_logging("lost-agent/" + config->name, *level);
+  spdlog::info("DDS profiles: {} ({})", config->profiles.empty() ? "none" : config->profiles.string(), config->profiles_from);
   const sigset_t stop_signals = lost::common::block_stop_signals();
   lost::common::log_terminate();
   try {

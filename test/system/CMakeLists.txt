@@ -33,6 +33,10 @@ endif()
 add_test(NAME system.loopback_team COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/loopback_team.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(system.loopback_team PROPERTIES LABELS system TIMEOUT 300 SKIP_RETURN_CODE 77)
 
+# A new user's first run: every tool finds the profiles by itself (domain 72).
+add_test(NAME system.profiles_lookup COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/profiles_lookup.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin 72)
+set_tests_properties(system.profiles_lookup PROPERTIES LABELS system TIMEOUT 120)
+
 add_test(NAME system.lost_team COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lost_team.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(system.lost_team PROPERTIES LABELS system TIMEOUT 300)
 

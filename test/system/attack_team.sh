@@ -3,7 +3,8 @@
 # agents and the monitor at time scale 20 for PHASE of wall time with
 # lost_attack flooding every lost topic at RATE samples a second from the
 # team's domain. Checks:
-#   - no process died, and the attack really ran at its rate;
+#   - no process died, and the attack really was a flood: it delivered at
+#     least MIN_RATE samples a second (see ATTACK_MIN_RATE);
 #   - the team still makes trips; with ATTACK_MIN_SHARE > 0, an undisturbed
 #     run comes first and the attacked trips must reach that share of its
 #     trips (the measurement: ATTACK_NICE=10 ATTACK_PHASE_S=600
@@ -21,6 +22,11 @@
 #   ATTACK_KEEP=DIR copies the run's files (configs, logs, the monitor's) there.
 #   ATTACK_NICE=N (default 19) is the attacker's nice: at 19 on 2 cores it
 #   delivered 4326 samples a second of 5000 beside the team; at 10, 5000.
+#   ATTACK_MIN_RATE=N (default 1000) is the delivered rate below which the
+#   run did not test a flood. Not a share of RATE: at nice 19 the attacker
+#   sends only with what the team and the tests beside it leave, and CI's
+#   host, with ASan, left it 2262 a second. 1000 is still 500 times what an
+#   agent takes from one sender (max_trails_per_s 2).
 #   --sanitized (the asan preset): memory is shown, not checked. ASan keeps
 #   freed memory in quarantine (up to 256 MB), so a flood of samples, each
 #   allocated and freed, grows every process by tens of MB that no leak holds.
@@ -32,6 +38,7 @@ PHASE=${ATTACK_PHASE_S:-60}        # wall seconds per run
 RATE=${ATTACK_RATE:-5000}
 NICE=${ATTACK_NICE:-19}            # the attacker's autogroup nice (see below)
 MIN_SHARE=${ATTACK_MIN_SHARE:-0}
+MIN_RATE=${ATTACK_MIN_RATE:-1000}
 work=$(mktemp -d)
 cleanup() {
   pkill -KILL -f "$work/" 2>/dev/null || true
@@ -103,8 +110,8 @@ mlog=$work/attacked/logs/monitor.log
 
 check "the attacked team ends by itself: no agent or monitor died (exit $rc)" "[ $rc -eq 0 ]"
 sent=$(sed -n 's/^lost_attack: sent \([0-9]*\) samples in.*/\1/p' "$work/attack.txt")
-check "the attack sent at least half its rate for its time (${sent:-0} samples)" \
-      "[ ${sent:-0} -ge $((RATE * (PHASE - 5) / 2)) ]"
+check "the attack delivered at least $MIN_RATE samples a second for its time (${sent:-0} samples in $((PHASE - 5)) s)" \
+      "[ ${sent:-0} -ge $((MIN_RATE * (PHASE - 5))) ]"
 check "the attacked team still makes trips ($attacked)" "[ $attacked -ge 1 ]"
 if [ "$compare" = 1 ]; then
   check "the attacked team made at least $MIN_SHARE of the undisturbed trips ($attacked against $calm)" \

@@ -12,11 +12,16 @@
 
 namespace lost::dds {
 
+// The QoS profiles a tool uses, and why that file (for the log at start).
+struct FoundProfiles {
+  std::string path;   // "": none found (Fast DDS's own lookup; the tool's profile check then names it)
+  std::string from;   // "--profiles", "FASTRTPS_DEFAULT_PROFILES_FILE", "the source tree", "installed", "none found"
+};
 // `given` when not empty; else FASTRTPS_DEFAULT_PROFILES_FILE; else the first
-// of <exe>/../share/lost/dds/profiles.xml (installed), /usr/share/lost/dds/
-// profiles.xml and <exe>/../../deploy/dds/profiles.xml (a build tree) that
-// exists; else "" (Fast DDS's own lookup).
-std::string find_profiles(const std::string& given);
+// that exists of <exe>/../../deploy/dds/profiles.xml (a build tree's binary
+// in build/bin beside the source tree's deploy/), <exe>/../share/lost/dds/
+// profiles.xml (installed under a prefix) and /usr/share/lost/dds/profiles.xml.
+FoundProfiles find_profiles(const std::string& given);
 
 // run.yaml: "key: value" lines, written by lost-team:
 //   domain: 101

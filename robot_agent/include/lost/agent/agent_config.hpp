@@ -47,7 +47,9 @@
 //                                in degrees); each key optional, with its range: see docs/agent.md
 //   reading:                     core::ReadingParams, every member by its name; see docs/agent.md
 //   dds:
-//     profiles: ../dds/profiles.xml   QoS profiles, relative to this file (default: Fast DDS's own lookup)
+//     profiles: ../dds/profiles.xml   QoS profiles, relative to this file (default:
+//                                FASTRTPS_DEFAULT_PROFILES_FILE, else the source tree's beside a build
+//                                tree's binary, else the installed one: dds::find_profiles)
 //     participant_profile: lost_participant
 //     discovery_server: ""       IPV4:PORT of a Fast DDS discovery server (fastdds discovery -i 0);
 //                                empty: the profile's discovery (multicast by default)
@@ -93,6 +95,7 @@ struct AgentFileConfig {
   core::ControllerParams controller{};
   core::ReadingParams reading{};
   std::filesystem::path profiles;
+  std::string profiles_from = "dds.profiles";   // why that file: the key, or dds::find_profiles's lookup
   std::string participant_profile = "lost_participant";
   std::string ros2_participant_profile = "ros2_participant";
   std::string discovery_server;
