@@ -3,7 +3,6 @@ add_library(lost_core STATIC
   src/agent.cpp
   src/controller.cpp
   src/drift.cpp
-  src/frames.cpp
   src/laying.cpp
   src/merge.cpp
   src/odometry.cpp
@@ -11,7 +10,6 @@ add_library(lost_core STATIC
   src/reading.cpp
   src/sight.cpp
   src/params.cpp
-  src/report.cpp
   src/task_cycle.cpp
   src/team_mates.cpp
   src/trail.cpp

@@ -6,4 +6,4 @@ add_library(lost::dds ALIAS lost_dds)
 target_include_directories(lost_dds PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 find_package(tinyxml2 REQUIRED)
 find_package(OpenSSL REQUIRED)   # the enclave's certificates and signatures, checked before Fast DDS reads them
-target_link_libraries(lost_dds PUBLIC lost::idl lost::core PRIVATE tinyxml2::tinyxml2 OpenSSL::Crypto spdlog::spdlog $<BUILD_INTERFACE:lost::warnings>)
+target_link_libraries(lost_dds PUBLIC lost::idl lost::core lost::report PRIVATE tinyxml2::tinyxml2 OpenSSL::Crypto spdlog::spdlog $<BUILD_INTERFACE:lost::warnings>)

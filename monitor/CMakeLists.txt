@@ -5,7 +5,7 @@ add_library(lost::monitor ALIAS lost_monitor)
 target_include_directories(lost_monitor PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
-target_link_libraries(lost_monitor PUBLIC lost::dds lost::core lost::common
+target_link_libraries(lost_monitor PUBLIC lost::dds lost::core lost::report lost::common
                       PRIVATE PkgConfig::SYSTEMD $<BUILD_INTERFACE:lost::warnings>)
 
 add_executable(lost-monitor src/main.cpp)

@@ -42,7 +42,7 @@ core::TrailPacket from_msg(const msg::TrailMsg& m) {
   return p;
 }
 
-msg::TripEvent to_msg(const core::report::TripRow& trip) {
+msg::TripEvent to_msg(const report::TripRow& trip) {
   msg::TripEvent m;
   m.robot(trip.robot);
   m.index(trip.index);
@@ -54,13 +54,13 @@ msg::TripEvent to_msg(const core::report::TripRow& trip) {
   return m;
 }
 
-core::report::TripRow from_msg(const msg::TripEvent& m) {
-  return core::report::TripRow{m.robot().to_string(), m.index(), m.from_event().to_string(), m.to_event().to_string(),
+report::TripRow from_msg(const msg::TripEvent& m) {
+  return report::TripRow{m.robot().to_string(), m.index(), m.from_event().to_string(), m.to_event().to_string(),
                                m.start(), m.end(), m.distance()};
 }
 
-core::report::StatusRow from_msg(const msg::AgentStatus& m) {
-  core::report::StatusRow s;
+report::StatusRow from_msg(const msg::AgentStatus& m) {
+  report::StatusRow s;
   s.robot = m.robot().to_string();
   s.stamp_s = m.stamp();
   s.state = m.state().to_string();

@@ -11,7 +11,7 @@
 
 namespace lost::monitor {
 
-namespace rep = core::report;
+namespace rep = lost::report;
 
 std::optional<std::vector<std::string>> split_csv(std::string_view line) {
   std::vector<std::string> out(1);

@@ -35,10 +35,10 @@ int fail(const std::string& message) { return lost::common::usage_error("lost-ct
 using Clock = std::chrono::steady_clock;
 
 // Every agent's latest status heard within `wait_s`, or until `enough` says so.
-std::map<std::string, lost::core::report::StatusRow> hear_statuses(
+std::map<std::string, lost::report::StatusRow> hear_statuses(
     lost::dds::TeamParticipant& p, double wait_s,
-    const std::function<bool(const std::map<std::string, lost::core::report::StatusRow>&)>& enough) {
-  std::map<std::string, lost::core::report::StatusRow> latest;
+    const std::function<bool(const std::map<std::string, lost::report::StatusRow>&)>& enough) {
+  std::map<std::string, lost::report::StatusRow> latest;
   const auto deadline = Clock::now() + std::chrono::duration<double>(wait_s);
   lost::msg::AgentStatus m;
   bool by_its_robot = false;

@@ -72,7 +72,7 @@ TripLog::TripLog(const std::filesystem::path& path) : file_(path, kTripsHeader) 
   reloaded_ = trips_.size();
 }
 
-TripLog::Outcome TripLog::append(const core::report::TripRow& trip) {
+TripLog::Outcome TripLog::append(const report::TripRow& trip) {
   const auto key = std::make_pair(trip.robot, trip.index);
   if (const auto it = by_key_.find(key); it != by_key_.end()) {
     const auto& old = trips_[it->second];

@@ -18,7 +18,7 @@
 #include "lost/common/log.hpp"
 #include "lost/common/process.hpp"
 #include "lost/core/controller.hpp"
-#include "lost/core/report.hpp"
+#include "lost/report/report.hpp"
 #include "lost/core/units.hpp"
 #include "lost/dds/interfaces.hpp"
 #include "lost/monitor/monitor_node.hpp"
@@ -45,7 +45,7 @@ std::optional<TaskInfo> task_info(const std::string& file, std::string& error) {
     return std::nullopt;
   }
   TaskInfo info;
-  info.places = lost::core::report::place_order(scenario->start_event, scenario->task);
+  info.places = lost::report::place_order(scenario->start_event, scenario->task);
   info.events = info.places;
   const lost::sim::DistanceField field(scenario->map);
   info.optimal_trip_s = lost::sim::optimal_trip_s(*scenario, field, lost::sim::BodyParams{}.radius,

@@ -40,7 +40,7 @@ MonitorNode::MonitorNode(const MonitorConfig& config)
       trips_(config.out_dir / "trips.csv"),
       crumbs_(config.out_dir / "crumbs.csv", kCrumbsHeader),
       statuses_(config.out_dir / "status.csv", kStatusHeader),
-      view_(core::FrameTracker(core::TrailLimits{}, config.reference)),
+      view_(report::FrameTracker(core::TrailLimits{}, config.reference)),
       events_(config.events),
       digest_(config.warn_interval_s) {
   // The history the logs hold comes back first, so the console and the

@@ -4,13 +4,13 @@
 #include <map>
 
 #include "lost/common/files.hpp"
-#include "lost/core/report.hpp"
+#include "lost/report/report.hpp"
 #include "lost/monitor/csv.hpp"
 #include "lost/monitor/team_view.hpp"
 
 namespace lost::monitor {
 
-namespace rep = core::report;
+namespace rep = lost::report;
 
 namespace {
 // Each record of one log, parsed, to `use`; what does not parse is counted in `bad`.
@@ -30,7 +30,7 @@ void replay(const std::filesystem::path& path, const char* header, Parse parse, 
 
 Report build_report(const std::filesystem::path& dir, const ReportOptions& options) {
   Report report;
-  TeamView view(core::FrameTracker(core::TrailLimits{}, options.reference));
+  TeamView view(report::FrameTracker(core::TrailLimits{}, options.reference));
   if (std::filesystem::exists(dir / "status.csv"))
     replay(dir / "status.csv", kStatusHeader, parse_status, [&](const rep::StatusRow& s) { view.on_status(s, 0.0); },
            report.bad_lines);

@@ -5,7 +5,7 @@
 
 namespace lost::monitor {
 
-namespace rep = core::report;
+namespace rep = lost::report;
 
 namespace {
 const core::Vec2* place_of(const rep::StatusRow& s, const std::string& event) {

@@ -17,7 +17,7 @@ std::string_view to_string(Invalid reason) {
   return "unknown";
 }
 
-std::optional<Invalid> check_trip(const core::report::TripRow& t) {
+std::optional<Invalid> check_trip(const report::TripRow& t) {
   if (!core::is_plain_name(t.robot) || !core::is_plain_name(t.from) || !core::is_plain_name(t.to))
     return Invalid::bad_name;
   if (!std::isfinite(t.start_s) || !std::isfinite(t.end_s) || !std::isfinite(t.distance_m)) return Invalid::non_finite;
@@ -25,7 +25,7 @@ std::optional<Invalid> check_trip(const core::report::TripRow& t) {
   return std::nullopt;
 }
 
-std::optional<Invalid> check_status(const core::report::StatusRow& s, const core::TrailLimits& limits) {
+std::optional<Invalid> check_status(const report::StatusRow& s, const core::TrailLimits& limits) {
   if (!core::is_plain_name(s.robot)) return Invalid::bad_name;
   for (const auto* name : {&s.state, &s.goal, &s.last_event, &s.outside_event})
     if (!name->empty() && !core::is_plain_name(*name)) return Invalid::bad_name;

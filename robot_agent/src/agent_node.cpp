@@ -255,7 +255,7 @@ void AgentNode::run() {
 
     if (out.broadcast) dds_->write(dds::to_msg(*out.broadcast));
     for (const auto& trip : out.trips) {
-      core::report::TripRow row = core::report::trip_row(config_.name, trip, agent_->events());
+      report::TripRow row = report::trip_row(config_.name, trip, agent_->events());
       row.index = trip_index_.next();   // unique over restarts, not only in this life
       try {
         trip_index_.advance();

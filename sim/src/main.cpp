@@ -151,7 +151,7 @@ int main(int argc, char** argv) {
                                                 options.controller.cruise_speed);
   // The run's length, not the clock's last step: steps of 0.1 s summed can end
   // a hair past --duration, which made an empty last hour.
-  const auto stats = lost::core::report::team_stats(team.trips(), team.lives(), std::min(team.time(), options.duration_s));
+  const auto stats = lost::report::team_stats(team.trips(), team.lives(), std::min(team.time(), options.duration_s));
   try {
     lost::team::write_outputs(a.out, team, *scenario, stats, info);
   } catch (const std::exception& e) {
@@ -160,6 +160,6 @@ int main(int argc, char** argv) {
   std::printf("lost-sim: %zu robots, %s, policy %s, seed %llu: %.0f s simulated in %.2f s (%.0fx)\n", team.robots().size(),
               a.scenario.c_str(), policy.c_str(), static_cast<unsigned long long>(a.seed), team.time(), info.wall_seconds,
               team.time() / std::max(info.wall_seconds, 1e-9));
-  std::printf("outputs in %s/\n\n%s", a.out.c_str(), lost::core::report::table_i(stats, info.optimal_trip_s).c_str());
+  std::printf("outputs in %s/\n\n%s", a.out.c_str(), lost::report::table_i(stats, info.optimal_trip_s).c_str());
   return 0;
 }

@@ -10,7 +10,7 @@
 
 namespace lost::team {
 
-namespace rep = core::report;
+namespace rep = lost::report;
 
 namespace {
 std::string num(double v, int decimals = 3) {

@@ -81,7 +81,7 @@ void Team::step() {
     m.driver->write(out.command, m.agent->events().name(m.agent->task().goal()));
 
     const core::Pose2& truth = world_.true_pose(*m.body);
-    for (const auto& trip : out.trips) trips_.push_back(core::report::trip_row(specs_[i].name, trip, m.agent->events()));
+    for (const auto& trip : out.trips) trips_.push_back(report::trip_row(specs_[i].name, trip, m.agent->events()));
     if (out.broadcast) {
       for (const auto& c : out.broadcast->crumbs) crumbs_.push_back(CrumbRecord{i, now, c.event, c.d, c.location, truth.position});
       bus_.send(m.inbox, std::move(*out.broadcast), now);
@@ -94,11 +94,11 @@ void Team::step() {
   world_.step(options_.control_period_s);
 }
 
-std::vector<core::report::RobotLife> Team::lives() const {
-  std::vector<core::report::RobotLife> out;
+std::vector<report::RobotLife> Team::lives() const {
+  std::vector<report::RobotLife> out;
   for (std::size_t i = 0; i < members_.size(); ++i) {
     const Member& m = members_[i];
-    out.push_back(core::report::RobotLife{specs_[i].name, m.agent ? m.started_s : 0.0, m.agent ? world_.time() : 0.0,
+    out.push_back(report::RobotLife{specs_[i].name, m.agent ? m.started_s : 0.0, m.agent ? world_.time() : 0.0,
                                           m.body ? world_.distance_travelled(*m.body) : 0.0});
   }
   return out;

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "lost/core/report.hpp"
+#include "lost/report/report.hpp"
 
 namespace lost::team {
 
@@ -15,7 +15,7 @@ std::string num(double v, int decimals = 3) {
   std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
   return buf;
 }
-std::string quoted(const std::string& s) { return "\"" + core::report::json_escape(s) + "\""; }
+std::string quoted(const std::string& s) { return "\"" + report::json_escape(s) + "\""; }
 std::string point(const core::Vec2& p) { return "{\"x\":" + num(p.x()) + ",\"y\":" + num(p.y()) + "}"; }
 std::string pose(const core::Pose2& p) {
   return "{\"x\":" + num(p.position.x()) + ",\"y\":" + num(p.position.y()) + ",\"theta\":" + num(p.theta, 4) + "}";

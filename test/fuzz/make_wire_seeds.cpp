@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
     save<lost::msg::TrailMsgPubSubType>(root / "trail_msg" / ("trail" + std::to_string(k++)), m);
   }
   // team_msgs: the first byte chooses the type (0 trip, 1 status, 2 event).
-  auto trip = lost::dds::to_msg(lost::core::report::TripRow{"bug", 3, "home", "source", 100.0, 160.0, 31.5});
+  auto trip = lost::dds::to_msg(lost::report::TripRow{"bug", 3, "home", "source", 100.0, 160.0, 31.5});
   save<lost::msg::TripEventPubSubType>(root / "team_msgs" / "trip", trip, std::string(1, '\0'));
   lost::msg::AgentStatus status;
   status.robot("bug");

@@ -40,7 +40,7 @@ struct MonitorScene {
     return node.counters();
   }
 };
-core::report::TripRow trip(std::uint32_t i) { return {"ant", i, "home", "source", 10.0 * i, 10.0 * i + 8.0, 2.0}; }
+report::TripRow trip(std::uint32_t i) { return {"ant", i, "home", "source", 10.0 * i, 10.0 * i + 8.0, 2.0}; }
 }  // namespace
 
 // The trips are written before the monitor starts: transient-local history

@@ -200,7 +200,7 @@ TEST(TripHistory, ALateReaderGetsEveryTripBack) {
   dds::ParticipantConfig c{64, "it-team", LOST_DDS_PROFILES, "lost_participant_local", "agent", {}, {}};
   dds::TeamParticipant writer(c, w);
   for (std::uint32_t i = 0; i < 5; ++i)
-    ASSERT_TRUE(writer.write(dds::to_msg(core::report::TripRow{"ant", i, "home", "source", 10.0 * i, 10.0 * i + 9, 31.0})));
+    ASSERT_TRUE(writer.write(dds::to_msg(report::TripRow{"ant", i, "home", "source", 10.0 * i, 10.0 * i + 9, 31.0})));
   dds::Endpoints r;
   r.trip_reader = true;
   dds::TeamParticipant late(c, r);

@@ -6,16 +6,17 @@ lost_unit_test(test_core
   core/test_odometry.cpp
   core/test_laying.cpp
   core/test_agent.cpp
-  core/test_frames.cpp
   core/test_path_history.cpp
   core/test_reading.cpp
   core/test_sight.cpp
   core/test_drift.cpp
   core/test_team_mates.cpp
-  core/test_units.cpp
-  core/test_figures.cpp)
+  core/test_units.cpp)
 target_link_libraries(test_core PRIVATE lost::core)
 target_compile_definitions(test_core PRIVATE LOST_TEST_DATA="${PROJECT_SOURCE_DIR}/test/data")
+
+lost_unit_test(test_report report/test_frames.cpp report/test_figures.cpp)
+target_link_libraries(test_report PRIVATE lost::report)
 
 lost_unit_test(test_sim
   sim/test_map.cpp

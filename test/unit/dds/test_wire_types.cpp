@@ -69,7 +69,7 @@ TEST(WireTypes, RealSamplesOfEveryTypePassWhole) {
   EXPECT_EQ(status_back.outside_event().to_string(), "source");
   EXPECT_DOUBLE_EQ(status_back.outside_event_time(), 3.5);
 
-  auto trip = dds::to_msg(core::report::TripRow{"bug", 3, "home", "source", 100.0, 160.0, 31.5});
+  auto trip = dds::to_msg(report::TripRow{"bug", 3, "home", "source", 100.0, 160.0, 31.5});
   dds::TripEventType trip_type;
   msg::TripEvent trip_back;
   ASSERT_TRUE(deserialize(serialize<msg::TripEventPubSubType>(trip), trip_back, trip_type));

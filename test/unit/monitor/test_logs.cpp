@@ -9,7 +9,7 @@
 #include "lost/monitor/logs.hpp"
 
 using namespace lost::monitor;
-using lost::core::report::TripRow;
+using lost::report::TripRow;
 using lost::test::TempDir;
 
 namespace {
@@ -32,7 +32,7 @@ TEST(Csv, TripAndStatusLinesRoundTrip) {
   EXPECT_EQ(back->robot, "fly");
   EXPECT_EQ(back->index, 7u);
   EXPECT_NEAR(back->end_s, t.end_s, 0.05);
-  lost::core::report::StatusRow s;
+  lost::report::StatusRow s;
   s.robot = "tanis";
   s.stamp_s = 12.5;
   s.state = "navigate";

@@ -80,7 +80,7 @@ TEST(TeamView, FramesAndLivesFromStatuses) {
   EXPECT_NEAR(view.frames().current("bug")->rotation_deg, -90.0, 1e-9);   // bug's frame onto ant's
   EXPECT_NEAR(view.frames().current("bug")->scale, 1.0, 1e-12);
   // An agent restarted from zero starts a new life; its distance adds up.
-  lost::core::report::StatusRow again = *parse_status(statuses.records.back().fields);
+  lost::report::StatusRow again = *parse_status(statuses.records.back().fields);
   again.stamp_s = 700.0;
   again.distance_m = 5.0;
   again.trips = 0;
@@ -94,7 +94,7 @@ TEST(TeamView, FramesAndLivesFromStatuses) {
 TEST(TeamView, HoldsABoundedTeamWhateverTheSamplesName) {
   TeamView view;
   for (std::size_t i = 0; i < TeamView::kMaxRobots + 10; ++i) {
-    lost::core::report::TripRow trip{"r" + std::to_string(i), 0, "home", "source", 0.0, 10.0, 1.0};
+    lost::report::TripRow trip{"r" + std::to_string(i), 0, "home", "source", 0.0, 10.0, 1.0};
     view.on_trip(trip);
     view.on_crumb(trip.robot);
   }
@@ -181,7 +181,7 @@ TEST(Console, OfflineAndLostRobotsAreColoured) {
   options.colour = false;
   EXPECT_EQ(render_console(scene.view, 200.0, options).find('\x1b', std::string("\x1b[H\x1b[2J").size()), std::string::npos)
       << "no colour: no escapes but the redraw";
-  lost::core::report::StatusRow exploring = *scene.view.robots().at("bug").status;
+  lost::report::StatusRow exploring = *scene.view.robots().at("bug").status;
   exploring.stamp_s += 1.0;
   exploring.state = "explore";
   scene.view.on_status(exploring, 200.0);
@@ -202,7 +202,7 @@ TEST(Console, NoReferenceYetAndOneLineMode) {
 
 TEST(Console, LifeCountsFromTheRobotsOwnStartNotFromWhenTheMonitorHeardIt) {
   TeamView view;
-  lost::core::report::StatusRow s;
+  lost::report::StatusRow s;
   s.robot = "ant";
   s.stamp_s = 1800.0;   // a monitor started half an hour into ant's life
   s.started_s = 0.0;
@@ -216,7 +216,7 @@ TEST(Console, LifeCountsFromTheRobotsOwnStartNotFromWhenTheMonitorHeardIt) {
 
 TEST(Console, APlaceMovedByAnOutsideEventIsNoted) {
   ConsoleScene scene;
-  lost::core::report::StatusRow bug = *scene.view.robots().at("bug").status;
+  lost::report::StatusRow bug = *scene.view.robots().at("bug").status;
   bug.stamp_s += 1.0;
   bug.outside_event = "home";
   bug.outside_event_s = bug.stamp_s;
@@ -235,7 +235,7 @@ TEST(Console, APlaceMovedByAnOutsideEventIsNoted) {
 }
 
 TEST(Validate, HostileTripsAndStatusesAreRejectedWithAReason) {
-  lost::core::report::TripRow t{"ant", 0, "home", "source", 0.0, 10.0, 3.0};
+  lost::report::TripRow t{"ant", 0, "home", "source", 0.0, 10.0, 3.0};
   EXPECT_FALSE(check_trip(t));
   auto bad = t;
   bad.robot = "ant,x";
@@ -246,7 +246,7 @@ TEST(Validate, HostileTripsAndStatusesAreRejectedWithAReason) {
   bad = t;
   bad.end_s = -1.0;
   EXPECT_EQ(check_trip(bad), Invalid::out_of_range);
-  lost::core::report::StatusRow s;
+  lost::report::StatusRow s;
   s.robot = "ant";
   s.places = {{"home", {0, 0}}, {"home", {1, 1}}};
   EXPECT_EQ(check_status(s, {}), Invalid::duplicate_place);

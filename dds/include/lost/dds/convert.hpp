@@ -3,7 +3,7 @@
 // Conversions copy; they do not validate: core::check_packet does, at the edge.
 #include "lost/core/agent.hpp"
 #include "lost/core/merge.hpp"
-#include "lost/core/report.hpp"
+#include "lost/report/report.hpp"
 #include "lost/msg/lost.h"
 
 namespace lost::dds {
@@ -11,10 +11,10 @@ namespace lost::dds {
 msg::TrailMsg to_msg(const core::TrailPacket& packet);
 core::TrailPacket from_msg(const msg::TrailMsg& m);
 
-msg::TripEvent to_msg(const core::report::TripRow& trip);
-core::report::TripRow from_msg(const msg::TripEvent& m);
+msg::TripEvent to_msg(const report::TripRow& trip);
+report::TripRow from_msg(const msg::TripEvent& m);
 
-core::report::StatusRow from_msg(const msg::AgentStatus& m);
+report::StatusRow from_msg(const msg::AgentStatus& m);
 
 // The agent's status at robot time `now`; `throttled` (counted outside the
 // Agent, by the reader thread) adds to the Agent's own throttled count.

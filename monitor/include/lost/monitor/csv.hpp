@@ -1,6 +1,6 @@
 #pragma once
 // The monitor's CSV logs: one header line, one record per line, fields quoted
-// only when needed (core::report::csv_field). Reading tolerates what a crash
+// only when needed (report::csv_field). Reading tolerates what a crash
 // leaves behind: a last line without its newline is not a record.
 #include <filesystem>
 #include <optional>
@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "lost/core/report.hpp"
+#include "lost/report/report.hpp"
 
 namespace lost::monitor {
 
@@ -37,12 +37,12 @@ inline constexpr const char* kCrumbsHeader = "robot,recv_s,stamp_s,event,d,x,y";
 inline constexpr const char* kStatusHeader =
     "robot,recv_s,stamp_s,state,goal,last_event,last_event_s,trips,distance_m,trails_sent,rejected,places";
 
-std::string trip_line(const core::report::TripRow& t);
-std::optional<core::report::TripRow> parse_trip(const std::vector<std::string>& fields);
+std::string trip_line(const report::TripRow& t);
+std::optional<report::TripRow> parse_trip(const std::vector<std::string>& fields);
 
 // Places in one field: "home 1.250 2.000;source 26.100 12.000".
-std::string status_line(const core::report::StatusRow& s, double recv_s);
-std::optional<core::report::StatusRow> parse_status(const std::vector<std::string>& fields);
+std::string status_line(const report::StatusRow& s, double recv_s);
+std::optional<report::StatusRow> parse_status(const std::vector<std::string>& fields);
 
 struct CrumbRow {
   std::string robot;

@@ -15,7 +15,7 @@
 #include <utility>
 #include <vector>
 
-#include "lost/core/report.hpp"
+#include "lost/report/report.hpp"
 #include "lost/monitor/csv.hpp"
 
 namespace lost::monitor {
@@ -47,14 +47,14 @@ class TripLog {
 
   explicit TripLog(const std::filesystem::path& path);
   // Appends the trip unless its key is already logged; a written trip is on disk when this returns.
-  Outcome append(const core::report::TripRow& trip);
-  const std::vector<core::report::TripRow>& trips() const { return trips_; }
+  Outcome append(const report::TripRow& trip);
+  const std::vector<report::TripRow>& trips() const { return trips_; }
   std::size_t reloaded() const { return reloaded_; }
   const std::filesystem::path& path() const { return file_.path(); }
 
  private:
   AppendFile file_;
-  std::vector<core::report::TripRow> trips_;
+  std::vector<report::TripRow> trips_;
   std::map<std::pair<std::string, std::uint32_t>, std::size_t> by_key_;
   std::size_t reloaded_ = 0;
 };

@@ -82,7 +82,7 @@ class MonitorNode {
   AppendFile statuses_;
   TeamView view_;
   core::EventSet events_;
-  std::map<std::string, std::optional<core::report::StatusRow>> last_logged_;
+  std::map<std::string, std::optional<report::StatusRow>> last_logged_;
   MonitorCounters counters_;
   common::RejectionDigest digest_;
   std::atomic<bool> running_{false};   // run() sees stop() within one waitset timeout (100 ms)

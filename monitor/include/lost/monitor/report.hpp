@@ -2,7 +2,7 @@
 // `lost-monitor report DIR`: the paper's results rebuilt from the monitor's
 // logs alone (trips.csv, status.csv, crumbs.csv): Table I, and events.svg
 // (Figure 3), trails.svg (Figure 4) and drift.svg (frame rotation against a
-// reference robot over time), drawn by the same core::report code as lost-sim.
+// reference robot over time), drawn by the same lost::report code as lost-sim.
 #include <filesystem>
 #include <optional>
 #include <string>

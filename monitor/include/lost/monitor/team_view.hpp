@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "lost/core/frames.hpp"
-#include "lost/core/report.hpp"
+#include "lost/report/frames.hpp"
+#include "lost/report/report.hpp"
 
 namespace lost::monitor {
 
@@ -26,7 +26,7 @@ struct OutsideMove {
 std::string describe(const OutsideMove& move);
 
 struct RobotView {
-  std::optional<core::report::StatusRow> status;   // the latest
+  std::optional<report::StatusRow> status;   // the latest
   double status_wall_s = -std::numeric_limits<double>::infinity();
   double first_stamp_s = 0.0, last_stamp_s = 0.0;  // robot time, over every life
   double banked_distance_m = 0.0;                  // distance of earlier lives (an agent restarts at 0)
@@ -44,29 +44,29 @@ class TeamView {
   // samples of robots beyond it, from logs that say otherwise, are ignored.
   static constexpr std::size_t kMaxRobots = 1024;
 
-  explicit TeamView(core::FrameTracker frames = core::FrameTracker{}) : frames_(std::move(frames)) {}
+  explicit TeamView(report::FrameTracker frames = report::FrameTracker{}) : frames_(std::move(frames)) {}
 
-  void on_status(const core::report::StatusRow& status, double wall_s);
-  void on_trip(const core::report::TripRow& trip);
+  void on_status(const report::StatusRow& status, double wall_s);
+  void on_trip(const report::TripRow& trip);
   void on_crumb(const std::string& robot);
   void on_reject(const std::string& robot);   // counted only for a robot already seen
 
   const std::map<std::string, RobotView>& robots() const { return robots_; }
-  const core::FrameTracker& frames() const { return frames_; }
-  const std::vector<core::report::TripRow>& trips() const { return trips_; }
+  const report::FrameTracker& frames() const { return frames_; }
+  const std::vector<report::TripRow>& trips() const { return trips_; }
   // The latest robot time any robot reported: the team's run time so far.
   double robot_time() const { return robot_time_; }
   // Each robot's life for Table I: its first to last status, and its distance.
-  std::vector<core::report::RobotLife> lives() const;
-  core::report::TeamStats stats() const;
+  std::vector<report::RobotLife> lives() const;
+  report::TeamStats stats() const;
   std::uint64_t ignored() const { return ignored_; }   // samples of robots beyond kMaxRobots
 
  private:
   RobotView* robot(const std::string& name);   // nullptr: new, and no room
   std::map<std::string, RobotView> robots_;
   std::uint64_t ignored_ = 0;
-  std::vector<core::report::TripRow> trips_;
-  core::FrameTracker frames_;
+  std::vector<report::TripRow> trips_;
+  report::FrameTracker frames_;
   double robot_time_ = 0.0;
 };
 

@@ -6,7 +6,7 @@
 #include <string_view>
 
 #include "lost/core/params.hpp"
-#include "lost/core/report.hpp"
+#include "lost/report/report.hpp"
 
 namespace lost::monitor {
 
@@ -19,7 +19,7 @@ enum class Invalid {
 };
 std::string_view to_string(Invalid reason);
 
-std::optional<Invalid> check_trip(const core::report::TripRow& trip);
-std::optional<Invalid> check_status(const core::report::StatusRow& status, const core::TrailLimits& limits);
+std::optional<Invalid> check_trip(const report::TripRow& trip);
+std::optional<Invalid> check_status(const report::StatusRow& status, const core::TrailLimits& limits);
 
 }  // namespace lost::monitor

@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "lost/core/report.hpp"
+#include "lost/report/report.hpp"
 #include "lost/team/team.hpp"
 
 namespace lost::team {
@@ -20,7 +20,7 @@ struct RunInfo {
   std::optional<double> optimal_trip_s;
 };
 
-std::string summary_json(const Team& team, const core::report::TeamStats& stats, const RunInfo& info);
+std::string summary_json(const Team& team, const report::TeamStats& stats, const RunInfo& info);
 std::string trips_csv(const Team& team);
 std::string crumbs_csv(const Team& team);
 // The line every figure states its run with: scenario, policy, drift, loss, seed, duration.
@@ -33,6 +33,6 @@ std::string map_svg(const Team& team, const sim::Scenario& scenario, const std::
 // temporary name and a rename, so a reader never sees half a file. Throws
 // std::runtime_error naming the file on failure.
 void write_outputs(const std::filesystem::path& dir, const Team& team, const sim::Scenario& scenario,
-                   const core::report::TeamStats& stats, const RunInfo& info);
+                   const report::TeamStats& stats, const RunInfo& info);
 
 }  // namespace lost::team

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "lost/core/agent.hpp"
-#include "lost/core/report.hpp"
+#include "lost/report/report.hpp"
 #include "lost/sim/scenario.hpp"
 #include "lost/sim/sim_driver.hpp"
 #include "lost/sim/world.hpp"
@@ -55,12 +55,12 @@ class Team {
   double time() const { return world_.time(); }
 
   const std::vector<sim::ScenarioRobot>& robots() const { return specs_; }
-  const std::vector<core::report::TripRow>& trips() const { return trips_; }
+  const std::vector<report::TripRow>& trips() const { return trips_; }
   const std::vector<CrumbRecord>& crumbs() const { return crumbs_; }
   // Ground-truth paths, sampled every path_sample_s.
   const std::vector<std::vector<core::Vec2>>& paths() const { return paths_; }
   // Per robot: when it ran and how far it went.
-  std::vector<core::report::RobotLife> lives() const;
+  std::vector<report::RobotLife> lives() const;
   // Rejected trails by reason, summed over the team.
   core::RejectCounts rejected() const;
   std::uint64_t contacts() const;
@@ -90,7 +90,7 @@ class Team {
   sim::World world_;
   LossyBroadcast bus_;
   std::vector<Member> members_;
-  std::vector<core::report::TripRow> trips_;
+  std::vector<report::TripRow> trips_;
   std::vector<CrumbRecord> crumbs_;
   std::vector<std::vector<core::Vec2>> paths_;
 };

@@ -14,7 +14,7 @@
 #include "lost/core/merge.hpp"
 #include "lost/core/task_cycle.hpp"
 
-namespace lost::core::report {
+namespace lost::report {
 
 struct TripRow {
   std::string robot;
@@ -26,7 +26,7 @@ struct TripRow {
 };
 
 // A robot's trip with its Events by name, as logs and messages carry it.
-TripRow trip_row(const std::string& robot, const TripRecord& trip, const EventSet& events);
+TripRow trip_row(const std::string& robot, const core::TripRecord& trip, const core::EventSet& events);
 
 // An agent's status as lost/status and lost-monitor's status log carry it.
 struct StatusRow {
@@ -34,8 +34,8 @@ struct StatusRow {
   double stamp_s = 0.0;            // robot time
   std::string state, goal, last_event;
   double last_event_s = 0.0;       // robot time of the last Event
-  Vec2 position{0.0, 0.0};         // estimate, in the robot's own frame
-  std::vector<NamedPlace> places;  // in the robot's own frame
+  core::Vec2 position{0.0, 0.0};         // estimate, in the robot's own frame
+  std::vector<core::NamedPlace> places;  // in the robot's own frame
   std::uint64_t trips = 0;
   double distance_m = 0.0;         // odometric, since the agent started
   std::uint64_t trails_sent = 0, trails_received = 0, trails_merged = 0;
@@ -120,24 +120,24 @@ std::string events_svg(const RobotPalette& palette, const std::vector<std::vecto
 
 // Figure 4: each robot's crumbs in its own localization space, one panel per
 // robot, all at one scale, with a scale bar. crumbs[i] belongs to palette.names()[i].
-std::string trails_svg(const RobotPalette& palette, const std::vector<std::vector<Vec2>>& crumbs, const std::string& run);
+std::string trails_svg(const RobotPalette& palette, const std::vector<std::vector<core::Vec2>>& crumbs, const std::string& run);
 
 // A wall bitmap for the map figure: cells[row * width + col], row 0 at the bottom.
 struct WallGrid {
   int width = 0, height = 0;
   double resolution = 0.05;
-  Vec2 origin{0.0, 0.0};
+  core::Vec2 origin{0.0, 0.0};
   std::vector<std::uint8_t> wall;
 };
 struct MarkedPlace {
   std::string event;
-  Vec2 position;
+  core::Vec2 position;
   double radius;
 };
 // The map in ground truth, with each robot's path, the Places and a scale
 // bar. paths[i] belongs to palette.names()[i].
 std::string map_svg(const WallGrid& grid, const std::vector<MarkedPlace>& places, const RobotPalette& palette,
-                    const std::vector<std::vector<Vec2>>& paths, const std::string& run);
+                    const std::vector<std::vector<core::Vec2>>& paths, const std::string& run);
 
 // Frame divergence: rotation (degrees) of each robot's frame against a
 // reference, over robot time. series[i] belongs to palette.names()[i]; a robot
@@ -150,4 +150,4 @@ struct DriftSample {
 std::string drift_svg(const RobotPalette& palette, const std::vector<std::vector<DriftSample>>& series,
                       const std::string& reference, const std::string& run);
 
-}  // namespace lost::core::report
+}  // namespace lost::report

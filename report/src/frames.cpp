@@ -1,25 +1,25 @@
-#include "lost/core/frames.hpp"
+#include "lost/report/frames.hpp"
 
 #include <cmath>
 #include <numbers>
 
 #include "lost/core/transform.hpp"
 
-namespace lost::core {
+namespace lost::report {
 
-std::optional<FrameEstimate> frame_against(const std::vector<NamedPlace>& robot,
-                                           const std::vector<NamedPlace>& reference, const TrailLimits& limits) {
-  std::vector<PlacePair> pairs;
+std::optional<FrameEstimate> frame_against(const std::vector<core::NamedPlace>& robot,
+                                           const std::vector<core::NamedPlace>& reference, const core::TrailLimits& limits) {
+  std::vector<core::PlacePair> pairs;
   for (const auto& mine : robot)
     for (const auto& theirs : reference)
-      if (mine.event == theirs.event) pairs.push_back(PlacePair{mine.location, theirs.location});
+      if (mine.event == theirs.event) pairs.push_back(core::PlacePair{mine.location, theirs.location});
   if (pairs.size() < 2) return std::nullopt;
-  const auto fit = similarity_from_places(pairs, limits);
+  const auto fit = core::similarity_from_places(pairs, limits);
   if (!fit) return std::nullopt;
   return FrameEstimate{fit->rotation * 180.0 / std::numbers::pi, fit->scale, pairs.size()};
 }
 
-void FrameTracker::observe(const std::string& robot, double t, const std::vector<NamedPlace>& places) {
+void FrameTracker::observe(const std::string& robot, double t, const std::vector<core::NamedPlace>& places) {
   if (reference_.empty() && places.size() >= 2) reference_ = robot;
   Track& track = tracks_[robot];
   track.places = places;
@@ -38,7 +38,7 @@ void FrameTracker::observe(const std::string& robot, double t, const std::vector
     tr.current = estimate;
     if (tr.period_s == 0.0) tr.period_s = period_s_;
     if (name == robot && (!tr.last_sample_t || t - *tr.last_sample_t >= tr.period_s)) {
-      tr.samples.push_back(report::DriftSample{t, estimate->rotation_deg});
+      tr.samples.push_back(DriftSample{t, estimate->rotation_deg});
       tr.last_sample_t = t;
       if (tr.samples.size() >= kMaxSamples) {
         for (std::size_t i = 1; 2 * i < tr.samples.size(); ++i) tr.samples[i] = tr.samples[2 * i];
@@ -60,10 +60,10 @@ std::vector<std::string> FrameTracker::robots() const {
   return out;
 }
 
-std::vector<std::vector<report::DriftSample>> FrameTracker::series() const {
-  std::vector<std::vector<report::DriftSample>> out;
+std::vector<std::vector<DriftSample>> FrameTracker::series() const {
+  std::vector<std::vector<DriftSample>> out;
   for (const auto& [name, track] : tracks_) out.push_back(track.samples);
   return out;
 }
 
-}  // namespace lost::core
+}  // namespace lost::report

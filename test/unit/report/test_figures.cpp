@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "lost/core/report.hpp"
+#include "lost/report/report.hpp"
 
-using namespace lost::core::report;
+using namespace lost::report;
 using lost::core::Vec2;
 
 namespace {

@@ -15,9 +15,9 @@
 
 #include "lost/core/merge.hpp"
 #include "lost/core/params.hpp"
-#include "lost/core/report.hpp"
+#include "lost/report/report.hpp"
 
-namespace lost::core {
+namespace lost::report {
 
 struct FrameEstimate {
   double rotation_deg = 0.0;   // unwrapped over a robot's series
@@ -27,13 +27,13 @@ struct FrameEstimate {
 
 // The frame of `robot` against `reference`, from the Places both name; nothing
 // when fewer than two are common or they are degenerate.
-std::optional<FrameEstimate> frame_against(const std::vector<NamedPlace>& robot,
-                                           const std::vector<NamedPlace>& reference, const TrailLimits& limits);
+std::optional<FrameEstimate> frame_against(const std::vector<core::NamedPlace>& robot,
+                                           const std::vector<core::NamedPlace>& reference, const core::TrailLimits& limits);
 
 class FrameTracker {
  public:
   // An empty reference means the first robot that reports two Places.
-  explicit FrameTracker(TrailLimits limits = {}, std::string reference = {}, double sample_period_s = 10.0)
+  explicit FrameTracker(core::TrailLimits limits = {}, std::string reference = {}, double sample_period_s = 10.0)
       : limits_(limits), reference_(std::move(reference)), period_s_(sample_period_s) {}
 
   // A robot's Places at its robot time t. Samples the robot's frame at most
@@ -41,26 +41,26 @@ class FrameTracker {
   // kMaxSamples keeps every other sample and doubles its period from then on,
   // so it spans the whole run in bounded memory, whatever times a status claims.
   static constexpr std::size_t kMaxSamples = 4096;
-  void observe(const std::string& robot, double t, const std::vector<NamedPlace>& places);
+  void observe(const std::string& robot, double t, const std::vector<core::NamedPlace>& places);
 
   const std::string& reference() const { return reference_; }
   std::optional<FrameEstimate> current(const std::string& robot) const;
   // Robots in name order, each with its samples in time order.
   std::vector<std::string> robots() const;
-  std::vector<std::vector<report::DriftSample>> series() const;
+  std::vector<std::vector<DriftSample>> series() const;
 
  private:
   struct Track {
-    std::vector<NamedPlace> places;
+    std::vector<core::NamedPlace> places;
     std::optional<FrameEstimate> current;
-    std::vector<report::DriftSample> samples;
+    std::vector<DriftSample> samples;
     std::optional<double> last_sample_t;
     double period_s = 0.0;
   };
-  TrailLimits limits_;
+  core::TrailLimits limits_;
   std::string reference_;
   double period_s_;
   std::map<std::string, Track> tracks_;
 };
 
-}  // namespace lost::core
+}  // namespace lost::report

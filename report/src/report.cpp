@@ -1,4 +1,4 @@
-#include "lost/core/report.hpp"
+#include "lost/report/report.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <map>
 #include <sstream>
 
-namespace lost::core::report {
+namespace lost::report {
 
 namespace {
 const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf"};
@@ -94,7 +94,7 @@ const char* RobotPalette::colour(const std::string& robot) const {
   return report::colour(static_cast<std::size_t>(it - names_.begin()));
 }
 
-TripRow trip_row(const std::string& robot, const TripRecord& trip, const EventSet& events) {
+TripRow trip_row(const std::string& robot, const core::TripRecord& trip, const core::EventSet& events) {
   return TripRow{robot, trip.index, events.name(trip.from), events.name(trip.to), trip.start, trip.end, trip.distance};
 }
 
@@ -264,7 +264,7 @@ std::string events_svg(const RobotPalette& palette, const std::vector<std::vecto
 namespace {
 struct Bounds {
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  void add(const Vec2& p) {
+  void add(const core::Vec2& p) {
     x0 = std::min(x0, p.x()); y0 = std::min(y0, p.y());
     x1 = std::max(x1, p.x()); y1 = std::max(y1, p.y());
   }
@@ -272,7 +272,7 @@ struct Bounds {
 };
 }  // namespace
 
-std::string trails_svg(const RobotPalette& palette, const std::vector<std::vector<Vec2>>& crumbs, const std::string& run) {
+std::string trails_svg(const RobotPalette& palette, const std::vector<std::vector<core::Vec2>>& crumbs, const std::string& run) {
   const auto& robots = palette.names();
   const std::size_t n = std::max<std::size_t>(robots.size(), 1);
   const std::size_t cols = std::min<std::size_t>(n, 4), rows = (n + cols - 1) / cols;
@@ -297,7 +297,7 @@ std::string trails_svg(const RobotPalette& palette, const std::vector<std::vecto
     svg += "<rect x=\"" + fmt(px, 1) + "\" y=\"" + fmt(py, 1) + "\" width=\"" + fmt(panel, 1) + "\" height=\"" +
            fmt(panel, 1) + "\" fill=\"none\" stroke=\"#999\"/>\n";
     svg += scale_bar(px, py + panel + 14, scale, panel);
-    const auto& pts = r < crumbs.size() ? crumbs[r] : std::vector<Vec2>{};
+    const auto& pts = r < crumbs.size() ? crumbs[r] : std::vector<core::Vec2>{};
     if (pts.empty()) {
       svg += text(px + panel / 2, py + panel / 2, "no crumbs", "middle", 11, "#555");
       continue;
@@ -320,14 +320,14 @@ std::string trails_svg(const RobotPalette& palette, const std::vector<std::vecto
 }
 
 std::string map_svg(const WallGrid& grid, const std::vector<MarkedPlace>& places, const RobotPalette& palette,
-                    const std::vector<std::vector<Vec2>>& paths, const std::string& run) {
+                    const std::vector<std::vector<core::Vec2>>& paths, const std::string& run) {
   const auto& robots = palette.names();
   const double size_x = grid.width * grid.resolution, size_y = grid.height * grid.resolution;
   const double width = 900, scale = width / std::max(size_x, 1e-6);
   // The key under the map: the scale, the Places, then the robots' colours
   // wrapped into as many rows as they need.
   const double key_x0 = 150, key_place = 9 + text_width("a Place and its Event's radius", 11) + 20;
-  std::vector<Vec2> key_at;   // each robot's entry
+  std::vector<core::Vec2> key_at;   // each robot's entry
   for (double x = key_x0 + key_place, row = 0; const auto& r : robots) {
     const double item = 20 + text_width(r, 11);
     if (x + item > width - 10) {
@@ -452,4 +452,4 @@ std::string drift_svg(const RobotPalette& palette, const std::vector<std::vector
   return svg + "</svg>\n";
 }
 
-}  // namespace lost::core::report
+}  // namespace lost::report

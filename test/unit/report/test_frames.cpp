@@ -3,9 +3,10 @@
 #include <cmath>
 #include <numbers>
 
-#include "lost/core/frames.hpp"
+#include "lost/report/frames.hpp"
 
 using namespace lost::core;
+using namespace lost::report;
 
 namespace {
 // Places of a robot whose frame is the reference's turned by `deg` and scaled by `scale`.

@@ -1,0 +1,8 @@
+# What an observer makes of a team: the log rows, Table I, the frame tracker
+# and the figures (SVG). Pure, like core/, but not the robot's mind: lost-sim,
+# the monitor and its web console use it; no agent decides with it.
+add_library(lost_report STATIC src/frames.cpp src/report.cpp)
+add_library(lost::report ALIAS lost_report)
+target_include_directories(lost_report PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(lost_report PUBLIC lost::core PRIVATE $<BUILD_INTERFACE:lost::warnings>)
+set_target_properties(lost_report PROPERTIES POSITION_INDEPENDENT_CODE ON)
