@@ -19,6 +19,8 @@ packages=(
   python3 python3-yaml time                   # deploy/lost-team, bench/ scripts (and /usr/bin/time), make_maps.py
   cyclonedds-dev cyclonedds-tools             # a second DDS (and its idlc): the ROS 2 wire types are tested against it
   clang libfuzzer-14-dev                      # the fuzz preset: test/fuzz's libFuzzer targets
+  libcpp-httplib-dev nlohmann-json3-dev       # lost-monitor's web console (--http) and the HTML reports
+  chromium                                    # the web console's system test loads the page headless
 )
 
 missing=()

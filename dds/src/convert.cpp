@@ -74,11 +74,18 @@ report::StatusRow from_msg(const msg::AgentStatus& m) {
   s.trails_sent = m.trails_sent();
   s.trails_received = m.trails_received();
   s.trails_merged = m.trails_merged();
-  for (const auto& r : m.rejected()) s.rejected += r.count();
+  for (const auto& r : m.rejected()) {
+    s.rejected += r.count();
+    s.rejected_by_reason.emplace_back(r.reason().to_string(), r.count());
+  }
   for (const auto& e : m.task()) s.task.push_back(e.to_string());
   s.started_s = m.start_time();
   s.outside_event = m.outside_event().to_string();
   s.outside_event_s = m.outside_event_time();
+  if (!m.hint().empty()) {   // the bound is not checked on receipt (lost.idl): only the first counts
+    const auto& h = m.hint().front();
+    s.hint = report::StatusRow::Hint{h.from_robot().to_string(), {h.x(), h.y()}, h.d()};
+  }
   return s;
 }
 
@@ -112,6 +119,14 @@ msg::AgentStatus status_msg(const core::Agent& agent, double now, const core::Re
     r.reason(std::string(core::to_string(static_cast<core::Reject>(k))));
     r.count(static_cast<std::uint32_t>(count));
     s.rejected().push_back(r);
+  }
+  if (const auto& h = agent.last_hint()) {
+    msg::SteeringHint hint;
+    hint.from_robot(std::string(agent.sender_name(h->sender)));
+    hint.x(h->target.x());
+    hint.y(h->target.y());
+    hint.d(h->d);
+    s.hint().push_back(hint);
   }
   return s;
 }

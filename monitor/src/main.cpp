@@ -3,6 +3,7 @@
 //   lost-monitor [--domain N] [--team NAME] [--scenario FILE] [--robots A,B] [--out DIR] [--console|--no-console]
 //                [--duration D] [--profiles FILE] [--participant-profile NAME] [--run LOST_TEAM_OUT]
 //                [--discovery-server IPV4:PORT] [--reference ROBOT] [--log-level LEVEL]
+//                [--http [ADDR:]PORT [--http-token TOKEN]]
 //   lost-monitor report DIR [--scenario FILE] [--reference ROBOT] [--out DIR]
 //
 // SIGINT and SIGTERM stop it cleanly (exit 0). Errors: one line, exit 2.
@@ -95,6 +96,12 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->check(lost::common::validator_from(lost::dds::is_interface_entry, "an interface name or an IPv4 address"));
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error")->capture_default_str();
+  std::string http, http_token;
+  app.add_option("--http", http,
+                 "serve the web console at [ADDR:]PORT (ADDR default 127.0.0.1; PORT 0: any free one, logged)");
+  app.add_option("--http-token", http_token,
+                 "allow POST /api/event (sending a task Event from the page) with this bearer token; default: off")
+      ->needs("--http");
   for (const char* o : {"--domain", "--team", "--profiles", "--participant-profile", "--discovery-server"}) run_opt->excludes(o);
 
   std::string report_dir, report_scenario, report_reference;
@@ -164,12 +171,26 @@ int main(int argc, char** argv) {
                    : console_on                ? lost::monitor::ConsoleMode::lines
                                                : lost::monitor::ConsoleMode::off;
 
+  if (!http.empty()) {
+    lost::monitor::WebConfig web;
+    if (auto why = lost::monitor::parse_http_option(http, web)) return fail(*why);
+    if (!http_token.empty() && (http_token.size() < 16 || http_token.size() > 256 ||
+                                http_token.find_first_of(" \t\r\n") != std::string::npos))
+      return fail("--http-token: 16 to 256 characters, no spaces");
+    web.token = http_token;
+    config.http = web;
+  }
+
   // Before any file is made: what the user can fix is one line and exit 2.
   if (auto why = lost::dds::check_profiles(config.profiles.string(), config.participant_profile)) return fail(*why);
   if (!config.security_enclave.empty())
     if (auto why = lost::dds::check_enclave(config.security_enclave)) return fail(*why);
 
   spdlog::info("DDS profiles: {} ({})", found_profiles.path.empty() ? "none" : found_profiles.path, found_profiles.from);
+  if (config.http && !lost::monitor::is_loopback(config.http->address) && config.http->token.empty())
+    spdlog::warn("--http {}: not a loopback address, and no --http-token: anyone who reaches this host on port {} "
+                 "sees the team's robots, states, trips and the map of their crumbs",
+                 config.http->address, config.http->port);
   const sigset_t stop_signals = lost::common::block_stop_signals();
   lost::common::log_terminate();
   try {

@@ -51,6 +51,62 @@ MonitorNode::MonitorNode(const MonitorConfig& config)
   if (trips_.reloaded() > 0) spdlog::info("{}: {} trips already logged", trips_.path().string(), trips_.reloaded());
 
   spdlog::info("monitor on team {} domain {}: logging to {}", config_.team, config_.domain, config_.out_dir.string());
+  if (config_.http) {
+    web_options_ = WebOptions{config_.team, config_.optimal_trip_s};
+    trips_published_ = view_.trips().size();   // a new page's snapshot has them
+    web_ = std::make_unique<WebConsole>(*config_.http, web_source());
+    spdlog::info("web console at http://{}:{}/", config_.http->address, web_->port());
+  }
+}
+
+WebSource MonitorNode::web_source() {
+  WebSource source;
+  const auto now = [] { return wall_now(); };
+  source.team = [this, now] {
+    std::lock_guard lock(view_mutex_);
+    return team_json(view_, now(), web_options_, counters_.rejected).dump();
+  };
+  source.trips = [this](std::size_t since) {
+    std::lock_guard lock(view_mutex_);
+    return trips_json(view_, since).dump();
+  };
+  source.robot = [this, now](const std::string& name) -> std::optional<std::string> {
+    std::lock_guard lock(view_mutex_);
+    const auto robot = robot_json(view_, name, now(), web_options_);
+    return robot ? std::optional<std::string>(robot->dump()) : std::nullopt;
+  };
+  source.snapshot = [this, now] {
+    std::lock_guard lock(view_mutex_);
+    return nlohmann::json{{"team", team_json(view_, now(), web_options_, counters_.rejected)},
+                          {"trips", trips_json(view_, 0, view_.trips().size())},
+                          {"map", map_json(view_)},
+                          {"drift", drift_json(view_)}}
+        .dump();
+  };
+  return source;
+}
+
+void MonitorNode::publish_trips() {
+  std::string trips;
+  {
+    std::lock_guard lock(view_mutex_);
+    if (view_.trips().size() <= trips_published_) return;
+    const auto json = trips_json(view_, trips_published_, view_.trips().size());
+    trips_published_ = json["next"].get<std::size_t>();
+    trips = json.dump();
+  }
+  web_->publish("trips", trips);   // outside the view's lock: the console takes its own
+}
+
+void MonitorNode::publish_state(double wall_s) {
+  std::string team, map;
+  {
+    std::lock_guard lock(view_mutex_);
+    team = team_json(view_, wall_s, web_options_, counters_.rejected).dump();
+    map = map_delta_json(view_, map_cursor_).dump();
+  }
+  web_->publish("map", map);
+  web_->publish("team", team);
 }
 
 MonitorNode::~MonitorNode() { stop(); }
@@ -68,7 +124,10 @@ bool MonitorNode::in_team(const std::string& robot) const {
 }
 
 void MonitorNode::warn_rejections(double wall_s) {
-  if (const auto n = dds_->undecodable()) counters_.rejected["undecodable"] = n;   // dropped inside DDS, counted there
+  if (const auto n = dds_->undecodable()) {   // dropped inside DDS, counted there
+    std::lock_guard lock(view_mutex_);
+    counters_.rejected["undecodable"] = n;
+  }
   auto totals = counters_.rejected;
   if (counters_.trips_conflict) totals["trip/conflict"] = counters_.trips_conflict;   // kept the first; not a rejection
   for (const auto& line : digest_.lines(wall_s, totals)) spdlog::warn("{}", line);
@@ -154,7 +213,7 @@ void MonitorNode::take_all(double wall_s) {
     for (const auto& c : packet.crumbs) {
       crumbs_.append(crumb_line(CrumbRow{packet.robot, wall_s, packet.stamp, c.event, c.d, c.location}));
       ++counters_.crumbs;
-      view_.on_crumb(packet.robot);
+      view_.on_crumb(packet.robot, packet.stamp, c.location);
     }
   }
 }
@@ -181,8 +240,13 @@ void MonitorNode::run() {
   while (running_) {
     dds_->wait(std::chrono::milliseconds(100));
     const double now = wall_now();
-    take_all(now);
+    {
+      std::lock_guard lock(view_mutex_);
+      take_all(now);
+    }
+    if (web_) publish_trips();
     if (now >= next_draw) {
+      if (web_) publish_state(now);
       crumbs_.flush(false);
       statuses_.flush(false);
       draw(now, false);

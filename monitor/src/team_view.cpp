@@ -49,6 +49,21 @@ void TeamView::on_status(const rep::StatusRow& status, double wall_s) {
   r.last_stamp_s = std::max(r.last_stamp_s, status.stamp_s);
   robot_time_ = std::max(robot_time_, status.stamp_s);
   frames_.observe(status.robot, status.stamp_s, status.places);
+  if (r.poses_on_map.empty() || status.stamp_s - r.poses_on_map.back().t_s >= map_.pose_period_s ||
+      status.stamp_s < r.poses_on_map.back().t_s)   // a new life's clock
+    if (const auto at = on_map(status.robot, status.position)) {
+      r.poses_on_map.push_back({status.stamp_s, *at});
+      ++r.poses_placed;
+      while (r.poses_on_map.size() > map_.max_poses) r.poses_on_map.pop_front();
+    }
+  while (!r.crumbs_on_map.empty() && r.crumbs_on_map.front().t_s < status.stamp_s - map_.crumb_window_s)
+    r.crumbs_on_map.pop_front();
+}
+
+std::optional<core::Vec2> TeamView::on_map(const std::string& robot, const core::Vec2& own) const {
+  const auto frame = frames_.current(robot);
+  if (!frame) return std::nullopt;
+  return frame->to_reference.apply(own);
 }
 
 void TeamView::on_trip(const rep::TripRow& trip) {
@@ -59,8 +74,20 @@ void TeamView::on_trip(const rep::TripRow& trip) {
   robot_time_ = std::max(robot_time_, trip.end_s);
 }
 
-void TeamView::on_crumb(const std::string& name) {
-  if (RobotView* r = robot(name)) ++r->crumbs;
+void TeamView::on_crumb(const std::string& name, double t_s, const core::Vec2& at) {
+  RobotView* r = robot(name);
+  if (r == nullptr) return;
+  ++r->crumbs;
+  const auto mapped = on_map(name, at);
+  if (!mapped) {
+    ++unplaced_;
+    return;
+  }
+  r->crumbs_on_map.push_back({t_s, *mapped});
+  ++r->crumbs_placed;
+  while (r->crumbs_on_map.size() > map_.max_crumbs ||
+         (!r->crumbs_on_map.empty() && r->crumbs_on_map.front().t_s < t_s - map_.crumb_window_s))
+    r->crumbs_on_map.pop_front();
 }
 void TeamView::on_reject(const std::string& robot) {
   // Only a robot the view knows: hostile samples may name any robot, and each

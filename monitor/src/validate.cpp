@@ -32,6 +32,14 @@ std::optional<Invalid> check_status(const report::StatusRow& s, const core::Trai
   if (!std::isfinite(s.stamp_s) || !std::isfinite(s.last_event_s) || !std::isfinite(s.distance_m) ||
       !core::is_finite(s.position) || !std::isfinite(s.started_s) || !std::isfinite(s.outside_event_s))
     return Invalid::non_finite;
+  if (s.hint) {
+    if (!s.hint->from.empty() && !core::is_plain_name(s.hint->from)) return Invalid::bad_name;
+    if (!core::is_finite(s.hint->position) || !std::isfinite(s.hint->d)) return Invalid::non_finite;
+    if (std::abs(s.hint->position.x()) > limits.max_coordinate_m || std::abs(s.hint->position.y()) > limits.max_coordinate_m)
+      return Invalid::out_of_range;
+  }
+  for (const auto& [reason, count] : s.rejected_by_reason)
+    if (!core::is_plain_name(reason)) return Invalid::bad_name;
   if (s.distance_m < 0.0 || s.started_s > s.stamp_s) return Invalid::out_of_range;
   if (s.places.size() > limits.max_places) return Invalid::too_many_places;
   for (std::size_t i = 0; i < s.places.size(); ++i) {

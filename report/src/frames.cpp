@@ -3,8 +3,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "lost/core/transform.hpp"
-
 namespace lost::report {
 
 std::optional<FrameEstimate> frame_against(const std::vector<core::NamedPlace>& robot,
@@ -16,7 +14,7 @@ std::optional<FrameEstimate> frame_against(const std::vector<core::NamedPlace>& 
   if (pairs.size() < 2) return std::nullopt;
   const auto fit = core::similarity_from_places(pairs, limits);
   if (!fit) return std::nullopt;
-  return FrameEstimate{fit->rotation * 180.0 / std::numbers::pi, fit->scale, pairs.size()};
+  return FrameEstimate{fit->rotation * 180.0 / std::numbers::pi, fit->scale, pairs.size(), *fit};
 }
 
 void FrameTracker::observe(const std::string& robot, double t, const std::vector<core::NamedPlace>& places) {

@@ -30,8 +30,8 @@ target_compile_definitions(test_sim PRIVATE LOST_DEPLOY_DIR="${PROJECT_SOURCE_DI
 lost_unit_test(test_agent agent/test_agent_config.cpp agent/test_trip_counter.cpp)
 target_link_libraries(test_agent PRIVATE lost::agent_node)
 
-lost_unit_test(test_monitor monitor/test_logs.cpp monitor/test_report.cpp)
-target_link_libraries(test_monitor PRIVATE lost::monitor)
+lost_unit_test(test_monitor monitor/test_logs.cpp monitor/test_report.cpp monitor/test_web.cpp)
+target_link_libraries(test_monitor PRIVATE lost::monitor PkgConfig::HTTPLIB)
 
 lost_unit_test(test_dds_edge dds/test_interfaces.cpp dds/test_profiles.cpp dds/test_wire_types.cpp)
 target_link_libraries(test_dds_edge PRIVATE lost::dds)

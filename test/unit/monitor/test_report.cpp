@@ -96,7 +96,7 @@ TEST(TeamView, HoldsABoundedTeamWhateverTheSamplesName) {
   for (std::size_t i = 0; i < TeamView::kMaxRobots + 10; ++i) {
     lost::report::TripRow trip{"r" + std::to_string(i), 0, "home", "source", 0.0, 10.0, 1.0};
     view.on_trip(trip);
-    view.on_crumb(trip.robot);
+    view.on_crumb(trip.robot, 1.0, {0.0, 0.0});
   }
   EXPECT_EQ(view.robots().size(), TeamView::kMaxRobots);
   EXPECT_EQ(view.ignored(), 20u);

@@ -8,11 +8,15 @@
 //
 // One thread: run() takes samples, validates them at the edge (rejections are
 // counted by reason and never reach a data log; the process log has a digest
-// of them every warn_interval_s), and redraws about once a second.
+// of them every warn_interval_s), and redraws about once a second. With
+// config.http, the web console's server threads read the view under
+// view_mutex_; run() publishes a trip as soon as it is logged, and the team
+// and the map once a second.
 #include <atomic>
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,6 +27,8 @@
 #include "lost/dds/team_participant.hpp"
 #include "lost/monitor/logs.hpp"
 #include "lost/monitor/team_view.hpp"
+#include "lost/monitor/web_api.hpp"
+#include "lost/monitor/web_console.hpp"
 
 namespace lost::monitor {
 
@@ -46,6 +52,7 @@ struct MonitorConfig {
   double duration_s = 0.0;                           // wall seconds; 0: until stopped
   double status_log_period_s = 10.0;                 // robot time between a robot's logged statuses
   double warn_interval_s = 10.0;                     // wall time between digests of the rejections
+  std::optional<WebConfig> http;                     // --http: the web console; none: no server
 };
 
 struct MonitorCounters {
@@ -71,6 +78,9 @@ class MonitorNode {
   bool in_team(const std::string& robot) const;
   void warn_rejections(double wall_s);
   void draw(double wall_s, bool final);
+  void publish_trips();                 // the web console's trips event, when there are new ones
+  void publish_state(double wall_s);    // its team and map events
+  WebSource web_source();
 
   MonitorConfig config_;
   // The participant first, then the folder's lock, then the logs: a monitor
@@ -86,6 +96,12 @@ class MonitorNode {
   MonitorCounters counters_;
   common::RejectionDigest digest_;
   std::atomic<bool> running_{false};   // run() sees stop() within one waitset timeout (100 ms)
+  // The web console last: its threads stop before what they read goes.
+  std::mutex view_mutex_;              // view_ and counters_ against the web console's threads
+  WebOptions web_options_;
+  MapCursor map_cursor_;
+  std::size_t trips_published_ = 0;
+  std::unique_ptr<WebConsole> web_;
 };
 
 }  // namespace lost::monitor

@@ -2,6 +2,7 @@
 // What the monitor knows of the team, folded from the samples it took (or,
 // for the report, from its logs), and the console drawn from it. Pure: the
 // wall time is a parameter.
+#include <deque>
 #include <limits>
 #include <map>
 #include <optional>
@@ -25,6 +26,22 @@ struct OutsideMove {
 // stays where it was): the console's note and the monitor's log line.
 std::string describe(const OutsideMove& move);
 
+// A point of the live map: the robot time it belongs to, and where it is in
+// the reference robot's frame (mapped when it arrived, with the robot's frame
+// estimate of then).
+struct MapPoint {
+  double t_s = 0.0;
+  core::Vec2 at{0.0, 0.0};
+};
+
+// What the live map keeps per robot, in bounded memory whatever the run's length.
+struct MapLimits {
+  double crumb_window_s = 720.0;    // the paper's decay age a: older crumbs (robot time) leave the map
+  std::size_t max_crumbs = 1000;    // per robot, the newest kept (S = 4 s gives 180 in the window)
+  double pose_period_s = 5.0;       // robot time between two points of a robot's pose trace
+  std::size_t max_poses = 720;      // per robot: an hour at 5 s
+};
+
 struct RobotView {
   std::optional<report::StatusRow> status;   // the latest
   double status_wall_s = -std::numeric_limits<double>::infinity();
@@ -35,6 +52,9 @@ struct RobotView {
   std::uint64_t crumbs = 0;                        // received by the monitor
   std::uint64_t rejected = 0;                      // samples of this robot the monitor rejected
   std::optional<OutsideMove> outside_move;         // the latest
+  std::deque<MapPoint> crumbs_on_map;              // its crumbs within the window, in the reference's frame
+  std::deque<MapPoint> poses_on_map;               // its believed poses, one per pose period
+  std::uint64_t crumbs_placed = 0, poses_placed = 0;   // ever put on the map (a stream's cursor counts on them)
   double distance_m() const { return banked_distance_m + (status ? status->distance_m : 0.0); }
 };
 
@@ -44,11 +64,14 @@ class TeamView {
   // samples of robots beyond it, from logs that say otherwise, are ignored.
   static constexpr std::size_t kMaxRobots = 1024;
 
-  explicit TeamView(report::FrameTracker frames = report::FrameTracker{}) : frames_(std::move(frames)) {}
+  explicit TeamView(report::FrameTracker frames = report::FrameTracker{}, MapLimits map = {})
+      : frames_(std::move(frames)), map_(map) {}
 
   void on_status(const report::StatusRow& status, double wall_s);
   void on_trip(const report::TripRow& trip);
-  void on_crumb(const std::string& robot);
+  // A crumb the robot dropped at `at` in its own frame, at its robot time t_s:
+  // on the map once the robot's frame against the reference is known.
+  void on_crumb(const std::string& robot, double t_s, const core::Vec2& at);
   void on_reject(const std::string& robot);   // counted only for a robot already seen
 
   const std::map<std::string, RobotView>& robots() const { return robots_; }
@@ -60,6 +83,10 @@ class TeamView {
   std::vector<report::RobotLife> lives() const;
   report::TeamStats stats() const;
   std::uint64_t ignored() const { return ignored_; }   // samples of robots beyond kMaxRobots
+  std::uint64_t unplaced_crumbs() const { return unplaced_; }   // crumbs of robots with no frame yet
+  const MapLimits& map_limits() const { return map_; }
+  // A position of the robot's own frame in the reference's; none before its frame is known.
+  std::optional<core::Vec2> on_map(const std::string& robot, const core::Vec2& own) const;
 
  private:
   RobotView* robot(const std::string& name);   // nullptr: new, and no room
@@ -67,6 +94,8 @@ class TeamView {
   std::uint64_t ignored_ = 0;
   std::vector<report::TripRow> trips_;
   report::FrameTracker frames_;
+  MapLimits map_;
+  std::uint64_t unplaced_ = 0;
   double robot_time_ = 0.0;
 };
 

@@ -15,6 +15,7 @@
 
 #include "lost/core/merge.hpp"
 #include "lost/core/params.hpp"
+#include "lost/core/transform.hpp"
 #include "lost/report/report.hpp"
 
 namespace lost::report {
@@ -23,6 +24,7 @@ struct FrameEstimate {
   double rotation_deg = 0.0;   // unwrapped over a robot's series
   double scale = 1.0;
   std::size_t common_places = 0;
+  core::Similarity2 to_reference;   // maps the robot's positions into the reference's frame
 };
 
 // The frame of `robot` against `reference`, from the Places both name; nothing

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lost/core/events.hpp"
@@ -46,6 +47,14 @@ struct StatusRow {
   double started_s = 0.0;          // robot time when this agent started
   std::string outside_event;       // the last Event given from outside (lost-ctl); empty: none
   double outside_event_s = 0.0;    // robot time it was taken
+  // Not in status.csv either: what the live console shows beside the table.
+  std::vector<std::pair<std::string, std::uint64_t>> rejected_by_reason;   // its trails, by core::Reject name
+  struct Hint {
+    std::string from;              // the robot that dropped the crumb
+    core::Vec2 position{0.0, 0.0};  // in this robot's own frame
+    double d = 0.0;                // its distance-to-goal (s)
+  };
+  std::optional<Hint> hint;        // the crumb it steers for; none: no hint this step
 };
 
 struct RobotLife {
