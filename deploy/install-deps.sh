@@ -20,7 +20,7 @@ packages=(
   cyclonedds-dev cyclonedds-tools             # a second DDS (and its idlc): the ROS 2 wire types are tested against it
   clang libfuzzer-14-dev                      # the fuzz preset: test/fuzz's libFuzzer targets
   libcpp-httplib-dev nlohmann-json3-dev       # lost-monitor's web console (--http) and the HTML reports
-  chromium                                    # the web console's system test loads the page headless
+  chromium curl                               # the web console's system test: the page headless, the API
 )
 
 missing=()

@@ -115,7 +115,8 @@ function renderTable() {
 }
 
 // --- the map: crumbs, pose traces, believed poses and hints ---
-const view = { cx: 0, cy: 0, scale: 0, fitted: false };
+// The map fits its data at every redraw until the user pans or zooms; a double-click fits again.
+const view = { cx: 0, cy: 0, scale: 0, moved: false };
 function mapBounds() {
   let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
   const take = (x, y) => { x0 = Math.min(x0, x); y0 = Math.min(y0, y); x1 = Math.max(x1, x); y1 = Math.max(y1, y); };
@@ -130,7 +131,6 @@ function fitMap() {
   view.cx = (b[0] + b[2]) / 2;
   view.cy = (b[1] + b[3]) / 2;
   view.scale = Math.min(canvas.width / Math.max(b[2] - b[0] + 4, 4), canvas.height / Math.max(b[3] - b[1] + 4, 4));
-  view.fitted = true;
 }
 function toScreen(x, y) {
   const c = $("map");
@@ -149,7 +149,7 @@ function renderMap() {
   const canvas = $("map");
   const width = canvas.clientWidth || 800;
   if (canvas.width !== width) canvas.width = width;
-  if (!view.fitted) fitMap();
+  if (!view.moved) fitMap();
   const g = canvas.getContext("2d");
   g.clearRect(0, 0, canvas.width, canvas.height);
   let crumbCount = 0;
@@ -193,7 +193,9 @@ function renderMap() {
     g.fillText(p.event, x + 9, y + 4);
     g.font = "10px system-ui, sans-serif";
   });
-  const metres = Math.pow(10, Math.floor(Math.log10(120 / Math.max(view.scale, 1e-6))));
+  // A scale bar of 1, 2 or 5 times a power of ten metres, at most 150 px long.
+  const span = 150 / Math.max(view.scale, 1e-6), power = Math.pow(10, Math.floor(Math.log10(span)));
+  const metres = [5, 2, 1].map((k) => k * power).find((m) => m <= span);
   g.fillStyle = "#1d2430";
   g.fillRect(12, canvas.height - 14, metres * view.scale, 3);
   g.fillText(metres + " m", 12, canvas.height - 20);
@@ -213,15 +215,17 @@ function installMapControls() {
     if (!drag || !view.scale) return;
     view.cx -= (e.clientX - drag[0]) / view.scale;
     view.cy += (e.clientY - drag[1]) / view.scale;
+    view.moved = true;
     drag = [e.clientX, e.clientY];
     if (S.team) renderMap();
   });
   canvas.addEventListener("wheel", (e) => {
     e.preventDefault();
     view.scale *= e.deltaY < 0 ? 1.2 : 1 / 1.2;
+    view.moved = true;
     if (S.team) renderMap();
   }, { passive: false });
-  canvas.addEventListener("dblclick", () => { fitMap(); if (S.team) renderMap(); });
+  canvas.addEventListener("dblclick", () => { view.moved = false; if (S.team) renderMap(); });
 }
 
 // --- the charts ---

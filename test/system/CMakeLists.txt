@@ -82,3 +82,8 @@ target_link_libraries(lost_attack PRIVATE lost::dds CLI11::CLI11 lost::warnings)
 add_test(NAME system.attack_team COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/attack_team.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin 79
                                          $<$<BOOL:${LOST_SANITIZE}>:--sanitized>)
 set_tests_properties(system.attack_team PROPERTIES LABELS system TIMEOUT 600)
+
+# The web console in headless Chromium against a live team (domain 89); the screenshot goes to test-artefacts/.
+add_test(NAME system.web_console COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web_console.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin 89
+                                         ${CMAKE_BINARY_DIR}/test-artefacts)
+set_tests_properties(system.web_console PROPERTIES LABELS system TIMEOUT 300)

@@ -140,7 +140,7 @@ TEST(WebPage, TheReportInlinesItsDataSafely) {
   EXPECT_NE(page.find(R"(<\/script><b>)"), std::string::npos);
   EXPECT_NE(rep::console_page().find("const LOST_REPORT = /*LOST:DATA*/null;"), std::string::npos);
   // Nothing from the internet: no external script, style sheet, import or font.
-  for (const char* fetch : {"<script src", "<link", "@import", "url(", "https:"})
+  for (const char* fetch : {"<script src", "stylesheet", "@import", "url(", "https:", "href=\"http"})
     EXPECT_EQ(rep::console_page().find(fetch), std::string::npos) << fetch;
 }
 

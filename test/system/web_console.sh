@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# The web console in a real browser: lost-team runs four agents at time
+# scale 20, a second lost-monitor attaches with --http on an ephemeral
+# loopback port, and headless Chromium (test/system/browser.py, over the
+# DevTools protocol) loads the page:
+#   - live: the page's trip counter and its map follow the team (crumbs of
+#     every robot on the map);
+#   - after the run: the counter equals the trips in the monitor's trips.csv,
+#     and a screenshot is saved as the test's artefact;
+#   - kill -9 the monitor, start it again on the same folder: the reloaded
+#     page shows the same trips;
+#   - any error in the browser's console fails the test.
+# Usage: web_console.sh SOURCE_DIR BIN_DIR DOMAIN ARTEFACT_DIR
+set -euo pipefail
+source "$(dirname "$0")/testlib.sh"
+src=$(cd "$1" && pwd) bin=$(cd "$2" && pwd) domain=$3 artefacts=$4
+here=$(cd "$(dirname "$0")" && pwd)
+mkdir -p "$artefacts"
+work=$(mktemp -d)
+pids=()
+cleanup() {
+  show_logs "$work"
+  stop_pids "${pids[@]}"
+  pkill -KILL -f "$work/" 2>/dev/null || true
+  rm -rf "$work"
+}
+trap cleanup EXIT
+
+"$src/deploy/lost-team" --scenario "$src/deploy/scenarios/office.yaml" --robots 4 --time-scale 20 --duration 25min \
+  --domain "$domain" --team "web-$domain" --bin-dir "$bin" --out "$work/team" --no-console > "$work/team.log" 2>&1 &
+team=$!
+pids+=($team)
+wait_for 20 "[ -f '$work/team/run.yaml' ]"
+# start_monitor: the web console's monitor; sets url from its log.
+start_monitor() {
+  "$bin/lost-monitor" --run "$work/team" --out "$work/mon" --scenario "$src/deploy/scenarios/office.yaml" \
+                      --http 127.0.0.1:0 >> "$work/monitor.log" 2>&1 &
+  monitor=$!
+  pids+=($monitor)
+  url=""
+  for _ in $(seq 1 100); do
+    url=$(sed -n 's/.*web console at \(http:[^ ]*\)$/\1/p' "$work/monitor.log" | tail -1)
+    [ -n "$url" ] && [ "$(grep -c 'web console at' "$work/monitor.log")" -ge "$1" ] && break
+    url=""; sleep 0.1
+  done
+}
+start_monitor 1
+check "the monitor serves the console ($url)" "[ -n '$url' ]"
+counter='Number(document.getElementById("trip-count").textContent)'
+robots='document.getElementById("map").dataset.robots'
+show="[$counter, $robots, document.getElementById(\"events\").dataset.marks]"
+
+# Live: within the run, trips and every robot's crumbs appear on the page.
+check "live: the page counts trips and maps crumbs of all four robots" \
+      "python3 '$here/browser.py' '$url' --seconds 75 --until '$counter >= 2 && $robots === \"ant,bug,fly,tanis\"' --show '$show'"
+
+wait "$team" || true
+trips=$(logged_trips "$work/mon/trips.csv")
+echo "trips.csv: $trips trips"
+check "after the run: the page's counter equals trips.csv ($trips)" \
+      "python3 '$here/browser.py' '$url' --seconds 20 --until '$counter === $trips && $trips > 0' --show '$show' --screenshot '$artefacts/web_console.png'"
+check "the screenshot is a PNG" "[ \"\$(head -c 4 '$artefacts/web_console.png' | od -An -c | tr -d ' ')\" = '211PNG' ]"
+
+kill -KILL "$monitor"
+wait "$monitor" 2>/dev/null || true
+start_monitor 2
+check "after kill -9 and a restart, the reloaded page shows the same $trips trips" \
+      "python3 '$here/browser.py' '$url' --seconds 20 --until '$counter === $trips' --show '$show'"
+check "the API answers a robot, and 404 for another path" \
+      "curl -sf '${url}api/robots/ant' > /dev/null && [ \"\$(curl -s -o /dev/null -w '%{http_code}' '${url}etc/passwd')\" = 404 ]"
+echo "web_console: $fails failed"
+[ "$fails" -eq 0 ]
