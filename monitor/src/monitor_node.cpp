@@ -35,7 +35,8 @@ MonitorNode::MonitorNode(const MonitorConfig& config)
       dds_(std::make_unique<dds::TeamParticipant>(
           dds::ParticipantConfig{config.domain, config.team, config.profiles.string(), config.participant_profile,
                                  "lost-monitor", config.discovery_server, config.interfaces, config.security_enclave},
-          dds::Endpoints{.trail_reader = true, .trip_reader = true, .status_reader = true})),
+          dds::Endpoints{.trail_reader = true, .trip_reader = true, .status_reader = true,
+                         .event_writer = config.http && !config.http->token.empty()})),
       lock_(config.out_dir, "monitor.lock"),
       trips_(config.out_dir / "trips.csv"),
       crumbs_(config.out_dir / "crumbs.csv", kCrumbsHeader),
@@ -52,7 +53,7 @@ MonitorNode::MonitorNode(const MonitorConfig& config)
 
   spdlog::info("monitor on team {} domain {}: logging to {}", config_.team, config_.domain, config_.out_dir.string());
   if (config_.http) {
-    web_options_ = WebOptions{config_.team, config_.optimal_trip_s};
+    web_options_ = WebOptions{config_.team, config_.optimal_trip_s, 5.0, !config_.http->token.empty()};
     trips_published_ = view_.trips().size();   // a new page's snapshot has them
     web_ = std::make_unique<WebConsole>(*config_.http, web_source());
     spdlog::info("web console at http://{}:{}/", config_.http->address, web_->port());
@@ -83,7 +84,28 @@ WebSource MonitorNode::web_source() {
                           {"drift", drift_json(view_)}}
         .dump();
   };
+  if (config_.http && !config_.http->token.empty()) source.send_event = [this](const std::string& robot, const std::string& event) {
+    return send_event(robot, event);
+  };
   return source;
+}
+
+std::optional<std::string> MonitorNode::send_event(const std::string& robot, const std::string& event) {
+  {
+    // As lost-ctl without --force: a robot heard, and the Event its goal.
+    std::lock_guard lock(view_mutex_);
+    const auto it = view_.robots().find(robot);
+    if (it == view_.robots().end() || !it->second.status) return "no robot '" + robot + "' has sent a status";
+    if (it->second.status->goal != event)
+      return robot + "'s goal is " + it->second.status->goal + ", and an agent takes only its goal's Event";
+  }
+  if (dds_->matched_event_readers() == 0) return "no agent's lost/event reader is matched";
+  msg::TaskEvent m;
+  m.robot(robot);
+  m.event(event);
+  if (!dds_->write(m)) return "the Event could not be written";
+  spdlog::info("web console: sent {} to {}", event, robot);
+  return std::nullopt;
 }
 
 void MonitorNode::publish_trips() {

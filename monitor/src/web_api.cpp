@@ -111,6 +111,7 @@ json team_json(const TeamView& view, double wall_now_s, const WebOptions& option
               {"optimal_trip_s", optional_number(options.optimal_trip_s)},
               {"efficiency", optional_number(efficiency)},
               {"rejected", rejected},
+              {"events_allowed", options.events_allowed},
               {"unplaced_crumbs", view.unplaced_crumbs()}};
 }
 

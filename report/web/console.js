@@ -106,12 +106,34 @@ function renderTable() {
     const reasons = Object.entries(r.rejected_by_reason).map(([k, n]) => k + " " + n).join(", ");
     cell(tr, String(r.rejected_by_agent || 0), "num").title = reasons;
     cell(tr, String(r.rejected_by_monitor), "num");
+    const give = cell(tr, "");
+    if (S.team.events_allowed && LOST_REPORT === null && r.online && r.goal) {
+      const button = document.createElement("button");
+      button.textContent = "give " + r.goal;
+      button.title = "tell " + r.name + " it has reached " + r.goal + ", where it stands (as lost-ctl event)";
+      button.addEventListener("click", () => sendEvent(r.name, r.goal));
+      give.appendChild(button);
+    }
     body.appendChild(tr);
     if (r.outside_move) notes.push(r.name + ": " + r.outside_move);
   }
   const rejected = Object.entries(S.team.rejected).map(([k, n]) => k + " " + n).join(", ");
   if (rejected) notes.push("rejected by the monitor: " + rejected);
   $("team-note").textContent = notes.join("; ");
+}
+
+// POST api/event with the bearer token the monitor was started with (asked once per tab).
+function sendEvent(robot, event) {
+  let token = sessionStorage.getItem("lost-token");
+  if (!token) token = window.prompt("the monitor's --http-token");
+  if (!token) return;
+  fetch("api/event", { method: "POST", headers: { "Authorization": "Bearer " + token, "Content-Type": "application/json" },
+                       body: JSON.stringify({ robot: robot, event: event }) })
+    .then((r) => r.json().then((body) => {
+      if (r.status === 401) sessionStorage.removeItem("lost-token"); else sessionStorage.setItem("lost-token", token);
+      $("event-note").textContent = r.ok ? "sent " + event + " to " + robot : "not sent: " + body.error;
+    }))
+    .catch((e) => { $("event-note").textContent = "not sent: " + e; });
 }
 
 // --- the map: crumbs, pose traces, believed poses and hints ---

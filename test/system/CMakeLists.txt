@@ -87,3 +87,6 @@ set_tests_properties(system.attack_team PROPERTIES LABELS system TIMEOUT 600)
 add_test(NAME system.web_console COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web_console.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin 89
                                          ${CMAKE_BINARY_DIR}/test-artefacts)
 set_tests_properties(system.web_console PROPERTIES LABELS system TIMEOUT 300)
+# ... and a task Event sent from it with --http-token (domain 75).
+add_test(NAME system.web_events COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web_events.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin 75)
+set_tests_properties(system.web_events PROPERTIES LABELS system TIMEOUT 120)

@@ -81,6 +81,8 @@ class MonitorNode {
   void publish_trips();                 // the web console's trips event, when there are new ones
   void publish_state(double wall_s);    // its team and map events
   WebSource web_source();
+  // POST /api/event: on a server thread. An error, or none when written.
+  std::optional<std::string> send_event(const std::string& robot, const std::string& event);
 
   MonitorConfig config_;
   // The participant first, then the folder's lock, then the logs: a monitor

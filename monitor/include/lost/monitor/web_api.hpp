@@ -18,6 +18,7 @@ struct WebOptions {
   std::string team;                       // the DDS team, for the page's title
   std::optional<double> optimal_trip_s;   // from --scenario: enables the efficiency
   double offline_after_s = 5.0;           // wall seconds without a status (as the console)
+  bool events_allowed = false;            // --http-token: the page offers to send a robot its goal's Event
 };
 
 // The team table, the totals, the Places and every robot's current pose and
