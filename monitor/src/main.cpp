@@ -4,7 +4,7 @@
 //                [--duration D] [--profiles FILE] [--participant-profile NAME] [--run LOST_TEAM_OUT]
 //                [--discovery-server IPV4:PORT] [--reference ROBOT] [--log-level LEVEL]
 //                [--http [ADDR:]PORT [--http-token TOKEN]]
-//   lost-monitor report DIR [--scenario FILE] [--reference ROBOT] [--out DIR]
+//   lost-monitor report DIR [--scenario FILE] [--reference ROBOT] [--out DIR] [--html FILE]
 //
 // SIGINT and SIGTERM stop it cleanly (exit 0). Errors: one line, exit 2.
 #include <CLI/CLI.hpp>
@@ -109,7 +109,8 @@ int main(int argc, char** argv) {
   report->add_option("DIR", report_dir, "the monitor's --out folder")->required()->check(CLI::ExistingDirectory);
   report->add_option("--scenario", report_scenario, "scenario YAML: Place order and the efficiency");
   report->add_option("--reference", report_reference, "frame reference robot (default: the first with two Places)");
-  std::string report_out;
+  std::string report_out, report_html;
+  report->add_option("--html", report_html, "also write the run as one self-contained HTML file, replayed with a slider");
   report->add_option("--out", report_out,
                      "folder for the SVGs (default: DIR when it is writable, else the current directory)");
   if (const auto exit_code = lost::common::parse_command_line(app, argc, argv, "lost-monitor")) return *exit_code;
@@ -131,7 +132,7 @@ int main(int argc, char** argv) {
       const std::string about =
           report_scenario.empty() ? "" : "scenario " + std::filesystem::path(report_scenario).filename().string();
       const auto result =
-          lost::monitor::build_report(report_dir, {info->optimal_trip_s, info->places, report_reference, report_out, about});
+          lost::monitor::build_report(report_dir, {info->optimal_trip_s, info->places, report_reference, report_out, about, report_html});
       if (result.bad_lines > 0) spdlog::warn("{}: {} log lines did not parse and were skipped", report_dir, result.bad_lines);
       std::printf("%s", result.table.c_str());
       for (const auto& f : result.written) std::printf("wrote %s\n", f.c_str());

@@ -163,9 +163,10 @@ function visibleCrumbs(robot) {
   if (LOST_REPORT === null) return list;
   return list.filter((p) => p[0] <= S.now && p[0] >= S.now - S.windowS);
 }
+// A report's log has no poses: the crumbs of the window trace where the robot went.
 function visiblePoses(robot) {
-  const list = S.poses[robot] || [];
-  return LOST_REPORT === null ? list : list.filter((p) => p[0] <= S.now);
+  if (LOST_REPORT === null) return S.poses[robot] || [];
+  return (S.poses[robot] && S.poses[robot].length ? S.poses[robot] : visibleCrumbs(robot)).filter((p) => p[0] <= S.now);
 }
 function renderMap() {
   const canvas = $("map");
@@ -186,14 +187,16 @@ function renderMap() {
     g.globalAlpha = 0.35;
     g.strokeStyle = r.colour;
     g.beginPath();
-    visiblePoses(r.name).forEach((p, i) => {
+    const trace = visiblePoses(r.name);
+    trace.forEach((p, i) => {
       const [x, y] = toScreen(p[1], p[2]);
       if (i === 0) g.moveTo(x, y); else g.lineTo(x, y);
     });
     g.stroke();
     g.globalAlpha = 1;
-    if (r.pose) {
-      const [x, y] = toScreen(r.pose[0], r.pose[1]);
+    const pose = r.pose || (LOST_REPORT !== null && trace.length ? trace[trace.length - 1].slice(1) : null);
+    if (pose) {
+      const [x, y] = toScreen(pose[0], pose[1]);
       if (r.hint) {
         const [hx, hy] = toScreen(r.hint.at[0], r.hint.at[1]);
         g.setLineDash([4, 3]);

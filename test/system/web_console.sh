@@ -7,6 +7,7 @@
 #     every robot on the map);
 #   - after the run: the counter equals the trips in the monitor's trips.csv,
 #     and a screenshot is saved as the test's artefact;
+#   - lost-monitor report --html: the file, opened, shows the same trips;
 #   - kill -9 the monitor, start it again on the same folder: the reloaded
 #     page shows the same trips;
 #   - any error in the browser's console fails the test.
@@ -61,6 +62,11 @@ check "after the run: the page's counter equals trips.csv ($trips)" \
       "python3 '$here/browser.py' '$url' --seconds 20 --until '$counter === $trips && $trips > 0' --show '$show' --screenshot '$artefacts/web_console.png'"
 check "the screenshot is a PNG" "[ \"\$(head -c 4 '$artefacts/web_console.png' | od -An -c | tr -d ' ')\" = '211PNG' ]"
 
+# The HTML report of the same logs: one file, replayed at its last frame.
+"$bin/lost-monitor" report "$work/mon" --scenario "$src/deploy/scenarios/office.yaml" --out "$work/figures" \
+                    --html "$work/report.html" > "$work/report.txt" 2>&1
+check "the HTML report shows all $trips trips and the crumbs of every robot" \
+      "python3 '$here/browser.py' 'file://$work/report.html' --seconds 20 --until '$counter === $trips && $robots === \"ant,bug,fly,tanis\"' --show '$show' --screenshot '$artefacts/web_report.png'"
 kill -KILL "$monitor"
 wait "$monitor" 2>/dev/null || true
 start_monitor 2

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <set>
+
+#include <nlohmann/json.hpp>
 
 #include "../temp_dir.hpp"
 #include "lost/monitor/csv.hpp"
@@ -42,7 +45,7 @@ struct HandMadeLog {
 
 TEST(Report, TableIAndFiguresFromTheLogsAlone) {
   HandMadeLog log;
-  const Report r = build_report(log.dir.path, ReportOptions{125.0, {"home", "source"}, "", {}, "scenario hand-made"});
+  const Report r = build_report(log.dir.path, ReportOptions{125.0, {"home", "source"}, "", {}, "scenario hand-made", {}});
   EXPECT_EQ(r.bad_lines, 1u);   // the crumb with d = oops
   // ant: 3 trips, 120 m over 10 min; bug: 1 trip, 60 m; mean trip (3*100+200)/4 = 125 s: 100% efficient.
   EXPECT_NE(r.table.find("ant             3            120             10.0"), std::string::npos) << r.table;
@@ -59,6 +62,34 @@ TEST(Report, TableIAndFiguresFromTheLogsAlone) {
   EXPECT_NE(events.find(">ant<"), std::string::npos);
   EXPECT_NE(drift.find("against ant"), std::string::npos);
   EXPECT_NE(drift.find("<polyline"), std::string::npos);
+}
+
+// The HTML report: the web console's page with the run inlined, every trip of the log in it.
+TEST(Report, TheHtmlReportHoldsEveryTripOfTheLog) {
+  HandMadeLog log;
+  const auto html = log.dir.path / "report.html";
+  const Report r = build_report(log.dir.path, ReportOptions{125.0, {"home", "source"}, "", {}, "hand-made", html});
+  ASSERT_EQ(r.written.size(), 4u);
+  EXPECT_EQ(r.written.back(), html);
+  const std::string page = log.dir.read("report.html");
+  const auto at = page.find("const LOST_REPORT = ");
+  ASSERT_NE(at, std::string::npos);
+  const auto start = at + std::string("const LOST_REPORT = ").size();
+  const auto data = nlohmann::json::parse(page.substr(start, page.find(";</script>", start) - start));
+  ASSERT_EQ(data["trips"].size(), 4u);
+  std::multiset<std::string> keys;
+  for (const auto& t : data["trips"]) keys.insert(t["robot"].get<std::string>() + "#" + std::to_string(t["index"].get<int>()));
+  EXPECT_EQ(keys, (std::multiset<std::string>{"ant#0", "ant#1", "ant#2", "bug#0"}));
+  // Frames in robot-time order, the last with every trip and ant as the reference.
+  ASSERT_GE(data["frames"].size(), 2u);
+  EXPECT_EQ(data["frames"].back()["trips"], 4);
+  EXPECT_EQ(data["frames"].back()["reference"], "ant");
+  for (std::size_t i = 1; i < data["frames"].size(); ++i)
+    EXPECT_LE(data["frames"][i - 1]["robot_time_s"].get<double>(), data["frames"][i]["robot_time_s"].get<double>());
+  // bug's crumb at (0, 1) in its frame is ant's (1, 0): bug's frame is ant's turned by -90 degrees.
+  ASSERT_EQ(data["crumbs"]["bug"].size(), 1u);
+  EXPECT_NEAR(data["crumbs"]["bug"][0][1].get<double>(), 1.0, 0.01);
+  EXPECT_NEAR(data["crumbs"]["bug"][0][2].get<double>(), 0.0, 0.01);
 }
 
 TEST(Report, MissingTripLogIsAnErrorNamingTheFile) {
