@@ -63,6 +63,19 @@ def rss_mb(pid):
     return None
 
 
+def robot_names(n):
+    """The scenario's four robots, then r5, r6 ...: robots beyond four use the last one's body."""
+    return [BODIES[i] if i < len(BODIES) else f"r{i + 1}" for i in range(n)]
+
+
+def write_agent_config(path, name, index, team, domain, time_scale, epoch, dds_extra=""):
+    with open(path, "w") as f:
+        f.write(f"name: {name}\nteam: {team}\ndomain: {domain}\n"
+                f"driver: {{kind: sim, scenario: {SCENARIO}, robot: {BODIES[min(index, 3)]}, time_scale: {time_scale}, "
+                f"epoch: {epoch:.3f}}}\n"
+                f"dds: {{profiles: {PROFILES}, participant_profile: {PROFILE}{dds_extra}}}\nlog: {{level: warn}}\n")
+
+
 def make_keystore(out, team, domain, names):
     keys = os.path.join(out, "keys")
     tool = os.path.join(ROOT, "deploy", "lost-keys")
@@ -88,7 +101,7 @@ def start(n, mode, domain, work, secure):
         ds_args = ["--discovery-server", f"127.0.0.1:{port}"]
         ds_key = f", discovery_server: '127.0.0.1:{port}'"
     team = f"scale-{mode}-{security}-{n}"
-    names = [BODIES[i] if i < len(BODIES) else f"r{i + 1}" for i in range(n)]
+    names = robot_names(n)
     keys = make_keystore(out, team, domain, names) if secure else None
     sec_args = ["--keystore", keys] if keys else []
     sec_key = f", security: {{keystore: {keys}}}" if keys else ""
@@ -101,11 +114,7 @@ def start(n, mode, domain, work, secure):
     started = time.time()
     for i, name in enumerate(names):
         cfg = os.path.join(out, f"{name}.yaml")
-        with open(cfg, "w") as f:
-            f.write(f"name: {name}\nteam: {team}\ndomain: {domain}\n"
-                    f"driver: {{kind: sim, scenario: {SCENARIO}, robot: {BODIES[min(i, 3)]}, time_scale: 1, "
-                    f"epoch: {epoch:.3f}}}\n"
-                    f"dds: {{profiles: {PROFILES}, participant_profile: {PROFILE}{ds_key}{sec_key}}}\nlog: {{level: warn}}\n")
+        write_agent_config(cfg, name, i, team, domain, 1, epoch, ds_key + sec_key)
         with open(os.path.join(out, f"{name}.log"), "w") as log:
             agents.append(subprocess.Popen([os.path.join(BIN, "lost-agent"), "--config", cfg], stderr=log))
     cpu0 = {p.pid: cpu_seconds(p.pid) or 0.0 for p in agents + [monitor]}

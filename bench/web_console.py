@@ -30,7 +30,7 @@ import threading
 import time
 
 sys.path.insert(0, os.path.dirname(__file__))
-from scale import BIN, BODIES, PROFILE, PROFILES, SCENARIO, cpu_seconds, rss_mb  # noqa: E402
+from scale import BIN, PROFILE, PROFILES, SCENARIO, cpu_seconds, robot_names, rss_mb, write_agent_config  # noqa: E402
 
 
 class StreamClient(threading.Thread):
@@ -97,14 +97,9 @@ def main():
         if port is None:
             sys.exit("web_console: the monitor named no port (see its log in " + work + ")")
         epoch = time.time() + 1.0
-        for i in range(args.agents):
-            name = BODIES[i] if i < len(BODIES) else f"r{i + 1}"
+        for i, name in enumerate(robot_names(args.agents)):
             cfg = os.path.join(work, f"{name}.yaml")
-            with open(cfg, "w") as f:
-                f.write(f"name: {name}\nteam: {team}\ndomain: {args.domain}\n"
-                        f"driver: {{kind: sim, scenario: {SCENARIO}, robot: {BODIES[min(i, 3)]}, "
-                        f"time_scale: {args.time_scale}, epoch: {epoch:.3f}}}\n"
-                        f"dds: {{profiles: {PROFILES}, participant_profile: {PROFILE}}}\nlog: {{level: warn}}\n")
+            write_agent_config(cfg, name, i, team, args.domain, args.time_scale, epoch)
             procs.append(subprocess.Popen([os.path.join(BIN, "lost-agent"), "--config", cfg], stderr=subprocess.DEVNULL))
         print(f"web_console: {args.agents} agents at time scale {args.time_scale:g}, warming up {args.phase:g} s ...",
               file=sys.stderr, flush=True)

@@ -12,13 +12,7 @@ src=$(cd "$1" && pwd) bin=$(cd "$2" && pwd) domain=$3
 team=profiles-test-$domain
 expected=$(realpath "$src/deploy/dds/profiles.xml")
 work=$(mktemp -d)
-pids=()
-cleanup() {
-  show_logs "$work"
-  stop_pids "${pids[@]}"
-  rm -rf "$work"
-}
-trap cleanup EXIT
+stop_on_exit "$work"
 unset FASTRTPS_DEFAULT_PROFILES_FILE
 
 cat > "$work/ant.yaml" <<YAML

@@ -26,3 +26,10 @@ stop_pids() {
 }
 # logged_trips FILE: the trips in a monitor's trips.csv (0 before it exists).
 logged_trips() { [ -f "$1" ] && echo $(($(wc -l < "$1") - 1)) || echo 0; }
+# stop_on_exit WORK: when the test ends, whatever happens, the logs of WORK
+# (when a check failed), every process in the array pids stopped, WORK removed.
+pids=()
+stop_on_exit() {
+  work_dir=$1
+  trap 'show_logs "$work_dir"; stop_pids "${pids[@]}"; rm -rf "$work_dir"' EXIT
+}

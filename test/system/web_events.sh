@@ -11,13 +11,7 @@ src=$(cd "$1" && pwd) bin=$(cd "$2" && pwd) domain=$3
 team=web-events-$domain
 token=0123456789abcdef-$domain
 work=$(mktemp -d)
-pids=()
-cleanup() {
-  show_logs "$work"
-  stop_pids "${pids[@]}"
-  rm -rf "$work"
-}
-trap cleanup EXIT
+stop_on_exit "$work"
 cat > "$work/ant.yaml" <<YAML
 name: ant
 team: $team
