@@ -196,6 +196,8 @@ int main(int argc, char** argv) {
     if (!lost::core::is_plain_name(robot)) return fail("ROBOT '" + robot + "': 1 to 32 letters, digits, '_', '-' or '.'");
     if (!lost::core::is_plain_name(event)) return fail("EVENT '" + event + "': 1 to 32 letters, digits, '_', '-' or '.'");
   }
+  // A usage error is one line: the profiles are checked before the log names them.
+  if (auto why = lost::dds::check_profiles(pc.profiles_file, pc.participant_profile)) return fail(*why);
   // The profiles are always named (the one line at info); the rest is quiet unless it goes wrong.
   lost::common::setup_logging("lost-ctl", spdlog::level::info);
   spdlog::info("DDS profiles: {} ({})", found_profiles.path.empty() ? "none" : found_profiles.path, found_profiles.from);
