@@ -76,6 +76,17 @@ def write_agent_config(path, name, index, team, domain, time_scale, epoch, dds_e
                 f"dds: {{profiles: {PROFILES}, participant_profile: {PROFILE}{dds_extra}}}\nlog: {{level: warn}}\n")
 
 
+def stop_all(procs):
+    """SIGTERM to each, then up to 20 s for each to end, else SIGKILL."""
+    for p in procs:
+        p.send_signal(signal.SIGTERM)
+    for p in procs:
+        try:
+            p.wait(timeout=20)
+        except subprocess.TimeoutExpired:
+            p.kill()
+
+
 def make_keystore(out, team, domain, names):
     keys = os.path.join(out, "keys")
     tool = os.path.join(ROOT, "deploy", "lost-keys")
@@ -132,13 +143,7 @@ def finish(r):
     early = [p for p in agents if p.poll() is not None]
     if early:
         print(f"scale: {len(early)} agents exited early (logs in {out})", file=sys.stderr)
-    for p in agents:
-        p.send_signal(signal.SIGTERM)
-    for p in agents:
-        try:
-            p.wait(timeout=20)
-        except subprocess.TimeoutExpired:
-            p.kill()
+    stop_all(agents)
     time.sleep(1.0)
     monitor.send_signal(signal.SIGTERM)
     monitor.wait(timeout=20)

@@ -21,7 +21,6 @@ import json
 import os
 import re
 import shutil
-import signal
 import statistics
 import subprocess
 import sys
@@ -30,7 +29,7 @@ import threading
 import time
 
 sys.path.insert(0, os.path.dirname(__file__))
-from scale import BIN, PROFILE, PROFILES, SCENARIO, cpu_seconds, robot_names, rss_mb, write_agent_config  # noqa: E402
+from scale import BIN, PROFILE, PROFILES, SCENARIO, cpu_seconds, robot_names, rss_mb, stop_all, write_agent_config  # noqa: E402
 
 
 class StreamClient(threading.Thread):
@@ -129,13 +128,8 @@ def main():
             top = f"{max(lat):.2f}" if lat else "-"
             print(f"| {n} | {cpu:.1f} | {rss:.1f} | {sent:.1f} | {len(lat)} | {med} | {top} |")
     finally:
-        for proc in reversed(procs):
-            proc.send_signal(signal.SIGTERM)
-        for proc in procs:
-            try:
-                proc.wait(timeout=20)
-            except subprocess.TimeoutExpired:
-                proc.kill()
+        stop_all(procs[1:])   # the agents, then the monitor
+        stop_all(procs[:1])
         shutil.rmtree(work, ignore_errors=True)
 
 
