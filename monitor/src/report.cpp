@@ -1,7 +1,6 @@
 #include "lost/monitor/report.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <map>
 
 #include "lost/common/files.hpp"
@@ -66,9 +65,7 @@ nlohmann::json replay_json(const std::filesystem::path& dir, const ReportOptions
     if (item.kind == 2) view.on_trip(trips[item.index]);
     if (item.kind == 1) {
       const auto& c = crumbs[item.index];
-      if (const auto at = view.on_map(c.robot, c.position))
-        mapped[c.robot].push_back(nlohmann::json::array(
-            {std::round(c.stamp_s * 10.0) / 10.0, std::round(at->x() * 100.0) / 100.0, std::round(at->y() * 100.0) / 100.0}));
+      if (const auto at = view.on_map(c.robot, c.position)) mapped[c.robot].push_back(map_point_json({c.stamp_s, *at}));
       view.on_crumb(c.robot, c.stamp_s, c.position);
     }
   }

@@ -75,11 +75,19 @@ json trip_json(const rep::TripRow& t) {
 json points_json(const std::deque<MapPoint>& points, std::size_t newest) {
   json out = json::array();
   const std::size_t from = points.size() - std::min(newest, points.size());
-  for (std::size_t i = from; i < points.size(); ++i)
-    out.push_back(json::array({tenth(points[i].t_s), cm(points[i].at.x()), cm(points[i].at.y())}));
+  for (std::size_t i = from; i < points.size(); ++i) out.push_back(map_point_json(points[i]));
+  return out;
+}
+
+json drift_sample_json(const rep::DriftSample& s) { return json::array({tenth(s.t_s), cm(s.rotation_deg)}); }
+json drift_samples_json(const std::vector<rep::DriftSample>& samples) {
+  json out = json::array();
+  for (const auto& s : samples) out.push_back(drift_sample_json(s));
   return out;
 }
 }  // namespace
+
+json map_point_json(const MapPoint& p) { return json::array({tenth(p.t_s), cm(p.at.x()), cm(p.at.y())}); }
 
 json team_json(const TeamView& view, double wall_now_s, const WebOptions& options,
                const std::map<std::string, std::uint64_t>& rejected) {
@@ -130,8 +138,7 @@ std::optional<json> robot_json(const TeamView& view, const std::string& name, do
   json out = row_json(view, name, r, palette_of(view), wall_now_s, options);
   out["crumbs_on_map"] = points_json(r.crumbs_on_map, r.crumbs_on_map.size());
   out["poses_on_map"] = points_json(r.poses_on_map, r.poses_on_map.size());
-  const json drift = drift_json(view);
-  out["drift"] = drift.contains(name) ? drift[name] : json::array();
+  out["drift"] = drift_samples_json(view.frames().samples(name));
   json trips = json::array();
   for (const auto& t : view.trips())
     if (t.robot == name) trips.push_back(trip_json(t));
@@ -146,13 +153,7 @@ std::optional<json> robot_json(const TeamView& view, const std::string& name, do
 
 json drift_json(const TeamView& view) {
   json out = json::object();
-  const auto names = view.frames().robots();
-  const auto series = view.frames().series();
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    json samples = json::array();
-    for (const auto& s : series[i]) samples.push_back(json::array({tenth(s.t_s), cm(s.rotation_deg)}));
-    out[names[i]] = samples;
-  }
+  for (const auto& name : view.frames().robots()) out[name] = drift_samples_json(view.frames().samples(name));
   return out;
 }
 
@@ -163,8 +164,6 @@ json map_json(const TeamView& view) {
 
 json map_delta_json(const TeamView& view, MapCursor& cursor) {
   json robots = json::object();
-  const auto names = view.frames().robots();
-  const auto series = view.frames().series();
   for (const auto& [name, r] : view.robots()) {
     auto& [crumbs_sent, poses_sent] = cursor.sent[name];
     const auto new_crumbs = r.crumbs_placed - std::min(crumbs_sent, r.crumbs_placed);
@@ -174,10 +173,11 @@ json map_delta_json(const TeamView& view, MapCursor& cursor) {
     if (new_crumbs == 0 && new_poses == 0) continue;
     robots[name] = json{{"crumbs", points_json(r.crumbs_on_map, new_crumbs)}, {"poses", points_json(r.poses_on_map, new_poses)}};
   }
-  // Each robot's latest frame drift sample, for the page's drift chart.
+  // Each robot's latest frame drift sample, for the page's drift chart (no copy of the series: once a second).
   json drift = json::object();
-  for (std::size_t i = 0; i < names.size(); ++i)
-    if (!series[i].empty()) drift[names[i]] = json::array({tenth(series[i].back().t_s), cm(series[i].back().rotation_deg)});
+  for (const auto& name : view.frames().robots())
+    if (const auto& samples = view.frames().samples(name); !samples.empty())
+      drift[name] = drift_sample_json(samples.back());
   return json{{"window_s", view.map_limits().crumb_window_s}, {"robots", robots}, {"drift", drift}};
 }
 

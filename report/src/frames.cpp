@@ -64,4 +64,10 @@ std::vector<std::vector<DriftSample>> FrameTracker::series() const {
   return out;
 }
 
+const std::vector<DriftSample>& FrameTracker::samples(const std::string& robot) const {
+  static const std::vector<DriftSample> none;
+  const auto it = tracks_.find(robot);
+  return it == tracks_.end() ? none : it->second.samples;
+}
+
 }  // namespace lost::report

@@ -39,6 +39,9 @@ std::optional<nlohmann::json> robot_json(const TeamView& view, const std::string
 // {robot: [[t_s, rotation_deg], ...]}.
 nlohmann::json drift_json(const TeamView& view);
 
+// A point of the map as the page takes it: [t_s, x, y], to a tenth of a second and a centimetre.
+nlohmann::json map_point_json(const MapPoint& point);
+
 // Every robot's crumbs (within the window) and pose trace on the map.
 nlohmann::json map_json(const TeamView& view);
 

@@ -50,6 +50,8 @@ class FrameTracker {
   // Robots in name order, each with its samples in time order.
   std::vector<std::string> robots() const;
   std::vector<std::vector<DriftSample>> series() const;
+  // One robot's samples in time order, without a copy; empty for a robot not tracked.
+  const std::vector<DriftSample>& samples(const std::string& robot) const;
 
  private:
   struct Track {
