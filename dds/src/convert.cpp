@@ -90,44 +90,48 @@ report::StatusRow from_msg(const msg::AgentStatus& m) {
 }
 
 
-msg::AgentStatus status_msg(const core::Agent& agent, double now, const core::RejectCounts& at_edge) {
+msg::AgentStatus to_msg(const report::StatusRow& row) {
   msg::AgentStatus s;
-  const auto& ev = agent.events();
-  s.robot(agent.name());
-  s.stamp(now);
-  s.state(std::string(core::to_string(agent.state())));
-  s.goal(ev.name(agent.task().goal()));
-  if (const auto last = agent.task().last_event()) s.last_event(ev.name(*last));   // none yet: empty
-  s.last_event_time(agent.task().last_event_time());
-  s.x(agent.pose().position.x());
-  s.y(agent.pose().position.y());
-  s.theta(agent.pose().theta);
-  for (const auto& p : agent.trail().places()) s.places().push_back(place_msg(ev.name(p.event), p.location));
-  for (const core::EventId e : agent.task().cycle())
-    if (s.task().size() < 16) s.task().push_back(ev.name(e));
-  const auto& c = agent.counters();
-  s.trips(agent.task().trips());
-  s.distance(agent.odometer());
-  s.trails_sent(static_cast<std::uint32_t>(c.trails_sent));
-  s.trails_received(static_cast<std::uint32_t>(c.trails_received));
-  s.trails_merged(static_cast<std::uint32_t>(c.trails_merged));
-  s.trail_crumbs(static_cast<std::uint32_t>(agent.trail().crumb_count()));
-  for (std::size_t k = 0; k < c.rejected.size(); ++k) {
-    const std::uint64_t count = c.rejected[k] + at_edge[k];
-    if (count == 0) continue;
+  s.robot(row.robot);
+  s.stamp(row.stamp_s);
+  s.state(row.state);
+  s.goal(row.goal);
+  s.last_event(row.last_event);
+  s.last_event_time(row.last_event_s);
+  s.x(row.position.x());
+  s.y(row.position.y());
+  for (const auto& p : row.places) s.places().push_back(place_msg(p.event, p.location));
+  for (const auto& e : row.task)
+    if (s.task().size() < 16) s.task().push_back(e);
+  s.trips(static_cast<std::uint32_t>(row.trips));
+  s.distance(row.distance_m);
+  s.trails_sent(static_cast<std::uint32_t>(row.trails_sent));
+  s.trails_received(static_cast<std::uint32_t>(row.trails_received));
+  s.trails_merged(static_cast<std::uint32_t>(row.trails_merged));
+  for (const auto& [reason, count] : row.rejected_by_reason) {
     msg::RejectCount r;
-    r.reason(std::string(core::to_string(static_cast<core::Reject>(k))));
+    r.reason(reason);
     r.count(static_cast<std::uint32_t>(count));
     s.rejected().push_back(r);
   }
-  if (const auto& h = agent.last_hint()) {
+  if (row.hint) {
     msg::SteeringHint hint;
-    hint.from_robot(std::string(agent.sender_name(h->sender)));
-    hint.x(h->target.x());
-    hint.y(h->target.y());
-    hint.d(h->d);
+    hint.from_robot(row.hint->from);
+    hint.x(row.hint->position.x());
+    hint.y(row.hint->position.y());
+    hint.d(row.hint->d);
     s.hint().push_back(hint);
   }
+  s.start_time(row.started_s);
+  s.outside_event(row.outside_event);
+  s.outside_event_time(row.outside_event_s);
+  return s;
+}
+
+msg::AgentStatus status_msg(const core::Agent& agent, double now, const core::RejectCounts& at_edge) {
+  msg::AgentStatus s = to_msg(report::status_row(agent, now, at_edge));
+  s.theta(agent.pose().theta);   // on the wire only: no log or page shows it
+  s.trail_crumbs(static_cast<std::uint32_t>(agent.trail().crumb_count()));
   return s;
 }
 

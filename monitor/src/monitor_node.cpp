@@ -53,7 +53,7 @@ MonitorNode::MonitorNode(const MonitorConfig& config)
 
   spdlog::info("monitor on team {} domain {}: logging to {}", config_.team, config_.domain, config_.out_dir.string());
   if (config_.http) {
-    web_options_ = WebOptions{config_.team, config_.optimal_trip_s, 5.0, !config_.http->token.empty()};
+    web_options_ = report::WebOptions{config_.team, config_.optimal_trip_s, 5.0, !config_.http->token.empty()};
     trips_published_ = view_.trips().size();   // a new page's snapshot has them
     web_ = std::make_unique<WebConsole>(*config_.http, web_source());
     spdlog::info("web console at http://{}:{}/", config_.http->address, web_->port());
@@ -65,23 +65,23 @@ WebSource MonitorNode::web_source() {
   const auto now = [] { return wall_now(); };
   source.team = [this, now] {
     std::lock_guard lock(view_mutex_);
-    return team_json(view_, now(), web_options_, counters_.rejected).dump();
+    return report::team_json(view_, now(), web_options_, counters_.rejected).dump();
   };
   source.trips = [this](std::size_t since) {
     std::lock_guard lock(view_mutex_);
-    return trips_json(view_, since).dump();
+    return report::trips_json(view_, since).dump();
   };
   source.robot = [this, now](const std::string& name) -> std::optional<std::string> {
     std::lock_guard lock(view_mutex_);
-    const auto robot = robot_json(view_, name, now(), web_options_);
+    const auto robot = report::robot_json(view_, name, now(), web_options_);
     return robot ? std::optional<std::string>(robot->dump()) : std::nullopt;
   };
   source.snapshot = [this, now] {
     std::lock_guard lock(view_mutex_);
-    return nlohmann::json{{"team", team_json(view_, now(), web_options_, counters_.rejected)},
-                          {"trips", trips_json(view_, 0, view_.trips().size())},
-                          {"map", map_json(view_)},
-                          {"drift", drift_json(view_)}}
+    return nlohmann::json{{"team", report::team_json(view_, now(), web_options_, counters_.rejected)},
+                          {"trips", report::trips_json(view_, 0, view_.trips().size())},
+                          {"map", report::map_json(view_)},
+                          {"drift", report::drift_json(view_)}}
         .dump();
   };
   if (config_.http && !config_.http->token.empty()) source.send_event = [this](const std::string& robot, const std::string& event) {
@@ -113,7 +113,7 @@ void MonitorNode::publish_trips() {
   {
     std::lock_guard lock(view_mutex_);
     if (view_.trips().size() <= trips_published_) return;
-    const auto json = trips_json(view_, trips_published_, view_.trips().size());
+    const auto json = report::trips_json(view_, trips_published_, view_.trips().size());
     trips_published_ = json["next"].get<std::size_t>();
     trips = json.dump();
   }
@@ -124,8 +124,8 @@ void MonitorNode::publish_state(double wall_s) {
   std::string team, map;
   {
     std::lock_guard lock(view_mutex_);
-    team = team_json(view_, wall_s, web_options_, counters_.rejected).dump();
-    map = map_delta_json(view_, map_cursor_).dump();
+    team = report::team_json(view_, wall_s, web_options_, counters_.rejected).dump();
+    map = report::map_delta_json(view_, map_cursor_).dump();
   }
   web_->publish("map", map);
   web_->publish("team", team);
@@ -215,7 +215,7 @@ void MonitorNode::take_all(double wall_s) {
     }
     view_.on_status(status, wall_s);
     const auto& move = view_.robots().at(status.robot).outside_move;
-    if (move && move->wall_s == wall_s) spdlog::info("{}: {}", status.robot, describe(*move));
+    if (move && move->wall_s == wall_s) spdlog::info("{}: {}", status.robot, report::describe(*move));
   }
   msg::TrailMsg trail_msg;
   while (dds_->take(trail_msg, &by_its_robot)) {
@@ -242,13 +242,13 @@ void MonitorNode::take_all(double wall_s) {
 
 void MonitorNode::draw(double wall_s, bool final) {
   if (config_.console == ConsoleMode::off) return;
-  ConsoleOptions options;
+  report::ConsoleOptions options;
   options.ansi = config_.console == ConsoleMode::table;
   options.optimal_trip_s = config_.optimal_trip_s;
   options.colour = std::getenv("NO_COLOR") == nullptr && isatty(STDOUT_FILENO) == 1;
   winsize size{};   // asked each time: the terminal may have been resized
   if (ioctl(STDOUT_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_col > 0) options.width = size.ws_col;
-  const std::string text = render_console(view_, wall_s, options);
+  const std::string text = report::render_console(view_, wall_s, options);
   std::fwrite(text.data(), 1, text.size(), stdout);
   if (final && options.ansi) std::fputs("\n", stdout);
   std::fflush(stdout);

@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 
 #include "lost/common/files.hpp"
 #include "lost/report/report.hpp"
 #include "lost/monitor/csv.hpp"
-#include "lost/monitor/team_view.hpp"
-#include "lost/monitor/web_api.hpp"
-#include "lost/report/web_page.hpp"
+#include "lost/report/run_recorder.hpp"
+#include "lost/report/team_view.hpp"
 
 namespace lost::monitor {
 
@@ -28,10 +28,9 @@ void replay(const std::filesystem::path& path, const char* header, Parse parse, 
       ++bad;
   }
 }
-// The logs in robot-time order, folded into a TeamView, sampled into the
-// report page's data (web_page.hpp).
-nlohmann::json replay_json(const std::filesystem::path& dir, const ReportOptions& options, const std::string& about,
-                           std::size_t& bad) {
+// The logs in robot-time order, recorded into the report page (run_recorder.hpp).
+std::string replay_page(const std::filesystem::path& dir, const ReportOptions& options, const std::string& about,
+                        std::size_t& bad) {
   std::vector<rep::StatusRow> statuses;
   std::vector<rep::TripRow> trips;
   std::vector<CrumbRow> crumbs;
@@ -46,43 +45,29 @@ nlohmann::json replay_json(const std::filesystem::path& dir, const ReportOptions
     std::size_t index;
   };
   std::vector<Item> items;
-  for (std::size_t i = 0; i < statuses.size(); ++i) items.push_back({statuses[i].stamp_s, 0, i});
+  std::set<std::string> robots;
+  for (std::size_t i = 0; i < statuses.size(); ++i) {
+    items.push_back({statuses[i].stamp_s, 0, i});
+    robots.insert(statuses[i].robot);
+  }
   for (std::size_t i = 0; i < crumbs.size(); ++i) items.push_back({crumbs[i].stamp_s, 1, i});
   for (std::size_t i = 0; i < trips.size(); ++i) items.push_back({trips[i].end_s, 2, i});
   std::stable_sort(items.begin(), items.end(),
                    [](const Item& a, const Item& b) { return a.t_s < b.t_s || (a.t_s == b.t_s && a.kind < b.kind); });
 
-  TeamView view(rep::FrameTracker(core::TrailLimits{}, options.reference));
-  // Robot time stands in for the wall time: offline after 30 s without a status (the log keeps one per 10 s).
-  const WebOptions web{"", options.optimal_trip_s, 30.0};
-  const double end = items.empty() ? 0.0 : items.back().t_s;
-  const double period = std::max(30.0, end / 300.0);
-  nlohmann::json frames = nlohmann::json::array(), mapped = nlohmann::json::object();
-  double next_frame = period;
+  rep::RunRecorder recorder({options.reference, options.optimal_trip_s, items.empty() ? 0.0 : items.back().t_s, robots.size()});
   for (const auto& item : items) {
-    for (; item.t_s >= next_frame; next_frame += period) frames.push_back(team_json(view, next_frame, web, {}));
-    if (item.kind == 0) view.on_status(statuses[item.index], statuses[item.index].stamp_s);
-    if (item.kind == 2) view.on_trip(trips[item.index]);
-    if (item.kind == 1) {
-      const auto& c = crumbs[item.index];
-      if (const auto at = view.on_map(c.robot, c.position)) mapped[c.robot].push_back(map_point_json({c.stamp_s, *at}));
-      view.on_crumb(c.robot, c.stamp_s, c.position);
-    }
+    if (item.kind == 0) recorder.on_status(statuses[item.index]);
+    if (item.kind == 1) recorder.on_crumb(crumbs[item.index].robot, crumbs[item.index].stamp_s, crumbs[item.index].position);
+    if (item.kind == 2) recorder.on_trip(trips[item.index]);
   }
-  frames.push_back(team_json(view, end, web, {}));
-  return nlohmann::json{{"about", about},
-                        {"window_s", view.map_limits().crumb_window_s},
-                        {"frames", frames},
-                        {"trips", trips_json(view, 0, view.trips().size())["trips"]},
-                        {"crumbs", mapped},
-                        {"poses", nlohmann::json::object()},   // not logged: the page traces the crumbs
-                        {"drift", drift_json(view)}};
+  return recorder.page(about);
 }
 }  // namespace
 
 Report build_report(const std::filesystem::path& dir, const ReportOptions& options) {
   Report report;
-  TeamView view(report::FrameTracker(core::TrailLimits{}, options.reference));
+  rep::TeamView view(rep::FrameTracker(core::TrailLimits{}, options.reference));
   if (std::filesystem::exists(dir / "status.csv"))
     replay(dir / "status.csv", kStatusHeader, parse_status, [&](const rep::StatusRow& s) { view.on_status(s, 0.0); },
            report.bad_lines);
@@ -129,7 +114,7 @@ Report build_report(const std::filesystem::path& dir, const ReportOptions& optio
   report.table = rep::table_i(view.stats(), options.optimal_trip_s);
   if (!options.html.empty()) {
     std::size_t ignored = 0;   // the same lines as above: counted once
-    common::write_file_atomic(options.html, rep::report_page(replay_json(dir, options, run, ignored).dump()));
+    common::write_file_atomic(options.html, replay_page(dir, options, run, ignored));
     report.written.push_back(options.html);
   }
   return report;

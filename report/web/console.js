@@ -139,11 +139,19 @@ function sendEvent(robot, event) {
 // --- the map: crumbs, pose traces, believed poses and hints ---
 // The map fits its data at every redraw until the user pans or zooms; a double-click fits again.
 const view = { cx: 0, cy: 0, scale: 0, moved: false };
+// A report's points never change: their bounds are taken once.
+let reportBounds = null;
 function mapBounds() {
   let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
   const take = (x, y) => { x0 = Math.min(x0, x); y0 = Math.min(y0, y); x1 = Math.max(x1, x); y1 = Math.max(y1, y); };
-  for (const robot in S.crumbs) for (const p of S.crumbs[robot]) take(p[1], p[2]);
-  for (const robot in S.poses) for (const p of S.poses[robot]) take(p[1], p[2]);
+  if (LOST_REPORT !== null && reportBounds) {
+    take(reportBounds[0], reportBounds[1]);
+    take(reportBounds[2], reportBounds[3]);
+  } else {
+    for (const robot in S.crumbs) for (const p of S.crumbs[robot]) take(p[1], p[2]);
+    for (const robot in S.poses) for (const p of S.poses[robot]) take(p[1], p[2]);
+    if (LOST_REPORT !== null && x0 !== Infinity) reportBounds = [x0, y0, x1, y1];
+  }
   for (const p of S.team.places) take(p.at[0], p.at[1]);
   return x0 === Infinity ? null : [x0, y0, x1, y1];
 }
@@ -158,15 +166,30 @@ function toScreen(x, y) {
   const c = $("map");
   return [c.width / 2 + (x - view.cx) * view.scale, c.height / 2 - (y - view.cy) * view.scale];
 }
+// The points of a time-sorted list ([t, ...] each) from `from` to `to`: two binary searches, no scan.
+function between(list, from, to) {
+  const search = (t, after) => {
+    let lo = 0, hi = list.length;
+    while (lo < hi) {
+      const mid = (lo + hi) >> 1;
+      if (list[mid][0] < t || (after && list[mid][0] === t)) lo = mid + 1; else hi = mid;
+    }
+    return lo;
+  };
+  return list.slice(search(from, false), search(to, true));
+}
+// Live, the monitor keeps only the window; a report holds the whole run.
 function visibleCrumbs(robot) {
   const list = S.crumbs[robot] || [];
   if (LOST_REPORT === null) return list;
-  return list.filter((p) => p[0] <= S.now && p[0] >= S.now - S.windowS);
+  return between(list, S.now - S.windowS, S.now);
 }
-// A report's log has no poses: the crumbs of the window trace where the robot went.
+// A report traces the believed poses of the crumbs' window (lost-sim's);
+// a monitor's log has no poses, and its crumbs of the window trace the way.
 function visiblePoses(robot) {
   if (LOST_REPORT === null) return S.poses[robot] || [];
-  return (S.poses[robot] && S.poses[robot].length ? S.poses[robot] : visibleCrumbs(robot)).filter((p) => p[0] <= S.now);
+  if (!(S.poses[robot] && S.poses[robot].length)) return visibleCrumbs(robot);
+  return between(S.poses[robot], S.now - S.windowS, S.now);
 }
 function renderMap() {
   const canvas = $("map");
@@ -176,14 +199,17 @@ function renderMap() {
   const g = canvas.getContext("2d");
   g.clearRect(0, 0, canvas.width, canvas.height);
   let crumbCount = 0;
+  const placed = [];
   for (const r of S.team.robots) {
     g.fillStyle = r.colour;
     g.globalAlpha = 0.55;
-    for (const p of visibleCrumbs(r.name)) {
+    const crumbs = visibleCrumbs(r.name);
+    for (const p of crumbs) {
       const [x, y] = toScreen(p[1], p[2]);
       g.fillRect(x - 1.5, y - 1.5, 3, 3);
-      crumbCount++;
     }
+    crumbCount += crumbs.length;
+    if (crumbs.length) placed.push(r.name);
     g.globalAlpha = 0.35;
     g.strokeStyle = r.colour;
     g.beginPath();
@@ -225,7 +251,7 @@ function renderMap() {
   g.fillRect(12, canvas.height - 14, metres * view.scale, 3);
   g.fillText(metres + " m", 12, canvas.height - 20);
   canvas.dataset.crumbs = String(crumbCount);
-  const placed = Object.keys(S.crumbs).filter((k) => visibleCrumbs(k).length > 0).sort();
+  placed.sort();
   canvas.dataset.robots = placed.join(",");
   $("map-note").textContent = crumbCount + " crumbs within " + fmt(S.windowS / 60, 0) + " min, of " +
       placed.length + " robots" + (S.team.unplaced_crumbs ? "; " + S.team.unplaced_crumbs +
@@ -263,9 +289,13 @@ function renderEvents() {
   const svg = $("events");
   clear(svg);
   const robots = S.team.robots.map((r) => r.name);
-  const width = svg.clientWidth || 600, height = 240, left = 70, top = 10, bottom = 24;
+  // A band of at least 6 px per robot: a large team's chart grows taller.
+  const top = 10, bottom = 24, left = 70, width = svg.clientWidth || 600;
+  const height = Math.max(240, top + bottom + 6 * robots.length);
+  svg.setAttribute("height", String(height));
   const end = Math.max(S.now, 60);
   const band = (height - top - bottom) / Math.max(robots.length, 1);
+  const labelEvery = Math.ceil(12 / band);   // names 12 px apart at least
   const places = placeOrder();
   svg.appendChild(svgEl("line", { x1: left, y1: height - bottom, x2: width - 10, y2: height - bottom, class: "axis" }));
   for (let k = 0; k <= 4; k++) {
@@ -274,19 +304,26 @@ function renderEvents() {
   }
   robots.forEach((name, i) => {
     const y0 = top + i * band;
-    svg.appendChild(svgEl("text", { x: 4, y: y0 + band / 2 + 4, fill: colourOf(name) }, name));
+    if (i % labelEvery === 0) svg.appendChild(svgEl("text", { x: 4, y: y0 + band / 2 + 4, fill: colourOf(name) }, name));
     svg.appendChild(svgEl("line", { x1: left, y1: y0 + band, x2: width - 10, y2: y0 + band, class: "grid" }));
   });
+  // One path of dots (zero-length round-capped segments) per Place: a few elements however many trips.
+  const row = new Map(robots.map((name, i) => [name, i]));
+  const dots = places.map(() => []);
   let marks = 0;
   for (const t of S.trips) {
-    const i = robots.indexOf(t.robot);
-    if (i < 0 || t.end_s > end) continue;
+    const i = row.get(t.robot);
+    if (i === undefined || t.end_s > end) continue;
     const p = places.indexOf(t.to);
     const x = left + (width - left - 10) * t.end_s / end;
     const y = top + i * band + band * (0.8 - 0.6 * p / Math.max(places.length - 1, 1));
-    svg.appendChild(svgEl("circle", { cx: x, cy: y, r: 2.5, fill: PLACE_COLOURS[(p + 1) % PLACE_COLOURS.length] }));
+    dots[p].push("M" + x.toFixed(1) + " " + y.toFixed(1) + "h0");
     marks++;
   }
+  dots.forEach((d, p) => {
+    if (d.length) svg.appendChild(svgEl("path", { d: d.join(""), stroke: PLACE_COLOURS[(p + 1) % PLACE_COLOURS.length],
+                                                   "stroke-width": 5, "stroke-linecap": "round", fill: "none" }));
+  });
   svg.dataset.marks = String(marks);
 }
 function renderPerHour() {
@@ -313,7 +350,7 @@ function renderDrift() {
   const end = Math.max(S.now, 60);
   const series = {};
   for (const robot in S.drift) {
-    series[robot] = S.drift[robot].filter((s) => s[0] <= end);
+    series[robot] = LOST_REPORT === null ? S.drift[robot] : between(S.drift[robot], -Infinity, end);
     for (const s of series[robot]) { lo = Math.min(lo, s[1]); hi = Math.max(hi, s[1]); }
   }
   const x = (t) => left + (width - left - 10) * t / end;
@@ -322,8 +359,12 @@ function renderDrift() {
   svg.appendChild(svgEl("text", { x: 2, y: y(hi) + 10 }, fmt(hi, 1) + "°"));
   svg.appendChild(svgEl("text", { x: 2, y: y(lo) }, fmt(lo, 1) + "°"));
   svg.appendChild(svgEl("text", { x: width - 10, y: height - 6, "text-anchor": "end" }, minutes(end)));
+  // A point per 4 pixels across at most: SVG lays out every point of every line at each redraw.
+  const room = Math.max((width - left - 10) / 4, 1);
   for (const robot in series) {
-    const pts = series[robot].map((s) => x(s[0]).toFixed(1) + "," + y(s[1]).toFixed(1)).join(" ");
+    const all = series[robot], step = Math.ceil(all.length / room);
+    const kept = step > 1 ? all.filter((s, i) => i % step === 0 || i === all.length - 1) : all;
+    const pts = kept.map((s) => x(s[0]).toFixed(1) + "," + y(s[1]).toFixed(1)).join(" ");
     if (pts) svg.appendChild(svgEl("polyline", { points: pts, fill: "none", stroke: colourOf(robot), "stroke-width": 1.5 }));
   }
 }

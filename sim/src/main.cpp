@@ -3,10 +3,11 @@
 //   lost-sim --scenario FILE [--robots N] [--duration 3h] [--seed 1] [--drift DEG_PER_MIN]
 //            [--policy optimistic|pessimistic|none] [--loss P] [--out DIR] [--progress|--no-progress]
 //            [--set SECTION.KEY=VALUE ...]
-//            [--trace ROBOT[,ROBOT]]
+//            [--trace ROBOT[,ROBOT]] [--no-html]
 //
-// Writes summary.json, trips.csv, crumbs.csv, events.svg, trails.svg and map.svg
-// to --out (default ./lost-out) and ends stdout with Table I and the efficiency.
+// Writes summary.json, trips.csv, crumbs.csv, events.svg, trails.svg, map.svg
+// and report.html (unless --no-html) to --out (default ./lost-out) and ends
+// stdout with Table I and the efficiency.
 // --trace adds trace.jsonl there: one line per traced robot per second (team/trace.hpp).
 #include <CLI/CLI.hpp>
 #include <unistd.h>
@@ -25,6 +26,7 @@
 #include "lost/sim/yaml_keys.hpp"
 #include "lost/sim/shortest_path.hpp"
 #include "lost/team/outputs.hpp"
+#include "lost/team/report_recording.hpp"
 #include "lost/team/team.hpp"
 #include "lost/team/trace.hpp"
 
@@ -41,6 +43,7 @@ struct Args {
   std::string out = "lost-out";
   std::optional<bool> progress;
   std::vector<std::string> trace;
+  bool no_html = false;
   std::vector<std::string> settings;   // --set SECTION.KEY=VALUE, over the scenario's sections
 };
 
@@ -73,6 +76,7 @@ int main(int argc, char** argv) {
   app.add_option("--set", a.settings, "SECTION.KEY=VALUE over the scenario's lost, controller or reading section "
                  "(repeatable), e.g. --set lost.decay_s=720");
   app.add_option("--trace", a.trace, "write OUT/trace.jsonl for these robots, one line per second")->delimiter(',');
+  app.add_flag("--no-html", a.no_html, "no report.html (a sweep saves the recording's time and memory)");
   bool progress_on = false, progress_off = false;
   auto* on = app.add_flag("--progress", progress_on, "progress line on stderr even when not a terminal");
   auto* off = app.add_flag("--no-progress", progress_off, "no progress line");
@@ -129,10 +133,15 @@ int main(int argc, char** argv) {
       return fail(e.what());
     }
   }
+  const auto optimal_trip_s = lost::sim::optimal_trip_s(*scenario, team.world().field(), team.world().body_params().radius,
+                                                        options.controller.cruise_speed);
+  std::optional<lost::team::ReportRecording> recording;
+  if (!a.no_html) recording.emplace(team, options.duration_s, optimal_trip_s);
   double next_progress = 0.5;
   while (!team.done()) {
     team.step();
     if (trace) trace->sample(team);
+    if (recording) recording->sample(team);
     if (progress && wall() >= next_progress) {
       show_progress(team, wall(), false);
       next_progress = wall() + 0.5;
@@ -147,13 +156,13 @@ int main(int argc, char** argv) {
   info.loss = a.loss;
   info.drift = a.drift;
   info.wall_seconds = wall();
-  info.optimal_trip_s = lost::sim::optimal_trip_s(*scenario, team.world().field(), team.world().body_params().radius,
-                                                options.controller.cruise_speed);
+  info.optimal_trip_s = optimal_trip_s;
   // The run's length, not the clock's last step: steps of 0.1 s summed can end
   // a hair past --duration, which made an empty last hour.
   const auto stats = lost::report::team_stats(team.trips(), team.lives(), std::min(team.time(), options.duration_s));
   try {
-    lost::team::write_outputs(a.out, team, *scenario, stats, info);
+    const std::string run = lost::team::run_caption(info, team.time());
+    lost::team::write_outputs(a.out, team, *scenario, stats, info, recording ? recording->page(run) : std::string());
   } catch (const std::exception& e) {
     return fail(e.what());
   }

@@ -134,7 +134,7 @@ std::string map_svg(const Team& team, const sim::Scenario& scenario, const std::
 }
 
 void write_outputs(const std::filesystem::path& dir, const Team& team, const sim::Scenario& scenario,
-                   const rep::TeamStats& stats, const RunInfo& info) {
+                   const rep::TeamStats& stats, const RunInfo& info, const std::string& report_html) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create " + dir.string() + ": " + ec.message());
@@ -145,6 +145,7 @@ void write_outputs(const std::filesystem::path& dir, const Team& team, const sim
   common::write_file_atomic(dir / "events.svg", events_svg(team, scenario, run));
   common::write_file_atomic(dir / "trails.svg", trails_svg(team, run));
   common::write_file_atomic(dir / "map.svg", map_svg(team, scenario, run));
+  if (!report_html.empty()) common::write_file_atomic(dir / "report.html", report_html);
 }
 
 }  // namespace lost::team

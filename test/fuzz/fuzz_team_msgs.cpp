@@ -13,7 +13,7 @@
 #include "lost/core/agent.hpp"
 #include "lost/dds/convert.hpp"
 #include "lost/monitor/logs.hpp"
-#include "lost/monitor/team_view.hpp"
+#include "lost/report/team_view.hpp"
 #include "lost/monitor/validate.hpp"
 #include "lost/dds/wire_types.hpp"
 
@@ -23,7 +23,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   ++data;
   --size;
   static lost::monitor::TripLog trips(lost::fuzz::scratch() / "trips.csv");
-  static lost::monitor::TeamView view;
+  static lost::report::TeamView view;
   if (kind == 0) {
     lost::msg::TripEvent m;
     if (!lost::fuzz::deserialize<lost::dds::TripEventType>(data, size, m)) return 0;

@@ -27,7 +27,7 @@ check "a bad scenario names its key" "[ $rc -ne 0 ] && grep -q \"field 'places'\
 
 # A short run: 4 robots, 20 simulated minutes, every output written, trips made.
 "$sim" --scenario "$deploy/scenarios/office.yaml" --robots 4 --duration 20min --seed 1 --out "$work/a" > "$work/a.stdout"
-for f in summary.json trips.csv crumbs.csv events.svg trails.svg map.svg; do
+for f in summary.json trips.csv crumbs.csv events.svg trails.svg map.svg report.html; do
   check "writes $f" "[ -s '$work/a/$f' ]"
 done
 check "stdout ends with Table I and the efficiency" "grep -q 'TABLE I' '$work/a.stdout' && tail -1 '$work/a.stdout' | grep -q '^efficiency: '"
@@ -43,18 +43,38 @@ for f in events.svg trails.svg map.svg; do
   check "$f renders to a PNG of its size, not blank" "'$here/svg_renders.py' '$work/png' '$work/a/$f'"
   check "$f states its run" "grep -q 'office.yaml · policy optimistic · the scenario.s drifts · loss 0% · seed 1 · 20 min' '$work/a/$f'"
 done
+# report.html: the web console's page with the run inlined, every trip in it.
+cat > "$work/report_data.py" <<'PY'
+import json, sys
+page = open(sys.argv[1], encoding="utf-8").read()
+slot = "const LOST_REPORT = "
+start = page.index(slot) + len(slot)
+data = json.loads(page[start:page.index(";</script>", start)])
+rows = open(sys.argv[2]).read().splitlines()[1:]
+with_trips = {row.split(",")[0] for row in rows}   # they know two Places, so their frame against the reference
+frames = data["frames"]
+ok = (len(data["trips"]) == len(rows) == frames[-1]["trips"] and len(frames) == 40 and frames[-1]["robot_time_s"] == 1200
+      and with_trips <= set(data["crumbs"]) and with_trips <= set(data["poses"]) and len(with_trips) >= 3
+      and "https:" not in page and "<script src" not in page)
+print(f"{len(data['trips'])} trips, {len(frames)} frames, crumbs of {sorted(data['crumbs'])}")
+sys.exit(0 if ok else 1)
+PY
+check "report.html holds every trip, a frame every 30 s to the end, and the crumbs and poses of every robot with a trip" \
+      "python3 '$work/report_data.py' '$work/a/report.html' '$work/a/trips.csv'"
 check "20 min make one bucket of trips_per_hour" "grep -q '\"trips_per_hour\": \[[0-9]*\],' '$work/a/summary.json'"
 "$sim" --scenario "$deploy/scenarios/office.yaml" --robots 2 --duration 1h --seed 1 --out "$work/h" > /dev/null
 check "--duration 1h makes one bucket, not a last empty one" "grep -q '\"trips_per_hour\": \[[0-9]*\],' '$work/h/summary.json'"
 
 # The same seed gives byte-identical outputs, wall_seconds apart.
 "$sim" --scenario "$deploy/scenarios/office.yaml" --robots 4 --duration 20min --seed 1 --out "$work/b" > /dev/null
-for f in trips.csv crumbs.csv events.svg trails.svg map.svg; do
+for f in trips.csv crumbs.csv events.svg trails.svg map.svg report.html; do
   check "same seed, same $f" "cmp -s '$work/a/$f' '$work/b/$f'"
 done
 check "same seed, same summary.json but wall_seconds" \
   "diff <(grep -v wall_seconds '$work/a/summary.json') <(grep -v wall_seconds '$work/b/summary.json') > /dev/null"
 "$sim" --scenario "$deploy/scenarios/office.yaml" --robots 4 --duration 20min --seed 2 --out "$work/c" > /dev/null
+"$sim" --scenario "$deploy/scenarios/office.yaml" --robots 4 --duration 20min --seed 1 --no-html --out "$work/n" > /dev/null
+check "--no-html writes no report.html, and the same run" "[ ! -e '$work/n/report.html' ] && cmp -s '$work/a/trips.csv' '$work/n/trips.csv'"
 check "another seed, another run" "! cmp -s '$work/a/crumbs.csv' '$work/c/crumbs.csv'"
 
 # Half the trails lost: the team still makes trips.

@@ -15,7 +15,7 @@ lost_unit_test(test_core
 target_link_libraries(test_core PRIVATE lost::core)
 target_compile_definitions(test_core PRIVATE LOST_TEST_DATA="${PROJECT_SOURCE_DIR}/test/data")
 
-lost_unit_test(test_report report/test_frames.cpp report/test_figures.cpp)
+lost_unit_test(test_report report/test_frames.cpp report/test_figures.cpp report/test_web_api.cpp)
 target_link_libraries(test_report PRIVATE lost::report)
 
 lost_unit_test(test_sim
@@ -33,7 +33,7 @@ target_link_libraries(test_agent PRIVATE lost::agent_node)
 lost_unit_test(test_monitor monitor/test_logs.cpp monitor/test_report.cpp monitor/test_web.cpp)
 target_link_libraries(test_monitor PRIVATE lost::monitor PkgConfig::HTTPLIB)
 
-lost_unit_test(test_dds_edge dds/test_interfaces.cpp dds/test_profiles.cpp dds/test_wire_types.cpp)
+lost_unit_test(test_dds_edge dds/test_convert.cpp dds/test_interfaces.cpp dds/test_profiles.cpp dds/test_wire_types.cpp)
 target_link_libraries(test_dds_edge PRIVATE lost::dds)
 target_compile_definitions(test_dds_edge PRIVATE LOST_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml")
 

@@ -6,13 +6,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../report_data.hpp"
 #include "../temp_dir.hpp"
 #include "lost/monitor/csv.hpp"
 #include "lost/monitor/report.hpp"
-#include "lost/monitor/team_view.hpp"
+#include "lost/report/team_view.hpp"
 #include "lost/monitor/validate.hpp"
 
 using namespace lost::monitor;
+using namespace lost::report;
 using lost::test::TempDir;
 
 namespace {
@@ -71,11 +73,7 @@ TEST(Report, TheHtmlReportHoldsEveryTripOfTheLog) {
   const Report r = build_report(log.dir.path, ReportOptions{125.0, {"home", "source"}, "", {}, "hand-made", html});
   ASSERT_EQ(r.written.size(), 4u);
   EXPECT_EQ(r.written.back(), html);
-  const std::string page = log.dir.read("report.html");
-  const auto at = page.find("const LOST_REPORT = ");
-  ASSERT_NE(at, std::string::npos);
-  const auto start = at + std::string("const LOST_REPORT = ").size();
-  const auto data = nlohmann::json::parse(page.substr(start, page.find(";</script>", start) - start));
+  const auto data = lost::test::report_data(log.dir.read("report.html"));
   ASSERT_EQ(data["trips"].size(), 4u);
   std::multiset<std::string> keys;
   for (const auto& t : data["trips"]) keys.insert(t["robot"].get<std::string>() + "#" + std::to_string(t["index"].get<int>()));

@@ -14,10 +14,12 @@ core::TrailPacket from_msg(const msg::TrailMsg& m);
 msg::TripEvent to_msg(const report::TripRow& trip);
 report::TripRow from_msg(const msg::TripEvent& m);
 
+msg::AgentStatus to_msg(const report::StatusRow& status);
 report::StatusRow from_msg(const msg::AgentStatus& m);
 
-// The agent's status at robot time `now`; `throttled` (counted outside the
-// Agent, by the reader thread) adds to the Agent's own throttled count.
+// The agent's status at robot time `now` (report::status_row), with what only
+// the wire carries: its heading and its trail's size. `at_edge` (counted
+// outside the Agent, by the reader thread) adds to the Agent's rejections.
 msg::AgentStatus status_msg(const core::Agent& agent, double now, const core::RejectCounts& at_edge);
 
 }  // namespace lost::dds

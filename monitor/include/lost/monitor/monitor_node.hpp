@@ -26,9 +26,9 @@
 #include "lost/common/rejection_digest.hpp"
 #include "lost/dds/team_participant.hpp"
 #include "lost/monitor/logs.hpp"
-#include "lost/monitor/team_view.hpp"
-#include "lost/monitor/web_api.hpp"
 #include "lost/monitor/web_console.hpp"
+#include "lost/report/team_view.hpp"
+#include "lost/report/web_api.hpp"
 
 namespace lost::monitor {
 
@@ -92,7 +92,7 @@ class MonitorNode {
   TripLog trips_;
   AppendFile crumbs_;
   AppendFile statuses_;
-  TeamView view_;
+  report::TeamView view_;
   core::EventSet events_;
   std::map<std::string, std::optional<report::StatusRow>> last_logged_;
   MonitorCounters counters_;
@@ -100,8 +100,8 @@ class MonitorNode {
   std::atomic<bool> running_{false};   // run() sees stop() within one waitset timeout (100 ms)
   // The web console last: its threads stop before what they read goes.
   std::mutex view_mutex_;              // view_ and counters_ against the web console's threads
-  WebOptions web_options_;
-  MapCursor map_cursor_;
+  report::WebOptions web_options_;
+  report::MapCursor map_cursor_;
   std::size_t trips_published_ = 0;
   std::unique_ptr<WebConsole> web_;
 };

@@ -15,6 +15,10 @@
 #include "lost/core/merge.hpp"
 #include "lost/core/task_cycle.hpp"
 
+namespace lost::core {
+class Agent;
+}
+
 namespace lost::report {
 
 struct TripRow {
@@ -56,6 +60,11 @@ struct StatusRow {
   };
   std::optional<Hint> hint;        // the crumb it steers for; none: no hint this step
 };
+
+// The agent's status at robot time `now`. `at_edge` (samples its host
+// rejected before the Agent saw them) adds to the Agent's own rejections.
+// started_s and the outside Event are its host's to fill.
+StatusRow status_row(const core::Agent& agent, double now, const core::RejectCounts& at_edge = {});
 
 struct RobotLife {
   std::string name;

@@ -1,6 +1,7 @@
 #pragma once
 // What lost-sim writes to --out DIR: summary.json, trips.csv, crumbs.csv,
-// events.svg (Figure 3), trails.svg (Figure 4) and map.svg.
+// events.svg (Figure 3), trails.svg (Figure 4), map.svg and report.html (the
+// web console's page with the run inlined: report_recording.hpp).
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -32,7 +33,8 @@ std::string map_svg(const Team& team, const sim::Scenario& scenario, const std::
 // Writes every output into dir (created if missing); each file goes through a
 // temporary name and a rename, so a reader never sees half a file. Throws
 // std::runtime_error naming the file on failure.
+// report_html: the page to write as report.html; empty: none.
 void write_outputs(const std::filesystem::path& dir, const Team& team, const sim::Scenario& scenario,
-                   const report::TeamStats& stats, const RunInfo& info);
+                   const report::TeamStats& stats, const RunInfo& info, const std::string& report_html);
 
 }  // namespace lost::team

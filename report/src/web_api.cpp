@@ -1,12 +1,11 @@
-#include "lost/monitor/web_api.hpp"
+#include "lost/report/web_api.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
-namespace lost::monitor {
+namespace lost::report {
 
-namespace rep = lost::report;
 using nlohmann::json;
 
 namespace {
@@ -16,10 +15,10 @@ double tenth(double v) { return std::round(v * 10.0) / 10.0; }
 json point(const core::Vec2& p) { return json::array({cm(p.x()), cm(p.y())}); }
 json optional_number(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
 
-rep::RobotPalette palette_of(const TeamView& view) {
+RobotPalette palette_of(const TeamView& view) {
   std::vector<std::string> names;
   for (const auto& [name, r] : view.robots()) names.push_back(name);
-  return rep::RobotPalette(names);
+  return RobotPalette(names);
 }
 
 json frame_json(const TeamView& view, const std::string& name) {
@@ -30,7 +29,7 @@ json frame_json(const TeamView& view, const std::string& name) {
               {"common_places", f->common_places}};
 }
 
-json row_json(const TeamView& view, const std::string& name, const RobotView& r, const rep::RobotPalette& palette,
+json row_json(const TeamView& view, const std::string& name, const RobotView& r, const RobotPalette& palette,
               double wall_now_s, const WebOptions& options) {
   const bool online = wall_now_s - r.status_wall_s <= options.offline_after_s;
   const std::string state = r.status ? r.status->state : "";
@@ -66,7 +65,7 @@ json row_json(const TeamView& view, const std::string& name, const RobotView& r,
   return row;
 }
 
-json trip_json(const rep::TripRow& t) {
+json trip_json(const TripRow& t) {
   return json{{"robot", t.robot},        {"index", t.index},         {"from", t.from},
               {"to", t.to},              {"start_s", tenth(t.start_s)}, {"end_s", tenth(t.end_s)},
               {"distance_m", tenth(t.distance_m)}};
@@ -79,8 +78,8 @@ json points_json(const std::deque<MapPoint>& points, std::size_t newest) {
   return out;
 }
 
-json drift_sample_json(const rep::DriftSample& s) { return json::array({tenth(s.t_s), cm(s.rotation_deg)}); }
-json drift_samples_json(const std::vector<rep::DriftSample>& samples) {
+json drift_sample_json(const DriftSample& s) { return json::array({tenth(s.t_s), cm(s.rotation_deg)}); }
+json drift_samples_json(const std::vector<DriftSample>& samples) {
   json out = json::array();
   for (const auto& s : samples) out.push_back(drift_sample_json(s));
   return out;
@@ -181,4 +180,4 @@ json map_delta_json(const TeamView& view, MapCursor& cursor) {
   return json{{"window_s", view.map_limits().crumb_window_s}, {"robots", robots}, {"drift", drift}};
 }
 
-}  // namespace lost::monitor
+}  // namespace lost::report

@@ -10,9 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "lost/monitor/team_view.hpp"
+#include "lost/report/team_view.hpp"
 
-namespace lost::monitor {
+namespace lost::report {
 
 struct WebOptions {
   std::string team;                       // the DDS team, for the page's title
@@ -53,4 +53,4 @@ struct MapCursor {
 };
 nlohmann::json map_delta_json(const TeamView& view, MapCursor& cursor);
 
-}  // namespace lost::monitor
+}  // namespace lost::report

@@ -1,7 +1,8 @@
 #pragma once
-// What the monitor knows of the team, folded from the samples it took (or,
-// for the report, from its logs), and the console drawn from it. Pure: the
-// wall time is a parameter.
+// What an observer knows of the team, folded from what it heard: the
+// monitor's samples, or for a report a run replayed in robot-time order
+// (run_recorder.hpp); and the ANSI console drawn from it. Pure: the wall
+// time is a parameter.
 #include <deque>
 #include <limits>
 #include <map>
@@ -12,7 +13,7 @@
 #include "lost/report/frames.hpp"
 #include "lost/report/report.hpp"
 
-namespace lost::monitor {
+namespace lost::report {
 
 // A Place of a robot that moved, or appeared, with an Event given from
 // outside (lost-ctl): a Place the team relies on, set by hand.
@@ -43,7 +44,7 @@ struct MapLimits {
 };
 
 struct RobotView {
-  std::optional<report::StatusRow> status;   // the latest
+  std::optional<StatusRow> status;   // the latest
   double status_wall_s = -std::numeric_limits<double>::infinity();
   double first_stamp_s = 0.0, last_stamp_s = 0.0;  // robot time, over every life
   double banked_distance_m = 0.0;                  // distance of earlier lives (an agent restarts at 0)
@@ -64,24 +65,24 @@ class TeamView {
   // samples of robots beyond it, from logs that say otherwise, are ignored.
   static constexpr std::size_t kMaxRobots = 1024;
 
-  explicit TeamView(report::FrameTracker frames = report::FrameTracker{}, MapLimits map = {})
+  explicit TeamView(FrameTracker frames = FrameTracker{}, MapLimits map = {})
       : frames_(std::move(frames)), map_(map) {}
 
-  void on_status(const report::StatusRow& status, double wall_s);
-  void on_trip(const report::TripRow& trip);
+  void on_status(const StatusRow& status, double wall_s);
+  void on_trip(const TripRow& trip);
   // A crumb the robot dropped at `at` in its own frame, at its robot time t_s:
   // on the map once the robot's frame against the reference is known.
   void on_crumb(const std::string& robot, double t_s, const core::Vec2& at);
   void on_reject(const std::string& robot);   // counted only for a robot already seen
 
   const std::map<std::string, RobotView>& robots() const { return robots_; }
-  const report::FrameTracker& frames() const { return frames_; }
-  const std::vector<report::TripRow>& trips() const { return trips_; }
+  const FrameTracker& frames() const { return frames_; }
+  const std::vector<TripRow>& trips() const { return trips_; }
   // The latest robot time any robot reported: the team's run time so far.
   double robot_time() const { return robot_time_; }
   // Each robot's life for Table I: its first to last status, and its distance.
-  std::vector<report::RobotLife> lives() const;
-  report::TeamStats stats() const;
+  std::vector<RobotLife> lives() const;
+  TeamStats stats() const;
   std::uint64_t ignored() const { return ignored_; }   // samples of robots beyond kMaxRobots
   std::uint64_t unplaced_crumbs() const { return unplaced_; }   // crumbs of robots with no frame yet
   const MapLimits& map_limits() const { return map_; }
@@ -92,8 +93,8 @@ class TeamView {
   RobotView* robot(const std::string& name);   // nullptr: new, and no room
   std::map<std::string, RobotView> robots_;
   std::uint64_t ignored_ = 0;
-  std::vector<report::TripRow> trips_;
-  report::FrameTracker frames_;
+  std::vector<TripRow> trips_;
+  FrameTracker frames_;
   MapLimits map_;
   std::uint64_t unplaced_ = 0;
   double robot_time_ = 0.0;
@@ -112,4 +113,4 @@ struct ConsoleOptions {
 // without a status; one that explores (no trail to follow) or panics is lost.
 std::string render_console(const TeamView& view, double wall_now_s, const ConsoleOptions& options);
 
-}  // namespace lost::monitor
+}  // namespace lost::report

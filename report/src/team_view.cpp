@@ -1,14 +1,12 @@
-#include "lost/monitor/team_view.hpp"
+#include "lost/report/team_view.hpp"
 
 #include <algorithm>
 #include <cstdio>
 
-namespace lost::monitor {
-
-namespace rep = lost::report;
+namespace lost::report {
 
 namespace {
-const core::Vec2* place_of(const rep::StatusRow& s, const std::string& event) {
+const core::Vec2* place_of(const StatusRow& s, const std::string& event) {
   for (const auto& p : s.places)
     if (p.event == event) return &p.location;
   return nullptr;
@@ -25,7 +23,7 @@ RobotView* TeamView::robot(const std::string& name) {
   return &robots_[name];
 }
 
-void TeamView::on_status(const rep::StatusRow& status, double wall_s) {
+void TeamView::on_status(const StatusRow& status, double wall_s) {
   RobotView* known = robot(status.robot);
   if (known == nullptr) return;
   RobotView& r = *known;
@@ -66,7 +64,7 @@ std::optional<core::Vec2> TeamView::on_map(const std::string& robot, const core:
   return frame->to_reference.apply(own);
 }
 
-void TeamView::on_trip(const rep::TripRow& trip) {
+void TeamView::on_trip(const TripRow& trip) {
   RobotView* r = robot(trip.robot);
   if (r == nullptr) return;
   ++r->trips;
@@ -95,10 +93,10 @@ void TeamView::on_reject(const std::string& robot) {
   if (const auto it = robots_.find(robot); it != robots_.end()) ++it->second.rejected;
 }
 
-std::vector<rep::RobotLife> TeamView::lives() const {
-  std::vector<rep::RobotLife> out;
+std::vector<RobotLife> TeamView::lives() const {
+  std::vector<RobotLife> out;
   for (const auto& [name, r] : robots_) {
-    rep::RobotLife life{name, r.first_stamp_s, r.last_stamp_s, r.distance_m()};
+    RobotLife life{name, r.first_stamp_s, r.last_stamp_s, r.distance_m()};
     if (!r.status) {   // no status logged: the trips bound its life
       life.start_s = life.end_s = 0.0;
       bool first = true;
@@ -115,7 +113,7 @@ std::vector<rep::RobotLife> TeamView::lives() const {
   return out;
 }
 
-rep::TeamStats TeamView::stats() const { return rep::team_stats(trips_, lives(), robot_time_); }
+TeamStats TeamView::stats() const { return team_stats(trips_, lives(), robot_time_); }
 
 namespace {
 std::string fmt(const char* f, double v) {
@@ -256,4 +254,4 @@ std::string render_console(const TeamView& view, double wall_now_s, const Consol
   return out;
 }
 
-}  // namespace lost::monitor
+}  // namespace lost::report
