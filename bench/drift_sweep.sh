@@ -18,7 +18,7 @@ for drift in 0 1 2 5 10; do
 done
 printf '%s\n' "${jobs[@]}" | xargs -P 2 -L 1 sh -c \
   "'$sim' --scenario '$here/deploy/scenarios/office.yaml' --duration 3h --drift \$0 --policy \$1 --seed \$2 \
-     --out '$out/'\$0-\$1-\$2 --no-progress > /dev/null"
+     --out '$out/'\$0-\$1-\$2 --no-progress --threads 1 --no-html > /dev/null"
 printf "%-10s %-11s %8s %8s %8s %11s\n" drift policy hour1 hour3 total efficiency
 for drift in 0 1 2 5 10; do
   for policy in optimistic none; do

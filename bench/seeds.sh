@@ -10,7 +10,7 @@ seeds=4
 if [ "${1:-}" = "--seeds" ]; then seeds=$2; shift 2; fi
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-seq 1 "$seeds" | xargs -P 2 -I{} sh -c "'$sim' --seed {} --out '$out/{}' --no-progress $* > /dev/null"
+seq 1 "$seeds" | xargs -P 2 -I{} sh -c "'$sim' --seed {} --out '$out/{}' --no-progress --threads 1 --no-html $* > /dev/null"
 printf "%-6s %8s %10s %12s\n" seed trips mean_s efficiency
 for s in $(seq 1 "$seeds"); do
   j="$out/$s/summary.json"

@@ -51,7 +51,7 @@ def seconds(text):
 
 def run_one(sim, scenario, seed, condition, duration, out, settings):
     cmd = [sim, "--scenario", scenario, "--seed", str(seed), "--duration", "%gs" % duration, "--out", out,
-           "--no-progress"] + CONDITIONS[condition] + [a for s in settings for a in ("--set", s)]
+           "--no-progress", "--threads", "1", "--no-html"] + CONDITIONS[condition] + [a for s in settings for a in ("--set", s)]
     done = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     if done.returncode != 0:
         raise RuntimeError("%s: exit %d: %s" % (" ".join(cmd), done.returncode, done.stderr.strip()[-300:]))

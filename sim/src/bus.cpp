@@ -30,7 +30,7 @@ const std::vector<const core::TrailPacket*>& LossyBroadcast::deliver(std::size_t
     box.held.push_back(std::move(box.pending.front().packet));
     box.due.push_back(box.held.back().get());
     box.pending.pop_front();
-    ++delivered_;
+    ++box.delivered;
   }
   return box.due;
 }

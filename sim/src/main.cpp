@@ -3,7 +3,7 @@
 //   lost-sim --scenario FILE [--robots N] [--duration 3h] [--seed 1] [--drift DEG_PER_MIN]
 //            [--policy optimistic|pessimistic|none] [--loss P] [--out DIR] [--progress|--no-progress]
 //            [--set SECTION.KEY=VALUE ...]
-//            [--trace ROBOT[,ROBOT]] [--no-html]
+//            [--trace ROBOT[,ROBOT]] [--no-html] [--threads N]
 //
 // Writes summary.json, trips.csv, crumbs.csv, events.svg, trails.svg, map.svg
 // and report.html (unless --no-html) to --out (default ./lost-out) and ends
@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <cstdio>
 #include <iostream>
+#include <thread>
 
 #include "lost/common/cli.hpp"
 #include "lost/common/log.hpp"
@@ -44,6 +45,7 @@ struct Args {
   std::optional<bool> progress;
   std::vector<std::string> trace;
   bool no_html = false;
+  std::size_t threads = std::max(1u, std::thread::hardware_concurrency());
   std::vector<std::string> settings;   // --set SECTION.KEY=VALUE, over the scenario's sections
 };
 
@@ -76,6 +78,8 @@ int main(int argc, char** argv) {
   app.add_option("--set", a.settings, "SECTION.KEY=VALUE over the scenario's lost, controller or reading section "
                  "(repeatable), e.g. --set lost.decay_s=720");
   app.add_option("--trace", a.trace, "write OUT/trace.jsonl for these robots, one line per second")->delimiter(',');
+  app.add_option("--threads", a.threads, "threads for the robots' sensing and thinking (default: the machine's cores); "
+                 "the outputs are the same for any count")->check(CLI::Range(1, 256))->capture_default_str();
   app.add_flag("--no-html", a.no_html, "no report.html (a sweep saves the recording's time and memory)");
   bool progress_on = false, progress_off = false;
   auto* on = app.add_flag("--progress", progress_on, "progress line on stderr even when not a terminal");
@@ -100,6 +104,7 @@ int main(int argc, char** argv) {
   options.lost = scenario->lost;
   options.controller = scenario->controller;
   options.reading = scenario->reading;
+  options.threads = a.threads;
   for (const auto& setting : a.settings) {
     try {
       lost::sim::apply_setting(setting, options.lost, options.controller, options.reading);

@@ -31,7 +31,8 @@ Team::Team(const sim::Scenario& scenario, const TeamOptions& options)
       world_(scenario.map, scenario.places, sim::BodyParams{}, sim::LaserParams{}, options.seed),
       bus_(options.latency_s, options.loss, options.seed ^ 0xB0A7ULL),
       members_(specs_.size()),
-      paths_(specs_.size()) {
+      paths_(specs_.size()),
+      pool_(options.threads) {
   for (auto& m : members_) {
     m.inbox = bus_.join();
     bus_.set_listening(m.inbox, false);
@@ -59,17 +60,21 @@ void Team::try_start(std::size_t i) {
   m.agent = std::make_unique<core::Agent>(config, world_.time());
   m.started_s = world_.time();
   m.next_sample_s = world_.time();
-  bus_.set_listening(m.inbox, true);
+  m.joining = true;   // it listens from its turn in this step's sends on (Team::step)
 }
 
 void Team::step() {
   const double now = world_.time();
+  std::vector<std::size_t> running;
   for (std::size_t i = 0; i < members_.size(); ++i) {
-    Member& m = members_[i];
-    if (!m.agent) {
-      if (now + 1e-9 >= specs_[i].start) try_start(i);
-      if (!m.agent) continue;
-    }
+    if (!members_[i].agent && now + 1e-9 >= specs_[i].start) try_start(i);
+    if (members_[i].agent) running.push_back(i);
+  }
+  // Each robot senses and thinks on its own: its body's readings, its inbox,
+  // its Agent. What is sent now is due after the bus's latency, so no robot
+  // hears another's trail of this step, whichever thread runs first.
+  pool_.run(running.size(), [&](std::size_t k) {
+    Member& m = members_[running[k]];
     const drivers::BodyReading reading = m.driver->read();
     core::StepInput in;
     in.now = now;
@@ -77,9 +82,19 @@ void Team::step() {
     in.scan = reading.scan->view();
     in.events = reading.events;
     in.received = bus_.deliver(m.inbox, now);
-    core::StepOutput out = m.agent->step(in);
+    m.out = m.agent->step(in);
+  });
+  // What they do goes out in robot order: the world, the logs and the bus
+  // (whose loss draws are seeded in that order) see the same run for any
+  // thread count.
+  for (const std::size_t i : running) {
+    Member& m = members_[i];
+    if (m.joining) {   // it hears the trails sent after its turn, as if the team had stepped one robot at a time
+      bus_.set_listening(m.inbox, true);
+      m.joining = false;
+    }
+    core::StepOutput& out = m.out;
     m.driver->write(out.command, m.agent->events().name(m.agent->task().goal()));
-
     const core::Pose2& truth = world_.true_pose(*m.body);
     for (const auto& trip : out.trips) trips_.push_back(report::trip_row(specs_[i].name, trip, m.agent->events()));
     if (out.broadcast) {

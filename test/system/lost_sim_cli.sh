@@ -73,6 +73,14 @@ done
 check "same seed, same summary.json but wall_seconds" \
   "diff <(grep -v wall_seconds '$work/a/summary.json') <(grep -v wall_seconds '$work/b/summary.json') > /dev/null"
 "$sim" --scenario "$deploy/scenarios/office.yaml" --robots 4 --duration 20min --seed 2 --out "$work/c" > /dev/null
+# --threads: the robots' sensing and thinking on N threads, the same run to the byte.
+"$sim" --scenario "$deploy/scenarios/office.yaml" --robots 4 --duration 20min --seed 1 --threads 1 --out "$work/t1" > /dev/null
+"$sim" --scenario "$deploy/scenarios/office.yaml" --robots 4 --duration 20min --seed 1 --threads 3 --out "$work/t3" > /dev/null
+for f in trips.csv crumbs.csv events.svg trails.svg map.svg report.html; do
+  check "--threads 1 and 3 give the same $f" "cmp -s '$work/t1/$f' '$work/t3/$f' && cmp -s '$work/a/$f' '$work/t1/$f'"
+done
+set +e; "$sim" --scenario "$deploy/scenarios/office.yaml" --threads 0 > /dev/null 2> "$work/err"; rc=$?; set -e
+check "--threads 0 exits 2 naming it" "[ $rc -eq 2 ] && grep -q -- '--threads' '$work/err'"
 "$sim" --scenario "$deploy/scenarios/office.yaml" --robots 4 --duration 20min --seed 1 --no-html --out "$work/n" > /dev/null
 check "--no-html writes no report.html, and the same run" "[ ! -e '$work/n/report.html' ] && cmp -s '$work/a/trips.csv' '$work/n/trips.csv'"
 check "another seed, another run" "! cmp -s '$work/a/crumbs.csv' '$work/c/crumbs.csv'"

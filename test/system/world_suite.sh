@@ -32,7 +32,7 @@ apart() {   # every strangers world: start_event "", four robots at four spots
 check "strangers' robots are switched on apart, knowing no Event" apart
 loaded=0
 for s in "$work"/a/scenarios/*.yaml; do
-  if "$sim" --scenario "$s" --duration 2min --seed 1 --out "$work/run" --no-progress > /dev/null 2> "$work/sim.err"; then
+  if "$sim" --scenario "$s" --duration 2min --seed 1 --out "$work/run" --no-progress --threads 1 --no-html > /dev/null 2> "$work/sim.err"; then
     loaded=$((loaded + 1))
   else
     echo "lost-sim refused $s: $(cat "$work/sim.err")"

@@ -211,23 +211,23 @@ void World::build_edges() {
   edge_w_ = std::max(1, static_cast<int>(std::ceil(map_.size_x() / edge_bucket_)) + 1);
   edge_h_ = std::max(1, static_cast<int>(std::ceil(map_.size_y() / edge_bucket_)) + 1);
   edge_buckets_.resize(static_cast<std::size_t>(edge_w_) * edge_h_);
-  edge_stamp_.assign(edges_.size(), 0);
   auto bucket = [&](double v, double origin, int n) {
     return std::clamp(static_cast<int>(std::floor((v - origin) / edge_bucket_)), 0, n - 1);
   };
   for (std::uint32_t i = 0; i < edges_.size(); ++i) {
-    const Edge& e = edges_[i];
+    Edge& e = edges_[i];
     const double x0 = e.horizontal ? e.from : e.fixed, x1 = e.horizontal ? e.to : e.fixed;
     const double y0 = e.horizontal ? e.fixed : e.from, y1 = e.horizontal ? e.fixed : e.to;
-    for (int by = bucket(y0, o.y(), edge_h_); by <= bucket(y1, o.y(), edge_h_); ++by)
-      for (int bx = bucket(x0, o.x(), edge_w_); bx <= bucket(x1, o.x(), edge_w_); ++bx)
+    e.first_bx = bucket(x0, o.x(), edge_w_);
+    e.first_by = bucket(y0, o.y(), edge_h_);
+    for (int by = e.first_by; by <= bucket(y1, o.y(), edge_h_); ++by)
+      for (int bx = e.first_bx; bx <= bucket(x1, o.x(), edge_w_); ++bx)
         edge_buckets_[static_cast<std::size_t>(by) * edge_w_ + bx].push_back(i);
   }
 }
 
 void World::cast_edges(const Vec2& origin, double heading, double range_max, double angle_min, double increment,
-                       int beams, const Vec2* dirs, float* ranges) {
-  ++scan_stamp_;
+                       int beams, const Vec2* dirs, float* ranges) const {
   const Vec2 o = map_.origin();
   const int bx0 = std::clamp(static_cast<int>(std::floor((origin.x() - range_max - o.x()) / edge_bucket_)), 0, edge_w_ - 1);
   const int bx1 = std::clamp(static_cast<int>(std::floor((origin.x() + range_max - o.x()) / edge_bucket_)), 0, edge_w_ - 1);
@@ -237,9 +237,9 @@ void World::cast_edges(const Vec2& origin, double heading, double range_max, dou
   for (int by = by0; by <= by1; ++by) {
     for (int bx = bx0; bx <= bx1; ++bx) {
       for (const std::uint32_t id : edge_buckets_[static_cast<std::size_t>(by) * edge_w_ + bx]) {
-        if (edge_stamp_[id] == scan_stamp_) continue;
-        edge_stamp_[id] = scan_stamp_;
         const Edge& e = edges_[id];
+        // An edge in several buckets is cast once: in the first of them that the scan's reach covers.
+        if (bx != std::max(e.first_bx, bx0) || by != std::max(e.first_by, by0)) continue;
         // Seen only from its free side, and only if within range.
         const double across = e.fixed - (e.horizontal ? origin.y() : origin.x());
         if ((across < 0.0) != e.faces_positive || across == 0.0 || std::abs(across) > range_max) continue;
@@ -282,10 +282,11 @@ void World::scan(BodyId id, std::vector<float>& ranges) {
   const double inc = laser_increment();
   const double c = std::cos(b.pose.theta), s = std::sin(b.pose.theta);
   const Vec2 origin = b.pose.position;
-  dirs_.resize(laser_.beams);
-  for (int i = 0; i < laser_.beams; ++i) dirs_[i] = Vec2{c * cos_[i] - s * sin_[i], s * cos_[i] + c * sin_[i]};
+  thread_local std::vector<Vec2> dirs;   // scans of different bodies may run on different threads at once
+  dirs.resize(laser_.beams);
+  for (int i = 0; i < laser_.beams; ++i) dirs[i] = Vec2{c * cos_[i] - s * sin_[i], s * cos_[i] + c * sin_[i]};
   std::fill(ranges.begin(), ranges.end(), static_cast<float>(laser_.range_max));
-  cast_edges(origin, b.pose.theta, laser_.range_max, laser_angle_min(), inc, laser_.beams, dirs_.data(), ranges.data());
+  cast_edges(origin, b.pose.theta, laser_.range_max, laser_angle_min(), inc, laser_.beams, dirs.data(), ranges.data());
   // Other bodies: each shadows the beams its disc subtends.
   for_bodies_near(origin, laser_.range_max + body_.radius, [&](BodyId other) {
     if (other == id) return;

@@ -1,10 +1,14 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cstdio>
+#include <stdexcept>
 #include <filesystem>
 
 #include "lost/sim/scenario.hpp"
 #include "lost/team/bus.hpp"
+#include "lost/team/parallel_for.hpp"
 #include "lost/team/team.hpp"
 
 using namespace lost;
@@ -137,4 +141,56 @@ TEST(Policies, UnderStrongDriftNoneFallsBehindLost) {
   const std::size_t none = trips(core::MergePolicy::none, 1) + trips(core::MergePolicy::none, 2);
   std::printf("2 deg/min, 3 h, seeds 1+2: optimistic %zu trips, none %zu trips\n", lost, none);
   EXPECT_GT(lost, none + none / 2 + 10);
+}
+
+TEST(ParallelFor, CallsEveryIndexOnceForAnyThreadCountAndRunsAgain) {
+  for (std::size_t threads : {1u, 2u, 3u, 8u}) {
+    team::ParallelFor pool(threads);
+    EXPECT_EQ(pool.threads(), threads);
+    for (std::size_t n : {0u, 1u, 2u, 7u, 1000u}) {
+      for (int round = 0; round < 20; ++round) {   // a pool serves one run after another, as a team's steps
+        std::vector<int> calls(n, 0);
+        pool.run(n, [&](std::size_t i) { ++calls[i]; });
+        EXPECT_EQ(std::count(calls.begin(), calls.end(), 1), static_cast<std::ptrdiff_t>(n)) << threads << " " << n;
+      }
+    }
+  }
+}
+
+TEST(ParallelFor, AFailingCallIsRethrownOnceAllHaveEnded) {
+  team::ParallelFor pool(2);
+  std::atomic<int> done{0};
+  EXPECT_THROW(pool.run(100, [&](std::size_t i) {
+                 if (i == 37) throw std::runtime_error("robot 37");
+                 ++done;
+               }),
+               std::runtime_error);
+  EXPECT_EQ(done.load(), 99);
+  pool.run(3, [&](std::size_t) { ++done; });   // and the pool still works
+  EXPECT_EQ(done.load(), 102);
+}
+
+// Robots that start at once and brush past each other: the threads share out
+// the robots' sensing and thinking, and the run is the same to the byte.
+TEST(Team, TheSameRunForAnyThreadCount) {
+  Office o;
+  auto run = [&](std::size_t threads) {
+    team::TeamOptions options;
+    options.robots = 12;
+    options.duration_s = 600.0;
+    options.loss = 0.2;
+    options.threads = threads;
+    team::Team team(o.scenario, options);
+    while (!team.done()) team.step();
+    std::string out;
+    for (const auto& c : team.crumbs())
+      out += std::to_string(c.robot) + " " + std::to_string(c.t_s) + " " + std::to_string(c.own.x()) + " " +
+             std::to_string(c.truth.y()) + "\n";
+    for (const auto& t : team.trips()) out += t.robot + " " + std::to_string(t.end_s) + "\n";
+    return std::make_pair(out, team.bus().delivered());
+  };
+  const auto one = run(1);
+  EXPECT_GT(one.first.size(), 1000u);
+  EXPECT_EQ(run(2), one);
+  EXPECT_EQ(run(3), one);
 }

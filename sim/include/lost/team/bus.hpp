@@ -22,10 +22,16 @@ class LossyBroadcast {
 
   void send(std::size_t from, core::TrailPacket packet, double now);
   // The trails due at `now` for `to`, oldest first; valid until the next deliver() for `to`.
+  // Deliveries to different receivers may run at once, on different threads
+  // (each touches only its inbox), but not beside a send().
   const std::vector<const core::TrailPacket*>& deliver(std::size_t to, double now);
 
   std::uint64_t sent() const { return sent_; }
-  std::uint64_t delivered() const { return delivered_; }
+  std::uint64_t delivered() const {
+    std::uint64_t n = 0;
+    for (const auto& box : inboxes_) n += box.delivered;
+    return n;
+  }
   std::uint64_t lost() const { return lost_; }
 
  private:
@@ -38,12 +44,13 @@ class LossyBroadcast {
     std::deque<Pending> pending;
     std::vector<std::shared_ptr<const core::TrailPacket>> held;   // keeps the last delivery alive
     std::vector<const core::TrailPacket*> due;
+    std::uint64_t delivered = 0;
   };
   double latency_;
   double loss_;
   std::mt19937_64 rng_;
   std::vector<Inbox> inboxes_;
-  std::uint64_t sent_ = 0, delivered_ = 0, lost_ = 0;
+  std::uint64_t sent_ = 0, lost_ = 0;
 };
 
 }  // namespace lost::team

@@ -1,7 +1,9 @@
 #pragma once
 // A whole team in one process: N core Agents, N simulated bodies in one World,
 // and the lossy in-memory broadcast between them. The host calls step() once
-// per control period (10 Hz of simulated time) until done().
+// per control period (10 Hz of simulated time) until done(). With
+// TeamOptions::threads > 1, step() runs the robots' sensing and Agents on
+// that many threads; everything else stays on the caller's.
 #include <memory>
 #include <optional>
 #include <string>
@@ -13,6 +15,7 @@
 #include "lost/sim/sim_driver.hpp"
 #include "lost/sim/world.hpp"
 #include "lost/team/bus.hpp"
+#include "lost/team/parallel_for.hpp"
 
 namespace lost::team {
 
@@ -28,6 +31,7 @@ struct TeamOptions {
   core::LostParams lost{};                   // policy lives here
   core::ControllerParams controller{};
   core::ReadingParams reading{};
+  std::size_t threads = 1;                   // the robots' sensing and thinking in parallel; outputs are the same for any count
 };
 
 // --robots N: the first N robots of the scenario; beyond those, robots at the
@@ -81,6 +85,8 @@ class Team {
     std::size_t inbox = 0;
     double started_s = 0.0;
     double next_sample_s = 0.0;
+    core::StepOutput out;   // this step's, from the parallel part to the serial one
+    bool joining = false;   // started in this step: not yet listening
   };
   void try_start(std::size_t i);
 
@@ -93,6 +99,7 @@ class Team {
   std::vector<report::TripRow> trips_;
   std::vector<CrumbRecord> crumbs_;
   std::vector<std::vector<core::Vec2>> paths_;
+  ParallelFor pool_;
 };
 
 }  // namespace lost::team

@@ -74,6 +74,8 @@ class World {
   core::WheelIncrement take_odometry(BodyId id);
   std::vector<std::string> take_events(BodyId id);
   // Casts the laser of `id` now into `ranges` (resized to the beam count).
+  // Scans of different bodies may run at once, on different threads, between
+  // two step() calls: a scan changes only its own body's noise stream.
   void scan(BodyId id, std::vector<float>& ranges);
 
   // Ground truth, for logs, tests and figures only: never given to a controller.
@@ -121,11 +123,12 @@ class World {
     double from, to;     // extent along the other axis
     bool horizontal;
     bool faces_positive; // free side toward +y (horizontal) or +x (vertical)
+    int first_bx = 0, first_by = 0;   // the first bucket it lies in
   };
   void build_edges();
   // Lowers ranges[i] to the hit distance of beam i on every edge in reach.
   void cast_edges(const core::Vec2& origin, double heading, double range_max, double angle_min, double increment,
-                  int beams, const core::Vec2* dirs, float* ranges);
+                  int beams, const core::Vec2* dirs, float* ranges) const;
   void move(BodyId id, double dt);
   bool blocked_by_body(BodyId id, const core::Vec2& p) const;
   void rebuild_body_grid();
@@ -146,9 +149,6 @@ class World {
   double edge_bucket_ = 2.0;
   int edge_w_ = 0, edge_h_ = 0;
   std::vector<std::vector<std::uint32_t>> edge_buckets_;
-  std::vector<std::uint32_t> edge_stamp_;
-  std::uint32_t scan_stamp_ = 0;
-  std::vector<core::Vec2> dirs_;
 
   // Uniform grid of bodies, rebuilt every step: cell -> body ids.
   double grid_cell_ = 2.0;
