@@ -31,6 +31,17 @@ std::size_t Trail::CellKeyHash::operator()(const CellKey& k) const noexcept {
 Trail::Trail(double cell_m, double decay_s, std::size_t max_crumbs)
     : cell_m_(cell_m), decay_s_(decay_s), max_crumbs_(max_crumbs) {}
 
+Trail::Trail(const Trail& other)
+    : cell_m_(other.cell_m_), decay_s_(other.decay_s_), max_crumbs_(other.max_crumbs_), places_(other.places_) {
+  other.for_each_crumb([&](const Crumb& c) { add_crumb(c); });
+  last_received_ = other.last_received_;
+}
+
+Trail& Trail::operator=(const Trail& other) {
+  if (this != &other) *this = Trail(other);
+  return *this;
+}
+
 void Trail::experience(EventId e, const Vec2& at, double now) {
   auto it = std::lower_bound(places_.begin(), places_.end(), e,
                              [](const Place& p, EventId id) { return p.event < id; });
@@ -58,31 +69,32 @@ void Trail::add_crumb(Crumb c) {
   const CellKey key = key_of(c.event, c.location);
   Cell& cell = cells_[key];
   if (cell.crumbs.size() == cell.head) {   // a new cell (an emptied one is erased)
+    cell.key = key;
     auto& keys = keys_of_event_[c.event];
     cell.slot = keys.size();
     keys.push_back(key);
   }
   cell.crumbs.push_back(c);
-  fifo_.push_back(FifoEntry{key, cell.base + cell.crumbs.size() - 1});
+  fifo_.push_back(FifoEntry{&cell, cell.base + cell.crumbs.size() - 1});
   while (fifo_.size() > max_crumbs_) pop_oldest();
 }
 
 void Trail::pop_oldest() {
   const FifoEntry oldest = fifo_.front();
   fifo_.pop_front();
-  auto it = cells_.find(oldest.key);
-  Cell& cell = it->second;
+  Cell& cell = *oldest.cell;
   ++cell.head;   // the globally oldest crumb is the oldest of its cell
   if (cell.head == cell.crumbs.size()) {
-    auto keys = keys_of_event_.find(oldest.key.event);
+    const CellKey key = cell.key;
+    auto keys = keys_of_event_.find(key.event);
     const CellKey last = keys->second.back();   // takes the erased cell's slot
-    if (!(last == oldest.key)) {
+    if (!(last == key)) {
       keys->second[cell.slot] = last;
       cells_.at(last).slot = cell.slot;
     }
     keys->second.pop_back();
     if (keys->second.empty()) keys_of_event_.erase(keys);
-    cells_.erase(it);
+    cells_.erase(key);
   } else if (cell.head >= 64 && cell.head * 2 >= cell.crumbs.size()) {
     // Compact; FIFO entries hold sequence numbers, so they stay valid.
     cell.crumbs.erase(cell.crumbs.begin(), cell.crumbs.begin() + static_cast<std::ptrdiff_t>(cell.head));
@@ -95,7 +107,7 @@ std::size_t Trail::decay(double now) {
   std::size_t destroyed = 0;
   while (!fifo_.empty()) {
     const FifoEntry& oldest = fifo_.front();
-    const Crumb& c = cells_.at(oldest.key).at(oldest.seq);
+    const Crumb& c = oldest.cell->at(oldest.seq);
     if (now - c.t_received <= decay_s_) break;   // "older than a" is destroyed; exactly a survives
     pop_oldest();
     ++destroyed;

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <numbers>
 #include <random>
 
@@ -193,4 +194,26 @@ TEST(TrailDescend, FollowsFallingDistanceAndStopsWhereItNoLongerFalls) {
   EXPECT_EQ(path.back(), Vec2(10.0, 0.0));
   EXPECT_EQ(trail.descend(A, {0.2, 0.0}, 1.5, 3).size(), 3u);   // bounded
   EXPECT_TRUE(trail.descend(A, {0.0, 20.0}, 1.5, 100).empty());   // nothing within reach
+}
+
+// The FIFO points into the trail's own cells: a copy must stand on its own
+// once the original changes or is gone.
+TEST(Trail, ACopyHoldsItsOwnCrumbs) {
+  auto original = std::make_unique<Trail>(1.5, 100.0, 1000);
+  for (int i = 0; i < 50; ++i) original->add_crumb(crumb(A, {0.5 * i, 0.0}, 50.0 - i, 1.0 * i));
+  Trail copy = *original;
+  Trail assigned(1.0, 1.0, 1);
+  assigned = copy;
+  original->decay(1000.0);   // every crumb of the original goes
+  EXPECT_EQ(original->crumb_count(), 0u);
+  original.reset();
+  for (const Trail* t : {&copy, &assigned}) {
+    EXPECT_EQ(t->crumb_count(), 50u);
+    const auto hint = t->best_crumb_near(A, {24.5, 0.0}, 1.0);
+    ASSERT_TRUE(hint);
+    EXPECT_DOUBLE_EQ(hint->d, 1.0);   // the crumb at 24.5 m, d = 50 - 49
+  }
+  EXPECT_EQ(copy.decay(120.0), 20u);   // received at 0..19 s: older than 100 s at 120 s
+  const Trail moved = std::move(copy);
+  EXPECT_EQ(moved.crumb_count(), 30u);
 }

@@ -144,7 +144,11 @@ TEST(WebConsole, DropsAStreamThatCannotKeepUp) {
     });
   });
   for (int i = 0; i < 100 && c.web.counters().streams_now == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  const std::string big(400, 'x');
+  // 20 MB: more than loopback's socket buffers hold (a few MB), so the
+  // client's worker blocks in a write and its queue passes the limit
+  // whichever thread runs first (80 kB fitted in the buffers when the worker
+  // kept up, and then no client was dropped).
+  const std::string big(100'000, 'x');
   const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < 200; ++i) c.web.publish("map", "\"" + big + "\"");
   const double publish_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -21,14 +21,23 @@ struct Place {
 };
 
 // [P, L, d, t]: at L, Place P was d away (seconds since its Event); created at t.
+// A robot of a large team holds many thousands: the members are ordered so
+// that the 16-byte-aligned location comes first and the small ones share the
+// last 8 bytes (48 bytes, not 64); the constructor keeps the paper's order.
 struct Crumb {
-  EventId event = 0;
   Vec2 location{0.0, 0.0};
   double d = 0.0;
   double t_created = 0.0;     // the creator's clock: compared only with its other crumbs
   double t_received = 0.0;    // this robot's clock: decay counts from here
-  bool own = false;           // dropped by this robot (its path says where; see Agent)
+  EventId event = 0;
   std::uint16_t sender = 0;   // who dropped it, as its holder numbers its senders (Agent::sender_name)
+  bool own = false;           // dropped by this robot (its path says where; see Agent)
+
+  Crumb() = default;
+  Crumb(EventId event_, const Vec2& location_, double d_, double t_created_ = 0.0, double t_received_ = 0.0,
+        bool own_ = false, std::uint16_t sender_ = 0)
+      : location(location_), d(d_), t_created(t_created_), t_received(t_received_), event(event_), sender(sender_),
+        own(own_) {}
 };
 
 // II-D: the reading's answer. d_T is `d`; theta_T is `heading` (frame angle from
@@ -46,6 +55,12 @@ class Trail {
   // cell_m sizes the spatial index (the read radius is the natural choice);
   // decay_s is a; max_crumbs bounds memory, the oldest crumbs going first.
   Trail(double cell_m, double decay_s, std::size_t max_crumbs);
+  // The FIFO points into cells_: a copy is rebuilt crumb by crumb, in receipt
+  // order; a move keeps the cells where they are.
+  Trail(const Trail& other);
+  Trail& operator=(const Trail& other);
+  Trail(Trail&&) noexcept = default;
+  Trail& operator=(Trail&&) noexcept = default;
 
   // --- Places (II-A.4: at most one Place per Event) ---
   // This robot experienced `e` at `at`: replaces any Place for `e`.
@@ -93,7 +108,7 @@ class Trail {
   // Visits every live crumb, oldest first.
   template <class F>
   void for_each_crumb(F&& f) const {
-    for (const auto& entry : fifo_) f(cells_.at(entry.key).at(entry.seq));
+    for (const auto& entry : fifo_) f(entry.cell->at(entry.seq));
   }
 
  private:
@@ -106,6 +121,7 @@ class Trail {
     std::size_t operator()(const CellKey& k) const noexcept;
   };
   struct Cell {
+    CellKey key;                // its own key: the FIFO reaches a cell without a lookup
     std::vector<Crumb> crumbs;
     std::size_t head = 0;       // crumbs before head have decayed
     std::size_t base = 0;       // how many crumbs compaction has erased from the front
@@ -113,7 +129,7 @@ class Trail {
     const Crumb& at(std::size_t seq) const { return crumbs[seq - base]; }
   };
   struct FifoEntry {
-    CellKey key;
+    Cell* cell;                 // cells_ keeps its elements in place while they live
     std::size_t seq;            // the crumb's position in its cell counting every crumb ever added
   };
 
