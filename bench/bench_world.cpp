@@ -1,10 +1,12 @@
 // The simulator's hot paths on the office map: a full 361-beam scan (wall
 // edges, as World::scan casts it, against sphere tracing on the distance
-// field), a body's collision check, and one 10 Hz step of a whole team.
+// field), a body's collision check, one 10 Hz step of a whole team, and the
+// controller's step on the scans it would read.
 #include <benchmark/benchmark.h>
 
 #include <random>
 
+#include "lost/core/controller.hpp"
 #include "lost/sim/scenario.hpp"
 #include "lost/sim/world.hpp"
 
@@ -82,5 +84,31 @@ static void BM_WorldStep(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<long>(ids.size()));
 }
 BENCHMARK(BM_WorldStep)->Name("world/step_and_scan")->Arg(4)->Arg(16)->Arg(64);
+
+static void BM_ControllerStep(benchmark::State& state) {
+  // The controller's whole step on office scans, 64 robots about: its scan
+  // analysis is the largest part of a lost-sim profile.
+  sim::World world(office().map, {});
+  std::vector<sim::BodyId> ids;
+  for (const auto& p : free_poses(world, 256))
+    if (auto id = world.add_body(p, {})) ids.push_back(*id);
+  std::vector<std::vector<float>> scans(ids.size());
+  for (std::size_t i = 0; i < ids.size(); ++i) world.scan(ids[i], scans[i]);
+  core::Controller controller(core::ControllerParams{}, 1);
+  core::ControlInput in;
+  in.scan.angle_min = world.laser_angle_min();
+  in.scan.angle_increment = world.laser_increment();
+  in.scan.range_max = 8.0;
+  in.hint_heading = 0.3;
+  in.hint_distance = 1.2;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    in.now += 0.1;
+    in.scan.ranges = scans[i++ % scans.size()];
+    benchmark::DoNotOptimize(controller.step(in));
+  }
+  state.counters["bodies"] = static_cast<double>(ids.size());
+}
+BENCHMARK(BM_ControllerStep)->Name("controller/step");
 
 BENCHMARK_MAIN();

@@ -97,17 +97,16 @@ void Agent::receive(const TrailPacket& packet, double now) {
     return;
   }
   ++counters_.trails_received;
-  auto checked = check_packet(packet, events_, config_.lost.limits);
-  if (!checked) {
-    count_rejection(checked.error().code);
+  if (const auto error = check_packet_into(packet, events_, config_.lost.limits, heard_)) {
+    count_rejection(error->code);
     return;
   }
   const std::uint16_t sender = sender_id(packet.robot);
-  for (Crumb& c : checked.value().crumbs) c.sender = sender;
+  for (Crumb& c : heard_.crumbs) c.sender = sender;
   if (counters_.drift_updates == 0 && config_.lost.drift_from_team && config_.lost.calibrate_drift &&
-      config_.lost.policy == MergePolicy::optimistic && team_.hear(packet.robot, checked.value()))
+      config_.lost.policy == MergePolicy::optimistic && team_.hear(packet.robot, heard_))
     calibrate_late(now);
-  auto merged = merge_trail(trail_, checked.value(), config_.lost.policy, config_.lost.limits, now);
+  auto merged = merge_trail(trail_, heard_, config_.lost.policy, config_.lost.limits, now);
   if (!merged) {
     count_rejection(merged.error().code);
     return;

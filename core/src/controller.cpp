@@ -76,8 +76,14 @@ void Controller::analyse(const ScanView& scan, double exact_within) {
   const double skip2 = (exact_within + w) * (exact_within + w);
   std::fill(free_.begin(), free_.end(), scan.range_max);
   const auto last = static_cast<long>(candidate_.size()) - 1;
+  // Locals and raw pointers: a store to free_ could otherwise alias the
+  // point and direction arrays, and force them to be read again each time.
+  double* const free_at = free_.data();
+  const double* const uc = ucos_.data();
+  const double* const us = usin_.data();
   for (std::size_t j = 0; j < px_.size(); ++j) {
-    const double r2 = px_[j] * px_[j] + py_[j] * py_[j];
+    const double x = px_[j], y = py_[j];
+    const double r2 = x * x + y * y;
     if (r2 >= skip2) continue;
     const double reach = r2 <= w2 ? std::numbers::pi / 2 : std::min(std::numbers::pi / 2, w / std::sqrt(r2 - w2));
     // ceil and floor by truncation (no libm call): exact for spans that start
@@ -87,12 +93,17 @@ void Controller::analyse(const ScanView& scan, double exact_within) {
     const double to = (pa_[j] + reach + kCandidateMax) / kCandidateStep;
     const long k0 = from <= 0.0 ? 0L : static_cast<long>(from) + (static_cast<double>(static_cast<long>(from)) < from);
     const long k1 = std::min(last, static_cast<long>(to));
+    // Branch-free (which way a test goes is data, not pattern, and a
+    // mispredicted branch costs more than the arithmetic): a candidate whose
+    // corridor the point misses keeps its free distance.
     for (long k = k0; k <= k1; ++k) {
-      const double along = px_[j] * ucos_[k] + py_[j] * usin_[k];
-      if (along <= 0.0) continue;
-      const double lat = px_[j] * usin_[k] - py_[j] * ucos_[k];
-      if (lat * lat >= w2) continue;
-      free_[k] = std::min(free_[k], std::max(0.0, along - std::sqrt(w2 - lat * lat)));
+      const double along = x * uc[k] + y * us[k];
+      const double lat = x * us[k] - y * uc[k];
+      const double lat2 = lat * lat;
+      const double half_chord = std::sqrt(std::max(w2 - lat2, 0.0));
+      const double gap = std::max(along - half_chord, 0.0);
+      const double this_point = along > 0.0 && lat2 < w2 ? gap : free_at[k];
+      free_at[k] = std::min(free_at[k], this_point);
     }
   }
   // A direction opens at open_distance and closes only below it less a

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 namespace lost::core {
 
@@ -38,13 +39,19 @@ std::string_view to_string(Reject r) {
 
 Expected<CheckedTrail, Reject> check_packet(const TrailPacket& packet, const EventSet& events,
                                             const TrailLimits& limits) {
+  CheckedTrail out;
+  if (auto error = check_packet_into(packet, events, limits, out)) return std::move(*error);
+  return out;
+}
+
+std::optional<Error<Reject>> check_packet_into(const TrailPacket& packet, const EventSet& events,
+                                               const TrailLimits& limits, CheckedTrail& out) {
+  out.places.clear();
+  out.crumbs.clear();
   if (packet.robot.empty() || packet.robot.size() > kMaxNameLength) return fail(Reject::bad_sender);
   if (packet.places.size() > limits.max_places) return fail(Reject::too_many_places);
   if (packet.crumbs.size() > limits.max_crumbs) return fail(Reject::too_many_crumbs);
 
-  CheckedTrail out;
-  out.places.reserve(packet.places.size());
-  out.crumbs.reserve(packet.crumbs.size());
   for (const auto& p : packet.places) {
     if (!is_finite(p.location)) return fail(Reject::non_finite);
     if (!in_range(p.location, limits)) return fail(Reject::out_of_range);
@@ -62,22 +69,27 @@ Expected<CheckedTrail, Reject> check_packet(const TrailPacket& packet, const Eve
     if (!is_finite(c.location) || !std::isfinite(c.d) || !std::isfinite(c.t)) return fail(Reject::non_finite);
     if (!in_range(c.location, limits)) return fail(Reject::out_of_range);
     if (c.d < 0.0) return fail(Reject::negative_distance);
+    if (c.d > limits.max_distance_s) return fail(Reject::out_of_range);
     const auto id = events.find(c.event);
     if (!id) return fail(Reject::unknown_event);
     out.crumbs.push_back(Crumb{*id, c.location, c.d, c.t, 0.0});
   }
   std::sort(out.places.begin(), out.places.end(),
             [](const Place& a, const Place& b) { return a.event < b.event; });
-  return out;
+  return std::nullopt;
 }
 
 Expected<Similarity2, Reject> transform_for(const Trail& mine, const CheckedTrail& theirs,
                                             MergePolicy policy, const TrailLimits& limits,
                                             std::size_t* common_out) {
-  std::vector<PlacePair> pairs;
+  // On the stack: every received trail is fitted, and a trail has few Places.
+  std::array<PlacePair, 16> few;
+  std::vector<PlacePair> many(theirs.places.size() > few.size() ? theirs.places.size() : 0);
+  PlacePair* const out = many.empty() ? few.data() : many.data();
+  std::size_t n = 0;
   for (const auto& theirs_place : theirs.places)
-    if (const Place* own = mine.place(theirs_place.event))
-      pairs.push_back(PlacePair{theirs_place.location, own->location});
+    if (const Place* own = mine.place(theirs_place.event)) out[n++] = PlacePair{theirs_place.location, own->location};
+  const std::span<const PlacePair> pairs(out, n);
   if (common_out) *common_out = pairs.size();
 
   if (policy == MergePolicy::none) return Similarity2::identity();
@@ -101,16 +113,14 @@ Expected<MergeResult, Reject> merge_trail(Trail& mine, const CheckedTrail& their
   if (!transform) return transform.error();
   result.transform = transform.value();
 
-  // A transform may carry a valid point out of range; check before anything changes.
-  std::vector<Vec2> mapped_crumbs;
-  mapped_crumbs.reserve(theirs.crumbs.size());
-  for (const auto& c : theirs.crumbs) mapped_crumbs.push_back(result.transform.apply(c.location));
-  for (const auto& v : mapped_crumbs)
-    if (!in_range(v, limits)) return fail(Reject::out_of_range);
+  // A transform may carry a valid point out of range; check before anything
+  // changes (mapping a point twice costs less than keeping the mapped ones).
+  for (const auto& c : theirs.crumbs)
+    if (!in_range(result.transform.apply(c.location), limits)) return fail(Reject::out_of_range);
 
-  for (std::size_t i = 0; i < theirs.crumbs.size(); ++i) {
-    Crumb c = theirs.crumbs[i];
-    c.location = mapped_crumbs[i];
+  for (const Crumb& theirs_crumb : theirs.crumbs) {
+    Crumb c = theirs_crumb;
+    c.location = result.transform.apply(theirs_crumb.location);
     c.t_received = now;
     mine.add_crumb(c);
     ++result.crumbs_added;

@@ -21,7 +21,7 @@ bool TeamMates::hear(const std::string& name, const CheckedTrail& trail) {
   mate.places = trail.places;
   for (const Crumb& c : trail.crumbs) {
     const double at = c.t_created - c.d;
-    const auto [seen, first] = mate.event_at.emplace(c.event, at);
+    const auto [seen, first] = mate.event_at.try_emplace(c.event, at);   // no node made for a known Event
     if (!first && std::abs(seen->second - at) > kSameEventS) mate.looped = true;
   }
   return !knew && mate.knows_frame();

@@ -4,18 +4,26 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <tuple>
 
 namespace lost::core {
 
 namespace {
 // Strict ordering of candidates for II-D: lowest d, then nearest, then oldest, then position.
-bool better(const Crumb& a, double dist2_a, const Crumb& b, double dist2_b) {
-  return std::tie(a.d, dist2_a, a.t_received, a.location.x(), a.location.y()) <
-         std::tie(b.d, dist2_b, b.t_received, b.location.x(), b.location.y());
-}
+struct Candidate {
+  float d;
+  double dist2;
+  float t_received;
+  Vec2 location;
+  std::uint16_t sender;
+  bool better_than(const Candidate& o) const {
+    return std::tie(d, dist2, t_received, location.x(), location.y()) <
+           std::tie(o.d, o.dist2, o.t_received, o.location.x(), o.location.y());
+  }
+};
 
-Hint make_hint(const Crumb& c, const Vec2& at) {
+Hint make_hint(const Candidate& c, const Vec2& at) {
   const Vec2 delta = c.location - at;
   return Hint{c.d, c.location, std::atan2(delta.y(), delta.x()), delta.norm(), c.sender};
 }
@@ -29,18 +37,10 @@ std::size_t Trail::CellKeyHash::operator()(const CellKey& k) const noexcept {
 }
 
 Trail::Trail(double cell_m, double decay_s, std::size_t max_crumbs)
-    : cell_m_(cell_m), decay_s_(decay_s), max_crumbs_(max_crumbs) {}
-
-Trail::Trail(const Trail& other)
-    : cell_m_(other.cell_m_), decay_s_(other.decay_s_), max_crumbs_(other.max_crumbs_), places_(other.places_) {
-  other.for_each_crumb([&](const Crumb& c) { add_crumb(c); });
-  last_received_ = other.last_received_;
-}
-
-Trail& Trail::operator=(const Trail& other) {
-  if (this != &other) *this = Trail(other);
-  return *this;
-}
+    : cell_m_(cell_m), decay_s_(decay_s),
+      max_crumbs_(std::min<std::size_t>(max_crumbs, std::numeric_limits<std::uint32_t>::max())),
+      max_offset_(static_cast<double>(static_cast<float>(cell_m)) > cell_m ? std::nextafter(static_cast<float>(cell_m), 0.0f)
+                                                                           : static_cast<float>(cell_m)) {}
 
 void Trail::experience(EventId e, const Vec2& at, double now) {
   auto it = std::lower_bound(places_.begin(), places_.end(), e,
@@ -63,80 +63,96 @@ Trail::CellKey Trail::key_of(EventId e, const Vec2& p) const {
                  static_cast<std::int64_t>(std::floor(p.y() / cell_m_)), e};
 }
 
+Crumb Trail::unpack(const Stored& s, double t_created) const {
+  const CellKey& key = cells_[s.cell].key;
+  return Crumb{key.event, location(s), s.d, t_created, s.t_received, s.own, s.sender};
+}
+
 void Trail::add_crumb(Crumb c) {
-  c.t_received = std::max(c.t_received, last_received_);
-  last_received_ = c.t_received;
+  const float t_received = std::max(static_cast<float>(c.t_received), last_received_);
+  last_received_ = t_received;
   const CellKey key = key_of(c.event, c.location);
-  Cell& cell = cells_[key];
-  if (cell.crumbs.size() == cell.head) {   // a new cell (an emptied one is erased)
-    cell.key = key;
-    auto& keys = keys_of_event_[c.event];
-    cell.slot = keys.size();
-    keys.push_back(key);
+  auto [it, fresh] = index_.try_emplace(key, 0);
+  if (fresh) {
+    std::uint32_t id;
+    if (free_cells_.empty()) {
+      id = static_cast<std::uint32_t>(cells_.size());
+      cells_.emplace_back();
+    } else {
+      id = free_cells_.back();
+      free_cells_.pop_back();
+    }
+    it->second = id;
+    if (cells_of_event_.size() <= c.event) cells_of_event_.resize(c.event + std::size_t{1});
+    auto& of_event = cells_of_event_[c.event];
+    cells_[id].key = key;
+    cells_[id].slot = static_cast<std::uint32_t>(of_event.size());
+    of_event.push_back(id);
   }
-  cell.crumbs.push_back(c);
-  fifo_.push_back(FifoEntry{&cell, cell.base + cell.crumbs.size() - 1});
-  while (fifo_.size() > max_crumbs_) pop_oldest();
+  const std::uint32_t id = it->second;
+  // Within the cell's closed square, as the sparse search in nearest_crumb() assumes.
+  const Vec2 offset = c.location - corner(key);
+  const auto inside = [&](double v) { return std::clamp(static_cast<float>(v), 0.0f, max_offset_); };
+  const std::uint32_t seq =
+      ring_.push_back(Stored{inside(offset.x()), inside(offset.y()), static_cast<float>(c.d), t_received, id, c.sender, c.own});
+  cells_[id].seqs.push_back(seq);
+  if (c.own) own_created_.push_back(OwnCreated{seq, c.t_created});
+  while (ring_.size() > max_crumbs_) pop_oldest();
 }
 
 void Trail::pop_oldest() {
-  const FifoEntry oldest = fifo_.front();
-  fifo_.pop_front();
-  Cell& cell = *oldest.cell;
+  const Stored& oldest = ring_.front();
+  if (oldest.own && !own_created_.empty() && own_created_.front().seq == ring_.front_seq()) own_created_.pop_front();
+  const std::uint32_t id = oldest.cell;
+  ring_.pop_front();
+  Cell& cell = cells_[id];
   ++cell.head;   // the globally oldest crumb is the oldest of its cell
-  if (cell.head == cell.crumbs.size()) {
-    const CellKey key = cell.key;
-    auto keys = keys_of_event_.find(key.event);
-    const CellKey last = keys->second.back();   // takes the erased cell's slot
-    if (!(last == key)) {
-      keys->second[cell.slot] = last;
-      cells_.at(last).slot = cell.slot;
-    }
-    keys->second.pop_back();
-    if (keys->second.empty()) keys_of_event_.erase(keys);
-    cells_.erase(key);
-  } else if (cell.head >= 64 && cell.head * 2 >= cell.crumbs.size()) {
-    // Compact; FIFO entries hold sequence numbers, so they stay valid.
-    cell.crumbs.erase(cell.crumbs.begin(), cell.crumbs.begin() + static_cast<std::ptrdiff_t>(cell.head));
-    cell.base += cell.head;
+  if (cell.head == cell.seqs.size()) {
+    auto& of_event = cells_of_event_[cell.key.event];
+    const std::uint32_t last = of_event.back();   // takes the erased cell's slot
+    of_event[cell.slot] = last;
+    cells_[last].slot = cell.slot;
+    of_event.pop_back();
+    index_.erase(cell.key);
+    std::vector<std::uint32_t>().swap(cell.seqs);
+    cell.head = 0;
+    free_cells_.push_back(id);
+  } else if (cell.head >= 64 && cell.head * 2 >= cell.seqs.size()) {
+    cell.seqs.erase(cell.seqs.begin(), cell.seqs.begin() + cell.head);
     cell.head = 0;
   }
 }
 
 std::size_t Trail::decay(double now) {
   std::size_t destroyed = 0;
-  while (!fifo_.empty()) {
-    const FifoEntry& oldest = fifo_.front();
-    const Crumb& c = oldest.cell->at(oldest.seq);
-    if (now - c.t_received <= decay_s_) break;   // "older than a" is destroyed; exactly a survives
-    pop_oldest();
+  while (!ring_.empty() && now - static_cast<double>(ring_.front().t_received) > decay_s_) {
+    pop_oldest();   // "older than a" is destroyed; exactly a survives
     ++destroyed;
   }
   return destroyed;
 }
 
+template <class F>
+void Trail::for_cells_near(EventId e, const Vec2& at, double radius, F&& visit) const {
+  const auto lo = key_of(e, at - Vec2{radius, radius});
+  const auto hi = key_of(e, at + Vec2{radius, radius});
+  for (std::int64_t ix = lo.ix; ix <= hi.ix; ++ix)
+    for (std::int64_t iy = lo.iy; iy <= hi.iy; ++iy)
+      if (auto it = index_.find(CellKey{ix, iy, e}); it != index_.end()) visit(cells_[it->second]);
+}
+
 std::optional<Hint> Trail::best_crumb_near(EventId goal, const Vec2& at, double radius) const {
   const double r2 = radius * radius;
-  const auto lo = key_of(goal, at - Vec2{radius, radius});
-  const auto hi = key_of(goal, at + Vec2{radius, radius});
-  const Crumb* best = nullptr;
-  double best_d2 = 0.0;
-  for (std::int64_t ix = lo.ix; ix <= hi.ix; ++ix) {
-    for (std::int64_t iy = lo.iy; iy <= hi.iy; ++iy) {
-      auto it = cells_.find(CellKey{ix, iy, goal});
-      if (it == cells_.end()) continue;
-      const Cell& cell = it->second;
-      for (std::size_t i = cell.head; i < cell.crumbs.size(); ++i) {
-        const Crumb& c = cell.crumbs[i];
-        const double d2 = (c.location - at).squaredNorm();
-        if (d2 > r2) continue;
-        if (!best || better(c, d2, *best, best_d2)) {
-          best = &c;
-          best_d2 = d2;
-        }
-      }
+  std::optional<Candidate> best;
+  for_cells_near(goal, at, radius, [&](const Cell& cell) {
+    const Vec2 base = corner(cell.key);
+    for (std::size_t i = cell.head; i < cell.seqs.size(); ++i) {
+      const Stored& s = ring_.at(cell.seqs[i]);
+      const Vec2 where = base + Vec2{s.dx, s.dy};
+      const Candidate c{s.d, (where - at).squaredNorm(), s.t_received, where, s.sender};
+      if (c.dist2 <= r2 && (!best || c.better_than(*best))) best = c;
     }
-  }
+  });
   if (!best) return std::nullopt;
   return make_hint(*best, at);
 }
@@ -144,23 +160,17 @@ std::optional<Hint> Trail::best_crumb_near(EventId goal, const Vec2& at, double 
 std::optional<double> Trail::newest_near(const Vec2& at, double radius, std::size_t event_count, bool mates_only) const {
   const double r2 = radius * radius;
   std::optional<double> newest;
-  for (EventId e = 0; e < event_count; ++e) {
-    const auto lo = key_of(e, at - Vec2{radius, radius});
-    const auto hi = key_of(e, at + Vec2{radius, radius});
-    for (std::int64_t ix = lo.ix; ix <= hi.ix; ++ix)
-      for (std::int64_t iy = lo.iy; iy <= hi.iy; ++iy) {
-        auto it = cells_.find(CellKey{ix, iy, e});
-        if (it == cells_.end()) continue;
-        const Cell& cell = it->second;
-        // Crumbs in a cell are in receipt order: scan from the newest.
-        for (std::size_t i = cell.crumbs.size(); i-- > cell.head;) {
-          const Crumb& c = cell.crumbs[i];
-          if ((mates_only && c.own) || (c.location - at).squaredNorm() > r2) continue;
-          if (!newest || c.t_received > *newest) newest = c.t_received;
-          break;
-        }
+  for (EventId e = 0; e < event_count; ++e)
+    for_cells_near(e, at, radius, [&](const Cell& cell) {
+      const Vec2 base = corner(cell.key);
+      // Crumbs in a cell are in receipt order: scan from the newest.
+      for (std::size_t i = cell.seqs.size(); i-- > cell.head;) {
+        const Stored& s = ring_.at(cell.seqs[i]);
+        if ((mates_only && s.own) || (base + Vec2{s.dx, s.dy} - at).squaredNorm() > r2) continue;
+        if (!newest || s.t_received > *newest) newest = s.t_received;
+        break;
       }
-  }
+    });
   return newest;
 }
 
@@ -168,39 +178,38 @@ std::optional<Vec2> Trail::nearest_crumb(EventId e, const Vec2& at) const {
   // Rings of cells outward from `at`'s cell, until a ring lies farther than
   // the best so far; a sparse trail, whose rings would cost more lookups
   // than it has cells of `e`, gets one pass over those cells instead.
-  const auto keys = keys_of_event_.find(e);
-  if (keys == keys_of_event_.end()) return std::nullopt;
-  const Crumb* best = nullptr;
-  double best_d2 = 0.0;
+  if (e >= cells_of_event_.size() || cells_of_event_[e].empty()) return std::nullopt;
+  const auto& of_event = cells_of_event_[e];
+  std::optional<Candidate> best;
   const auto consider = [&](const Cell& cell) {
-    for (std::size_t i = cell.head; i < cell.crumbs.size(); ++i) {
-      const Crumb& c = cell.crumbs[i];
-      const double d2 = (c.location - at).squaredNorm();
-      if (!best || std::tie(d2, c.t_received, c.location.x(), c.location.y()) <
-                       std::tie(best_d2, best->t_received, best->location.x(), best->location.y())) {
-        best = &c;
-        best_d2 = d2;
-      }
+    const Vec2 base = corner(cell.key);
+    for (std::size_t i = cell.head; i < cell.seqs.size(); ++i) {
+      const Stored& s = ring_.at(cell.seqs[i]);
+      const Vec2 where = base + Vec2{s.dx, s.dy};
+      const double d2 = (where - at).squaredNorm();
+      if (!best || std::tie(d2, s.t_received, where.x(), where.y()) <
+                       std::tie(best->dist2, best->t_received, best->location.x(), best->location.y()))
+        best = Candidate{s.d, d2, s.t_received, where, s.sender};
     }
   };
   const CellKey centre = key_of(e, at);
   std::size_t lookups = 0;
-  for (std::int64_t ring = 0; lookups <= keys->second.size(); ++ring) {
+  for (std::int64_t ring = 0; lookups <= of_event.size(); ++ring) {
     const double inner = static_cast<double>(ring - 1) * cell_m_;   // no cell of this ring is nearer
-    if (best && ring >= 1 && inner * inner > best_d2) return best->location;
+    if (best && ring >= 1 && inner * inner > best->dist2) return best->location;
     for (std::int64_t ix = centre.ix - ring; ix <= centre.ix + ring; ++ix) {
       const bool edge = ix == centre.ix - ring || ix == centre.ix + ring;
       for (std::int64_t iy = centre.iy - ring; iy <= centre.iy + ring; iy += edge || ring == 0 ? 1 : 2 * ring) {
         ++lookups;
-        if (auto it = cells_.find(CellKey{ix, iy, e}); it != cells_.end()) consider(it->second);
+        if (auto it = index_.find(CellKey{ix, iy, e}); it != index_.end()) consider(cells_[it->second]);
       }
     }
   }
-  for (const CellKey& key : keys->second) {
-    const double x0 = static_cast<double>(key.ix) * cell_m_, y0 = static_cast<double>(key.iy) * cell_m_;
-    const double dx = std::max({x0 - at.x(), 0.0, at.x() - x0 - cell_m_});
-    const double dy = std::max({y0 - at.y(), 0.0, at.y() - y0 - cell_m_});
-    if (!best || dx * dx + dy * dy <= best_d2) consider(cells_.at(key));
+  for (const std::uint32_t id : of_event) {
+    const Vec2 c0 = corner(cells_[id].key);
+    const double dx = std::max({c0.x() - at.x(), 0.0, at.x() - c0.x() - cell_m_});
+    const double dy = std::max({c0.y() - at.y(), 0.0, at.y() - c0.y() - cell_m_});
+    if (!best || dx * dx + dy * dy <= best->dist2) consider(cells_[id]);
   }
   if (!best) return std::nullopt;
   return best->location;
@@ -212,16 +221,12 @@ void Trail::transform_all(const Similarity2& t) {
 
 std::optional<Hint> Trail::best_crumb_near_linear(EventId goal, const Vec2& at, double radius) const {
   const double r2 = radius * radius;
-  const Crumb* best = nullptr;
-  double best_d2 = 0.0;
-  for_each_crumb([&](const Crumb& c) {
-    if (c.event != goal) return;
-    const double d2 = (c.location - at).squaredNorm();
-    if (d2 > r2) return;
-    if (!best || better(c, d2, *best, best_d2)) {
-      best = &c;
-      best_d2 = d2;
-    }
+  std::optional<Candidate> best;
+  for_each_crumb([&](const Crumb& crumb) {
+    if (crumb.event != goal) return;
+    const Candidate c{static_cast<float>(crumb.d), (crumb.location - at).squaredNorm(),
+                      static_cast<float>(crumb.t_received), crumb.location, crumb.sender};
+    if (c.dist2 <= r2 && (!best || c.better_than(*best))) best = c;
   });
   if (!best) return std::nullopt;
   return make_hint(*best, at);

@@ -140,6 +140,7 @@ int main(int argc, char** argv) {
   }
   const auto optimal_trip_s = lost::sim::optimal_trip_s(*scenario, team.world().field(), team.world().body_params().radius,
                                                         options.controller.cruise_speed);
+  const double setup_s = wall();
   std::optional<lost::team::ReportRecording> recording;
   if (!a.no_html) recording.emplace(team, options.duration_s, optimal_trip_s);
   double next_progress = 0.5;
@@ -161,6 +162,7 @@ int main(int argc, char** argv) {
   info.loss = a.loss;
   info.drift = a.drift;
   info.wall_seconds = wall();
+  info.setup_seconds = setup_s;
   info.optimal_trip_s = optimal_trip_s;
   // The run's length, not the clock's last step: steps of 0.1 s summed can end
   // a hair past --duration, which made an empty last hour.

@@ -36,6 +36,7 @@ std::string summary_json(const Team& team, const rep::TeamStats& stats, const Ru
   j << "  \"drift_deg_per_min\": " << opt(info.drift) << ",\n";
   j << "  \"sim_seconds\": " << num(team.time(), 1) << ",\n";
   j << "  \"wall_seconds\": " << num(info.wall_seconds, 3) << ",\n";
+  j << "  \"setup_seconds\": " << num(info.setup_seconds, 3) << ",\n";
   j << "  \"total_trips\": " << stats.total_trips << ",\n";
   j << "  \"first_trip_s\": " << opt(stats.first_trip_s, 1) << ",\n";
   j << "  \"mean_trip_s\": " << opt(stats.mean_trip_s, 2) << ",\n";

@@ -34,7 +34,7 @@ check "stdout ends with Table I and the efficiency" "grep -q 'TABLE I' '$work/a.
 trips=$(grep -o '"total_trips": [0-9]*' "$work/a/summary.json" | grep -o '[0-9]*$')
 check "completes trips ($trips)" "[ '$trips' -gt 0 ]"
 check "trips.csv has one line per trip" "[ \$((\$(wc -l < '$work/a/trips.csv') - 1)) -eq $trips ]"
-for key in scenario policy robots seed sim_seconds wall_seconds total_trips first_trip_s mean_trip_s optimal_trip_s \
+for key in scenario policy robots seed sim_seconds wall_seconds setup_seconds total_trips first_trip_s mean_trip_s optimal_trip_s \
            efficiency trips_per_hour per_robot rejected; do
   check "summary.json has $key" "grep -q '\"$key\":' '$work/a/summary.json'"
 done
@@ -65,13 +65,13 @@ check "20 min make one bucket of trips_per_hour" "grep -q '\"trips_per_hour\": \
 "$sim" --scenario "$deploy/scenarios/office.yaml" --robots 2 --duration 1h --seed 1 --out "$work/h" > /dev/null
 check "--duration 1h makes one bucket, not a last empty one" "grep -q '\"trips_per_hour\": \[[0-9]*\],' '$work/h/summary.json'"
 
-# The same seed gives byte-identical outputs, wall_seconds apart.
+# The same seed gives byte-identical outputs, wall_seconds and setup_seconds apart.
 "$sim" --scenario "$deploy/scenarios/office.yaml" --robots 4 --duration 20min --seed 1 --out "$work/b" > /dev/null
 for f in trips.csv crumbs.csv events.svg trails.svg map.svg report.html; do
   check "same seed, same $f" "cmp -s '$work/a/$f' '$work/b/$f'"
 done
-check "same seed, same summary.json but wall_seconds" \
-  "diff <(grep -v wall_seconds '$work/a/summary.json') <(grep -v wall_seconds '$work/b/summary.json') > /dev/null"
+check "same seed, same summary.json but the wall clock" \
+  "diff <(grep -v -e wall_seconds -e setup_seconds '$work/a/summary.json') <(grep -v -e wall_seconds -e setup_seconds '$work/b/summary.json') > /dev/null"
 "$sim" --scenario "$deploy/scenarios/office.yaml" --robots 4 --duration 20min --seed 2 --out "$work/c" > /dev/null
 # --threads: the robots' sensing and thinking on N threads, the same run to the byte.
 "$sim" --scenario "$deploy/scenarios/office.yaml" --robots 4 --duration 20min --seed 1 --threads 1 --out "$work/t1" > /dev/null

@@ -298,8 +298,7 @@ void World::scan(BodyId id, std::vector<float>& ranges) {
     const int lo = std::max(0, static_cast<int>(std::ceil((bearing - half - laser_angle_min()) / inc)));
     const int hi = std::min(laser_.beams - 1, static_cast<int>(std::floor((bearing + half - laser_angle_min()) / inc)));
     for (int i = lo; i <= hi; ++i) {
-      const double delta = laser_angle_min() + i * inc - bearing;
-      const double along = dist * std::cos(delta), lateral = dist * std::sin(delta);
+      const double along = dirs[i].dot(rel), lateral = dirs[i].x() * rel.y() - dirs[i].y() * rel.x();
       const double h2 = body_.radius * body_.radius - lateral * lateral;
       if (h2 < 0.0) continue;
       const double t = along - std::sqrt(h2);

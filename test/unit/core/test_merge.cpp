@@ -52,15 +52,16 @@ TEST(MergeTrail, PaperExampleCarriedThroughKnownTransformAndBack) {
   const auto crumbs = f.crumbs();
   ASSERT_EQ(crumbs.size(), 1u);
   const Vec2 expected = f.sender_to_receiver.apply({3.0, 4.0});
-  EXPECT_NEAR(crumbs[0].location.x(), expected.x(), 1e-9);
-  EXPECT_NEAR(crumbs[0].location.y(), expected.y(), 1e-9);
+  // The Trail keeps a location to a ten-millionth of a metre (trail.hpp).
+  EXPECT_NEAR(crumbs[0].location.x(), expected.x(), 1e-6);
+  EXPECT_NEAR(crumbs[0].location.y(), expected.y(), 1e-6);
   EXPECT_DOUBLE_EQ(crumbs[0].d, 20.0);
-  EXPECT_DOUBLE_EQ(crumbs[0].t_created, 201.0);
+  EXPECT_DOUBLE_EQ(crumbs[0].t_created, 0.0);   // the sender's clock (201 s) is not kept for a team-mate's crumb
   EXPECT_DOUBLE_EQ(crumbs[0].t_received, 300.0);
   // And back: the inverse transform returns the crumb to (3, 4) in the sender's frame.
   const Vec2 back = result->transform.inverse().apply(crumbs[0].location);
-  EXPECT_NEAR(back.x(), 3.0, 1e-9);
-  EXPECT_NEAR(back.y(), 4.0, 1e-9);
+  EXPECT_NEAR(back.x(), 3.0, 1e-6);
+  EXPECT_NEAR(back.y(), 4.0, 1e-6);
 }
 
 TEST(MergeTrail, PoliciesSideBySide) {
@@ -81,8 +82,8 @@ TEST(MergeTrail, PoliciesSideBySide) {
       const Vec2 got = f.crumbs().at(0).location;
       Vec2 want{3.0, 4.0};   // none, or optimistic with nothing common: copied as-is
       if (policy == MergePolicy::optimistic && knows_a) want += f.sender_to_receiver.apply({0.0, 0.0});   // translation only
-      EXPECT_NEAR(got.x(), want.x(), 1e-9);
-      EXPECT_NEAR(got.y(), want.y(), 1e-9);
+      EXPECT_NEAR(got.x(), want.x(), 1e-6);
+      EXPECT_NEAR(got.y(), want.y(), 1e-6);
     }
   }
   // With two common Places, none still copies as-is while the others transform.
@@ -91,7 +92,7 @@ TEST(MergeTrail, PoliciesSideBySide) {
     f.receiver_knows({"A", "B"});
     ASSERT_TRUE(merge_trail(f.receiver, f.checked(f.paper_trail()), policy, f.limits, 1.0));
     const Vec2 want = policy == MergePolicy::none ? Vec2{3.0, 4.0} : f.sender_to_receiver.apply({3.0, 4.0});
-    EXPECT_NEAR(f.crumbs().at(0).location.x(), want.x(), 1e-9);
+    EXPECT_NEAR(f.crumbs().at(0).location.x(), want.x(), 1e-6);
   }
 }
 
@@ -164,6 +165,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"inf_t", Reject::non_finite, [](TrailPacket& p) { p.crumbs[0].t = -kInf; }},
         BadInput{"negative_d", Reject::negative_distance, [](TrailPacket& p) { p.crumbs[0].d = -1.0; }},
         BadInput{"huge_coordinate", Reject::out_of_range, [](TrailPacket& p) { p.crumbs[0].location.x() = 1e12; }},
+        BadInput{"huge_d", Reject::out_of_range, [](TrailPacket& p) { p.crumbs[0].d = 1e300; }},   // a float's inf in a Trail
         BadInput{"unknown_crumb_event", Reject::unknown_event, [](TrailPacket& p) { p.crumbs[0].event = "Z"; }},
         BadInput{"unknown_place_event", Reject::unknown_event, [](TrailPacket& p) { p.places[0].event = "Z"; }},
         BadInput{"duplicate_place", Reject::duplicate_place, [](TrailPacket& p) { p.places.push_back(p.places[0]); }},

@@ -217,3 +217,28 @@ TEST(Trail, ACopyHoldsItsOwnCrumbs) {
   const Trail moved = std::move(copy);
   EXPECT_EQ(moved.crumb_count(), 30u);
 }
+
+// A Trail keeps 24 bytes a crumb: a team-mate's creation time (its own clock)
+// goes, this robot's own stays (its path says where the crumb was dropped).
+TEST(Trail, KeepsTheCreationTimeOfItsOwnCrumbsOnly) {
+  Trail trail(1.5, 1000.0, 1000);
+  for (int i = 0; i < 600; ++i) {   // over two of the store's blocks
+    Crumb c{A, {0.01 * i, -3.0 + 0.002 * i}, 1.0 * i, 5000.0 + i, 1.0 * i};
+    c.own = i % 3 == 0;
+    c.sender = c.own ? 0 : 7;
+    trail.add_crumb(c);
+  }
+  trail.decay(1000.0 + 100.5);   // the first 101 go
+  int seen = 0, i = 101;
+  trail.for_each_crumb([&](const Crumb& c) {
+    EXPECT_EQ(c.own, i % 3 == 0);
+    EXPECT_DOUBLE_EQ(c.t_created, c.own ? 5000.0 + i : 0.0);
+    EXPECT_EQ(c.sender, c.own ? 0 : 7);
+    EXPECT_NEAR(c.location.x(), 0.01 * i, 1e-6);
+    EXPECT_NEAR(c.location.y(), -3.0 + 0.002 * i, 1e-6);
+    EXPECT_DOUBLE_EQ(c.t_received, 1.0 * i);
+    ++seen;
+    ++i;
+  });
+  EXPECT_EQ(seen, 499);
+}

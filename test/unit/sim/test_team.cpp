@@ -56,6 +56,27 @@ TEST(LossyBroadcast, DeliversAfterLatencyToOthersOnly) {
   EXPECT_TRUE(bus.deliver(b, 10.2).empty());    // once
 }
 
+TEST(LossyBroadcast, AReceiverHearsOnlyWhatIsSentWhileItListens) {
+  team::LossyBroadcast bus(0.0, 0.0, 1);
+  const auto a = bus.join(), b = bus.join();
+  bus.set_listening(b, false);
+  bus.send(a, core::TrailPacket{"a", 1, 0.0, {}, {}}, 0.0);
+  EXPECT_TRUE(bus.deliver(b, 1.0).empty());
+  bus.set_listening(b, true);
+  EXPECT_TRUE(bus.deliver(b, 1.0).empty());   // sent before it listened
+  bus.send(a, core::TrailPacket{"a", 2, 0.0, {}, {}}, 1.0);
+  bus.send(a, core::TrailPacket{"a", 3, 0.0, {}, {}}, 1.0);
+  const auto& got = bus.deliver(b, 1.0);
+  ASSERT_EQ(got.size(), 2u);
+  EXPECT_EQ(got[0]->seq, 2u);
+  EXPECT_EQ(got[1]->seq, 3u);
+  const auto c = bus.join();   // joins listening: hears from now on
+  bus.send(a, core::TrailPacket{"a", 4, 0.0, {}, {}}, 2.0);
+  ASSERT_EQ(bus.deliver(c, 2.0).size(), 1u);
+  EXPECT_EQ(bus.deliver(b, 2.0).at(0)->seq, 4u);
+  EXPECT_EQ(bus.delivered(), 4u);
+}
+
 TEST(LossyBroadcast, LosesAboutPIndependentlyPerReceiver) {
   team::LossyBroadcast bus(0.0, 0.3, 7);
   const auto a = bus.join();

@@ -192,6 +192,7 @@ class Agent {
   double start_time_;
   std::vector<Visit> visits_;          // this robot's Events that the path history still covers, oldest first
   TeamMates team_;                     // until the first drift estimate: each sender heard
+  CheckedTrail heard_;                 // the trail being received: kept so its vectors keep their capacity
   std::optional<Vec2> team_goal_;      // team_.goal_through() or the trail's nearest crumb, as of team_goal_at_
   std::optional<Vec2> goal_estimate_;
   GoalSource goal_source_ = GoalSource::none;

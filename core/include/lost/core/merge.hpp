@@ -12,6 +12,7 @@
 // rest of the run; without adoption the same run converges.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -50,7 +51,7 @@ enum class Reject : std::uint8_t {
   too_many_places,
   too_many_crumbs,
   non_finite,            // NaN or infinite coordinate, d or t
-  out_of_range,          // a coordinate beyond TrailLimits::max_coordinate_m
+  out_of_range,          // a coordinate beyond TrailLimits::max_coordinate_m, or a d beyond max_distance_s
   negative_distance,     // d < 0
   unknown_event,         // an Event the team's task does not have
   duplicate_place,       // two Places for one Event (violates II-A.4)
@@ -78,6 +79,11 @@ struct CheckedTrail {
 // one Place per Event. Nothing in the receiver changes.
 Expected<CheckedTrail, Reject> check_packet(const TrailPacket& packet, const EventSet& events,
                                             const TrailLimits& limits);
+// The same checks into `out`, whose vectors keep their capacity from one call
+// to the next (a robot of a large team hears hundreds of trails a second).
+// On an error, `out` is to be ignored.
+std::optional<Error<Reject>> check_packet_into(const TrailPacket& packet, const EventSet& events,
+                                               const TrailLimits& limits, CheckedTrail& out);
 
 // What a merge did.
 struct MergeResult {

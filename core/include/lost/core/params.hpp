@@ -26,6 +26,8 @@ struct TrailLimits {
   std::size_t max_places = 16;       // matches lost.idl MAX_PLACES
   std::size_t max_crumbs = 16;       // matches lost.idl MAX_CRUMBS
   double max_coordinate_m = 1.0e6;   // |x|, |y| beyond this is not an odometric position
+  double max_distance_s = 1.0e7;     // a crumb's d beyond this (116 days) is no time since an Event; a Trail
+                                     // keeps d as a float, which holds this to a second
   double min_baseline_m = 2.0;       // common Places closer than this make the transform ill-conditioned
   double min_place_separation_m = 0.5;  // a sender's Places of two Events closer than this (under a
                                         // robot's width) are no experience but a lie: refused before any

@@ -3,6 +3,7 @@
 // holds in its own localization space, their decay, and the reading query.
 #include <cstdint>
 #include <deque>
+#include <limits>
 #include <optional>
 #include <span>
 #include <unordered_map>
@@ -10,6 +11,7 @@
 
 #include "lost/core/events.hpp"
 #include "lost/core/geometry.hpp"
+#include "lost/core/seq_ring.hpp"
 
 namespace lost::core {
 
@@ -21,9 +23,8 @@ struct Place {
 };
 
 // [P, L, d, t]: at L, Place P was d away (seconds since its Event); created at t.
-// A robot of a large team holds many thousands: the members are ordered so
-// that the 16-byte-aligned location comes first and the small ones share the
-// last 8 bytes (48 bytes, not 64); the constructor keeps the paper's order.
+// The value a Trail takes and hands out; it keeps each more compactly (see
+// Trail::add_crumb). The constructor keeps the paper's order.
 struct Crumb {
   Vec2 location{0.0, 0.0};
   double d = 0.0;
@@ -55,12 +56,6 @@ class Trail {
   // cell_m sizes the spatial index (the read radius is the natural choice);
   // decay_s is a; max_crumbs bounds memory, the oldest crumbs going first.
   Trail(double cell_m, double decay_s, std::size_t max_crumbs);
-  // The FIFO points into cells_: a copy is rebuilt crumb by crumb, in receipt
-  // order; a move keeps the cells where they are.
-  Trail(const Trail& other);
-  Trail& operator=(const Trail& other);
-  Trail(Trail&&) noexcept = default;
-  Trail& operator=(Trail&&) noexcept = default;
 
   // --- Places (II-A.4: at most one Place per Event) ---
   // This robot experienced `e` at `at`: replaces any Place for `e`.
@@ -71,10 +66,16 @@ class Trail {
   // --- Crumbs ---
   // Adds a crumb already in this frame. `t_received` is forced monotone so the
   // decay order stays the insertion order.
+  // A robot of a large team holds tens of thousands of crumbs, so the Trail
+  // keeps each in 24 bytes: its location within its cell, d and the receipt
+  // time as floats (a location to a ten-millionth of a metre; d and times
+  // to a millisecond over hours). A team-mate's t_created is not kept (it is
+  // the sender's clock, which only the packet's reader uses); this robot's
+  // own crumbs keep theirs, which says where its path was.
   void add_crumb(Crumb c);
   // II-B: destroys every crumb whose age since receipt exceeds a. Returns how many.
   std::size_t decay(double now);
-  std::size_t crumb_count() const { return fifo_.size(); }
+  std::size_t crumb_count() const { return ring_.size(); }
 
   // II-D: among crumbs of Event `goal` within `radius` of `at`, the one with the
   // lowest d. Ties break by distance to `at`, then by age, then by position,
@@ -105,11 +106,10 @@ class Trail {
   template <class F>
   void move_all(F&& where);
 
-  // Visits every live crumb, oldest first.
+  // Visits every live crumb, oldest first, as a Crumb (t_created is 0 for a
+  // team-mate's; see add_crumb).
   template <class F>
-  void for_each_crumb(F&& f) const {
-    for (const auto& entry : fifo_) f(entry.cell->at(entry.seq));
-  }
+  void for_each_crumb(F&& f) const;
 
  private:
   struct CellKey {
@@ -120,41 +120,72 @@ class Trail {
   struct CellKeyHash {
     std::size_t operator()(const CellKey& k) const noexcept;
   };
-  struct Cell {
-    CellKey key;                // its own key: the FIFO reaches a cell without a lookup
-    std::vector<Crumb> crumbs;
-    std::size_t head = 0;       // crumbs before head have decayed
-    std::size_t base = 0;       // how many crumbs compaction has erased from the front
-    std::size_t slot = 0;       // its place in keys_of_event_
-    const Crumb& at(std::size_t seq) const { return crumbs[seq - base]; }
+  struct Stored {               // one crumb as kept: 24 bytes
+    float dx, dy;               // from its cell's corner
+    float d;
+    float t_received;
+    std::uint32_t cell;         // its index in cells_
+    std::uint16_t sender;
+    bool own;
   };
-  struct FifoEntry {
-    Cell* cell;                 // cells_ keeps its elements in place while they live
-    std::size_t seq;            // the crumb's position in its cell counting every crumb ever added
+  struct Cell {
+    CellKey key;
+    std::vector<std::uint32_t> seqs;   // its crumbs' numbers in ring_, oldest first
+    std::uint32_t head = 0;            // seqs before head have decayed
+    std::uint32_t slot = 0;            // its place in cells_of_event_[key.event]
+  };
+  struct OwnCreated {
+    std::uint32_t seq;
+    double t_created;
   };
 
   CellKey key_of(EventId e, const Vec2& p) const;
+  Vec2 corner(const CellKey& k) const { return Vec2{static_cast<double>(k.ix) * cell_m_, static_cast<double>(k.iy) * cell_m_}; }
+  Vec2 location(const Stored& s) const { return corner(cells_[s.cell].key) + Vec2{s.dx, s.dy}; }
+  Crumb unpack(const Stored& s, double t_created) const;
+  template <class F>
+  void for_cells_near(EventId e, const Vec2& at, double radius, F&& visit) const;
   void pop_oldest();
 
   double cell_m_;
   double decay_s_;
   std::size_t max_crumbs_;
-  double last_received_ = -1e300;
+  float max_offset_;            // the largest float offset that stays within a cell
+  float last_received_ = std::numeric_limits<float>::lowest();
   std::vector<Place> places_;
-  std::unordered_map<CellKey, Cell, CellKeyHash> cells_;
-  std::unordered_map<EventId, std::vector<CellKey>> keys_of_event_;   // every cell of cells_, by Event
-  std::deque<FifoEntry> fifo_;
+  SeqRing<Stored> ring_;                  // every live crumb in receipt order: decay pops the front
+  std::deque<OwnCreated> own_created_;    // t_created of this robot's own live crumbs, in ring order
+  std::vector<Cell> cells_;               // a cell's index stays while it lives; free ones are reused
+  std::vector<std::uint32_t> free_cells_;
+  std::unordered_map<CellKey, std::uint32_t, CellKeyHash> index_;   // the live cells
+  std::vector<std::vector<std::uint32_t>> cells_of_event_;          // the live cells, by Event
 };
+
+template <class F>
+void Trail::for_each_crumb(F&& f) const {
+  auto own = own_created_.begin();
+  const std::uint32_t first = ring_.front_seq();
+  for (std::size_t i = 0; i < ring_.size(); ++i) {
+    const std::uint32_t seq = first + static_cast<std::uint32_t>(i);
+    const Stored& s = ring_.at(seq);
+    double t_created = 0.0;
+    if (s.own && own != own_created_.end() && own->seq == seq) t_created = (own++)->t_created;
+    f(unpack(s, t_created));
+  }
+}
 
 template <class F>
 void Trail::move_all(F&& where) {
   std::vector<Crumb> all;
-  all.reserve(fifo_.size());
+  all.reserve(ring_.size());
   for_each_crumb([&](const Crumb& c) { all.push_back(c); });
+  ring_.clear();
+  own_created_.clear();
   cells_.clear();
-  keys_of_event_.clear();
-  fifo_.clear();
-  last_received_ = -1e300;   // re-added in the same receipt order
+  free_cells_.clear();
+  index_.clear();
+  cells_of_event_.clear();
+  last_received_ = std::numeric_limits<float>::lowest();   // re-added in the same receipt order
   for (Crumb& c : all) {
     c.location = where(c);
     add_crumb(c);

@@ -4,7 +4,6 @@
 // latency, and lost with probability `loss` independently per receiver.
 // Seeded, so the same seed loses the same samples.
 #include <deque>
-#include <memory>
 #include <random>
 #include <vector>
 
@@ -16,14 +15,17 @@ class LossyBroadcast {
  public:
   LossyBroadcast(double latency_s, double loss, std::uint64_t seed) : latency_(latency_s), loss_(loss), rng_(seed) {}
 
-  // Adds a receiver; returns its id.
+  // Adds a receiver; returns its id. It hears what is sent from now on.
   std::size_t join();
-  void set_listening(std::size_t id, bool listening) { inboxes_.at(id).listening = listening; }
+  // A receiver that does not listen hears nothing sent meanwhile, and from
+  // when it listens, only what is sent after.
+  void set_listening(std::size_t id, bool listening);
 
   void send(std::size_t from, core::TrailPacket packet, double now);
-  // The trails due at `now` for `to`, oldest first; valid until the next deliver() for `to`.
-  // Deliveries to different receivers may run at once, on different threads
-  // (each touches only its inbox), but not beside a send().
+  // The trails due at `now` for `to`, oldest first; valid until the next
+  // deliver() for `to` or the next send(). Deliveries to different receivers
+  // may run at once, on different threads (each touches only its inbox), but
+  // not beside a send().
   const std::vector<const core::TrailPacket*>& deliver(std::size_t to, double now);
 
   std::uint64_t sent() const { return sent_; }
@@ -35,21 +37,29 @@ class LossyBroadcast {
   std::uint64_t lost() const { return lost_; }
 
  private:
-  struct Pending {
+  // One queue for all: a packet is kept once, with the receivers that lose
+  // it, not copied into every inbox (a team of 1000 sends 25 trails a step).
+  struct Sent {
     double due;
-    std::shared_ptr<const core::TrailPacket> packet;
+    std::size_t from;
+    std::vector<std::uint32_t> lost_by;   // ascending
+    core::TrailPacket packet;
   };
   struct Inbox {
     bool listening = true;
-    std::deque<Pending> pending;
-    std::vector<std::shared_ptr<const core::TrailPacket>> held;   // keeps the last delivery alive
+    std::uint64_t next = 0;             // the number of the first sent packet it has not looked at
     std::vector<const core::TrailPacket*> due;
     std::uint64_t delivered = 0;
   };
+  const Sent& sent_at(std::uint64_t number) const { return queue_[number - queue_front_]; }
+  void forget_delivered();
+
   double latency_;
   double loss_;
   std::mt19937_64 rng_;
   std::vector<Inbox> inboxes_;
+  std::deque<Sent> queue_;             // in send order, which is due order (one latency for all)
+  std::uint64_t queue_front_ = 0;      // the number of queue_.front()
   std::uint64_t sent_ = 0, lost_ = 0;
 };
 

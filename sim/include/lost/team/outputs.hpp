@@ -18,6 +18,7 @@ struct RunInfo {
   double loss = 0.0;
   std::optional<double> drift;
   double wall_seconds = 0.0;
+  double setup_seconds = 0.0;   // of wall_seconds, before the first step: the map, its distance field, the optimal trip
   std::optional<double> optimal_trip_s;
 };
 
