@@ -89,18 +89,24 @@ check "lost-ctl status lists the three agents (the restarted fly within 10 tries
       "wait_for 10 'ctl_status && [ \$(grep -cE \"^(tanis|bug|fly) \" \"$work/status.txt\") -eq 3 ]'"
 cat "$work/status.txt"
 # An agent takes only its goal's Event: give tanis its goal, as a dock sensor would.
-# Its goal changes with each trip, and the status it was read from may be stale
-# by the time the Event lands (tanis then ignores it, as not its goal): so each
-# try reads the goal again, sends it, and waits up to 10 s for the monitor to
-# log that tanis took it.
+# Its goal changes with each trip (every few seconds at this time scale), so a
+# goal read by one lost-ctl may be stale for the next. Each try offers both
+# Events: lost-ctl event reads tanis's status itself and refuses (exit 2) the
+# one that is not its goal, and sends the other. Then wait up to 10 s for the
+# monitor to log that tanis took it. What lost-ctl said goes to ctl-event.log.
 took_outside() {
   grep -qE "tanis: (its Place $1 (moved [0-9.]+ m|was set) by|took $1 as) an outside Event" "$work/monitor.log"
 }
 give_goal() {
-  ctl_status && goal=$(awk '$1 == "tanis" {print $4}' "$work/status.txt") &&
-    "$ctl" --domain "$domain" --team "$team" --profiles "$profiles" --participant-profile "$LOCAL_PROFILE" \
-      event tanis "$goal" 2> /dev/null | grep -q "sent $goal to tanis" &&
-    wait_for 10 "took_outside $goal"
+  local ev
+  for ev in source home; do
+    if "$ctl" --domain "$domain" --team "$team" --profiles "$profiles" --participant-profile "$LOCAL_PROFILE" \
+         event tanis "$ev" >> "$work/ctl-event.log" 2>&1; then
+      wait_for 10 "took_outside $ev"
+      return
+    fi
+  done
+  return 1
 }
 check "lost-ctl event reaches tanis, and the monitor logs that tanis took its goal as an outside Event (within 5 tries)" \
       "wait_for 5 give_goal"
