@@ -34,9 +34,19 @@
       </transport_descriptor>
     </transport_descriptors>
 
+    <!-- Every team profile turns the Writer Liveliness Protocol off. No LOST
+         topic asks for liveliness (each keeps the default: automatic, with
+         an infinite lease), so its reliable builtin endpoints carried
+         nothing but their own heartbeats and acknacks: a tenth of the
+         datagrams while 100 agents discovered each other by multicast, a
+         third through a discovery server (docs/experiments.md, "Bring-up
+         of 100 agents"). -->
     <participant profile_name="lost_participant" is_default_profile="true">
       <rtps>
         <name>lost</name>
+        <builtin>
+          <use_WriterLivelinessProtocol>false</use_WriterLivelinessProtocol>
+        </builtin>
         <userTransports>
           <transport_id>lost_udp</transport_id>
         </userTransports>
@@ -50,6 +60,35 @@
     <participant profile_name="lost_participant_local">
       <rtps>
         <name>lost</name>
+        <builtin>
+          <use_WriterLivelinessProtocol>false</use_WriterLivelinessProtocol>
+        </builtin>
+        <userTransports>
+          <transport_id>lost_udp_local</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+      </rtps>
+    </participant>
+
+    <!-- lost_participant_local with builtin traffic to the multicast group
+         after discovery, too (avoid_builtin_multicast false), for a crowd of
+         agents on one host. Fast DDS 2.9 sends a participant's announcement
+         again to every participant it knows each time it discovers one, so
+         N agents starting together send N^3 unicast datagrams (a million
+         at 100, most of them dropped by full socket buffers); to the group
+         it is one send whoever listens. Not the default: Fast DDS 2.9 (its
+         statistics module) aborts on an assertion when a process that holds
+         several participants on this profile deletes them (as the
+         integration tests do); one participant per process (lost-agent on a
+         sim body, lost-monitor, lost-ctl) ran clean. On a real network
+         (Wi-Fi above all) multicast is slow and lossy: keep lost_participant. -->
+    <participant profile_name="lost_participant_local_multicast">
+      <rtps>
+        <name>lost</name>
+        <builtin>
+          <avoid_builtin_multicast>false</avoid_builtin_multicast>
+          <use_WriterLivelinessProtocol>false</use_WriterLivelinessProtocol>
+        </builtin>
         <userTransports>
           <transport_id>lost_udp_local</transport_id>
         </userTransports>
@@ -64,6 +103,9 @@
     <participant profile_name="lost_participant_shm">
       <rtps>
         <name>lost</name>
+        <builtin>
+          <use_WriterLivelinessProtocol>false</use_WriterLivelinessProtocol>
+        </builtin>
         <userTransports>
           <transport_id>lost_shm</transport_id>
           <transport_id>lost_udp_local</transport_id>
@@ -81,6 +123,7 @@
       <rtps>
         <name>lost</name>
         <builtin>
+          <use_WriterLivelinessProtocol>false</use_WriterLivelinessProtocol>
           <discovery_config>
             <discoveryProtocol>CLIENT</discoveryProtocol>
             <discoveryServersList>
@@ -110,6 +153,7 @@
       <rtps>
         <name>lost</name>
         <builtin>
+          <use_WriterLivelinessProtocol>false</use_WriterLivelinessProtocol>
           <discovery_config>
             <discoveryProtocol>CLIENT</discoveryProtocol>
             <discoveryServersList>

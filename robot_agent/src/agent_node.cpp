@@ -139,6 +139,10 @@ void AgentNode::read_network() {
         ++throttled_;
         continue;
       }
+      if (throttle_.senders() > mates_heard_) {   // when a team grows, and how long discovery took
+        mates_heard_ = throttle_.senders();
+        spdlog::info("first trail from {}: {} team-mates heard", robot, mates_heard_);
+      }
       trails_.push(dds::from_msg(trail));
     }
     while (dds_->take(event, &event_writer)) {

@@ -58,6 +58,9 @@ sed 's/level: warn/level: info/' "$work/ant.yaml" > "$work/ant2.yaml"   # its st
 agent_pid[ant]=$!
 pids+=($!)
 check "restarted, ant makes trips again" "wait_for 420 '[ \$(trips_of ant) -gt $ant_before ]'"
+# Once per team-mate, the first trail it heard: how long discovery took.
+check "restarted, ant logs the first trail of each of its three team-mates" \
+      "[ \$(grep -cE 'first trail from (tanis|bug|fly): [123] team-mates heard' '$work/ant2.log') -eq 3 ]"
 
 # SIGTERM stops an agent cleanly: exit 0.
 for r in tanis bug fly; do kill -TERM "${agent_pid[$r]}"; done

@@ -70,6 +70,7 @@ class SenderThrottle {
  public:
   SenderThrottle(double rate, double burst, std::size_t max_senders) : rate_(rate), burst_(burst), max_senders_(max_senders) {}
   bool admit(const std::string& sender, double now);
+  std::size_t senders() const { return buckets_.size(); }   // distinct senders ever admitted or tried
 
  private:
   struct Bucket {
@@ -111,6 +112,7 @@ class AgentNode {
   BoundedQueue<std::string> events_{64};
   SenderThrottle throttle_;
   std::atomic<std::uint64_t> throttled_{0};
+  std::size_t mates_heard_ = 0;              // team-mates whose trail came (the reader thread only)
   std::atomic<std::uint64_t> forged_{0};     // trails whose robot is not their writer's name
   std::atomic<std::uint64_t> not_operator_{0};   // Events from a writer not in dds.operators
   std::set<std::string> operator_tags_;      // dds::member_tag() of each of dds.operators
