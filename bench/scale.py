@@ -245,7 +245,8 @@ def finish(r):
     if len(first_heard) < n:
         names = {os.path.basename(c)[:-5] for c in os.listdir(out) if c.endswith(".yaml")}
         print(f"scale: the monitor never heard {sorted(names - set(first_heard))}", file=sys.stderr)
-    mates_at = [heard_everyone_at(os.path.join(out, f"{name}.log"), n - 1) for name in robot_names(n)]
+    # A team of one has nobody to hear: done at its start.
+    mates_at = [heard_everyone_at(os.path.join(out, f"{name}.log"), n - 1) if n > 1 else started for name in robot_names(n)]
     mates_done = [t for t in mates_at if t is not None]
     agent_cpu = sum(cpu[p.pid] for p in agents) / n
     agent_rss = sum(rss[p.pid] for p in agents) / n
@@ -263,8 +264,6 @@ MATES = re.compile(r"^\[(\d{4}-\d\d-\d\d \d\d:\d\d:\d\d\.\d{3})\] .* first trail
 
 def heard_everyone_at(log, mates):
     """The wall time (s since the epoch) an agent's log says it heard its `mates`-th team-mate; None: never."""
-    if mates == 0:
-        return 0.0
     with open(log, errors="replace") as f:
         for line in f:
             m = MATES.match(line)
@@ -318,7 +317,7 @@ def main():
     pct = lambda v: f"{100 * v:.2f}%" if v is not None else "-"
     for r in rows:
         disc = f"{r['discovery']:.1f}" if r["discovery"] is not None else f"{r['heard']}/{r['agents']} heard"
-        mates = f"{max(0.0, r['mates']):.1f}" if r["mates"] is not None else f"{r['mates_done']}/{r['agents']} heard all"
+        mates = f"{r['mates']:.1f}" if r["mates"] is not None else f"{r['mates_done']}/{r['agents']} heard all"
         print(f"| {r['agents']} | {r['mode']} | {r['security']} | {r['agent_cpu']:.2f} | {r['agent_rss']:.1f} | "
               f"{r['monitor_cpu']:.2f} | {r['monitor_rss']:.1f} | {pct(r['share'])} | {pct(r['share_all'])} | {disc} | {mates} |")
 
