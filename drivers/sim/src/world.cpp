@@ -1,9 +1,15 @@
 #include "lost/sim/world.hpp"
 
+#include "lost/sim/rough_angles.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 namespace lost::sim {
+
+namespace {
+constexpr double kSpanSlack = 1e-4;   // rad: above twice rough_atan2's error
+}  // namespace
 
 using core::Vec2;
 
@@ -234,6 +240,7 @@ void World::cast_edges(const Vec2& origin, double heading, double range_max, dou
   const int by0 = std::clamp(static_cast<int>(std::floor((origin.y() - range_max - o.y()) / edge_bucket_)), 0, edge_h_ - 1);
   const int by1 = std::clamp(static_cast<int>(std::floor((origin.y() + range_max - o.y()) / edge_bucket_)), 0, edge_h_ - 1);
   const double fov_lo = angle_min - 1e-9, fov_hi = angle_min + (beams - 1) * increment + 1e-9;
+  const double facing = core::wrap_angle(heading);
   for (int by = by0; by <= by1; ++by) {
     for (int bx = bx0; bx <= bx1; ++bx) {
       for (const std::uint32_t id : edge_buckets_[static_cast<std::size_t>(by) * edge_w_ + bx]) {
@@ -248,13 +255,14 @@ void World::cast_edges(const Vec2& origin, double heading, double range_max, dou
         if (near * near + across * across > range_max * range_max) continue;
         // The beams the edge subtends.
         auto bearing = [&](double s) {
-          return e.horizontal ? std::atan2(across, s - along) : std::atan2(s - along, across);
+          return e.horizontal ? rough_atan2(across, s - along) : rough_atan2(s - along, across);
         };
         // Wrap the interval's centre, not an end, so an interval straddling
         // +-180 degrees keeps the part inside the field of view.
         const double b0 = bearing(e.from);
-        const double half = 0.5 * std::abs(core::wrap_angle(bearing(e.to) - b0));
-        const double centre = core::wrap_angle(b0 + 0.5 * core::wrap_angle(bearing(e.to) - b0) - heading);
+        const double spread = rough_wrap(bearing(e.to) - b0);
+        const double half = 0.5 * std::abs(spread) + kSpanSlack;
+        const double centre = rough_wrap(b0 + 0.5 * spread - facing);
         const double a0 = centre - half, a1 = centre + half;
         if (a1 < fov_lo || a0 > fov_hi) continue;
         const int i0 = std::max(0, static_cast<int>(std::ceil((std::max(a0, fov_lo) - angle_min) / increment - 1e-9)));

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "lost/core/odometry.hpp"
+#include "lost/sim/rough_angles.hpp"
 #include "lost/sim/shortest_path.hpp"
 #include "lost/sim/world.hpp"
 #include "scene.hpp"
@@ -175,6 +176,23 @@ TEST(ShortestPath, StraightInOpenRoomAndAroundAWall) {
   ASSERT_TRUE(around);
   EXPECT_GT(around->length, 2 * (5.0 - 1.0 - 0.25) + 2.0);
   EXPECT_FALSE(shortest_path(u.field(), {2.5, 1.0}, {0.1, 0.1}, 0.25));   // goal in a wall
+}
+
+TEST(RoughAngles, StayWithinTheSlackThatCastEdgesAllows) {
+  // cast_edges widens each edge's beams by 1e-4 rad: the error must stay below half of it.
+  double worst = 0.0;
+  for (int i = -400; i <= 400; ++i)
+    for (int j = -400; j <= 400; ++j) {
+      const double y = i * 0.0125, x = j * 0.0125;
+      if (i == 0 && j == 0) continue;
+      worst = std::max(worst, std::abs(lost::sim::rough_atan2(y, x) - std::atan2(y, x)));
+    }
+  EXPECT_LT(worst, 2e-5);
+  EXPECT_EQ(lost::sim::rough_atan2(0.0, 0.0), 0.0);
+  EXPECT_NEAR(lost::sim::rough_atan2(1.0, 0.0), std::numbers::pi / 2, 1e-12);
+  EXPECT_NEAR(lost::sim::rough_atan2(0.0, -1.0), std::numbers::pi, 1e-12);
+  for (double a = -9.4; a <= 9.4; a += 0.01)
+    EXPECT_NEAR(lost::sim::rough_wrap(a), std::remainder(a, 2.0 * std::numbers::pi), 1e-12) << a;
 }
 
 TEST(Laser, WallEdgeCastingAgreesWithSphereTracing) {
