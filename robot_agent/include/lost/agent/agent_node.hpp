@@ -70,7 +70,7 @@ class SenderThrottle {
  public:
   SenderThrottle(double rate, double burst, std::size_t max_senders) : rate_(rate), burst_(burst), max_senders_(max_senders) {}
   bool admit(const std::string& sender, double now);
-  std::size_t senders() const { return buckets_.size(); }   // distinct senders ever admitted or tried
+  std::size_t senders() const { return buckets_.size(); }   // distinct senders admitted at least once
 
  private:
   struct Bucket {
