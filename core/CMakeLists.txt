@@ -3,6 +3,7 @@ add_library(lost_core STATIC
   src/agent.cpp
   src/controller.cpp
   src/drift.cpp
+  src/free_space.cpp
   src/laying.cpp
   src/merge.cpp
   src/odometry.cpp

@@ -75,8 +75,9 @@ Agent::Agent(const AgentConfig& config, double start_time)
 }
 
 std::uint16_t Agent::sender_id(const std::string& name) {
-  // Only traces read it; a hostile network must not grow the table without bound.
-  constexpr std::size_t kMaxSenders = 256;
+  // Only traces read it; a hostile network must not grow the table without
+  // bound, and the Trail keeps a crumb's sender in a byte.
+  constexpr std::size_t kMaxSenders = Trail::kMaxStoredSender;
   if (const auto it = sender_ids_.find(name); it != sender_ids_.end()) return it->second;
   if (senders_.size() >= kMaxSenders) return kUnknownSender;
   senders_.push_back(name);

@@ -20,13 +20,17 @@ std::string_view to_string(ControlState s) {
   return "unknown";
 }
 
-Controller::Controller(ControllerParams params, std::uint32_t seed) : p_(params), rng_(seed) {
-  for (double b = -kCandidateMax; b <= kCandidateMax + 1e-9; b += kCandidateStep) candidate_.push_back(b);
+namespace {
+std::vector<double> candidate_bearings() {
+  std::vector<double> out;
+  for (double b = -kCandidateMax; b <= kCandidateMax + 1e-9; b += kCandidateStep) out.push_back(b);
+  return out;
+}
+}  // namespace
+
+Controller::Controller(ControllerParams params, std::uint32_t seed)
+    : p_(params), rng_(seed), candidate_(candidate_bearings()), fan_(candidate_, kCandidateStep) {
   free_.resize(candidate_.size());
-  for (double c : candidate_) {
-    ucos_.push_back(std::cos(c));
-    usin_.push_back(std::sin(c));
-  }
   is_open_.assign(candidate_.size(), false);
   was_open_.assign(candidate_.size(), false);
 }
@@ -36,76 +40,41 @@ void Controller::analyse(const ScanView& scan, double exact_within) {
   if (cos_.size() != n || cached_min_ != scan.angle_min || cached_inc_ != scan.angle_increment) {
     cos_.resize(n);
     sin_.resize(n);
+    steps_.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       const double a = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
       cos_[i] = std::cos(a);
       sin_[i] = std::sin(a);
+      steps_[i] = fan_.steps_from_first(a);
     }
     cached_min_ = scan.angle_min;
     cached_inc_ = scan.angle_increment;
   }
-  px_.clear();
-  py_.clear();
-  pa_.clear();
-  front_min_ = left_min_ = right_min_ = 1e9;
-  left_space_ = right_space_ = 0.0;
+  points_.clear();
+  // Locals, not members, while the beams are read: a member would be stored
+  // and loaded again every beam, since the points' stores might alias it.
+  double front_min = 1e9, left_min = 1e9, right_min = 1e9, left_space = 0.0, right_space = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const double r = scan.ranges[i];
     const double a = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
     const double seen = std::isfinite(r) ? std::min(r, scan.range_max) : scan.range_max;
-    if (a > 0) left_space_ += seen; else right_space_ += seen;
+    if (a > 0) left_space += seen; else right_space += seen;
     if (!std::isfinite(r) || r >= scan.range_max || r <= 0.0) continue;
-    if (std::abs(a) < deg_to_rad(60.0)) front_min_ = std::min(front_min_, r);
-    if (a > deg_to_rad(25.0)) left_min_ = std::min(left_min_, r);
-    if (a < -deg_to_rad(25.0)) right_min_ = std::min(right_min_, r);
+    if (std::abs(a) < deg_to_rad(60.0)) front_min = std::min(front_min, r);
+    if (a > deg_to_rad(25.0)) left_min = std::min(left_min, r);
+    if (a < -deg_to_rad(25.0)) right_min = std::min(right_min, r);
     // Openings need no finer than a degree: every other beam of a SICK's half-degree scan.
     if (i % 2 == 1 && scan.angle_increment < deg_to_rad(0.75)) continue;
-    px_.push_back(r * cos_[i]);
-    py_.push_back(r * sin_[i]);
-    pa_.push_back(a);
+    points_.push_back(r * cos_[i], r * sin_[i], steps_[i]);
   }
-  // Free distance along each candidate: how far a corridor of half-width w runs
-  // before a scan point enters it. A point at range r can only enter the
-  // corridors of candidates within asin(w / r) of its own bearing; its
-  // tangent, w / sqrt(r^2 - w^2), bounds it from above without an asin (the
-  // test on lat below is exact, so a wider span changes nothing). A point
-  // beyond exact_within + w leaves every corridor free at least that far, so
-  // it is skipped: free_ is exact below exact_within, and beyond it says only so.
-  const double w = p_.body_radius + p_.path_margin;
-  const double w2 = w * w;
-  const double skip2 = (exact_within + w) * (exact_within + w);
-  std::fill(free_.begin(), free_.end(), scan.range_max);
-  const auto last = static_cast<long>(candidate_.size()) - 1;
-  // Locals and raw pointers: a store to free_ could otherwise alias the
-  // point and direction arrays, and force them to be read again each time.
-  double* const free_at = free_.data();
-  const double* const uc = ucos_.data();
-  const double* const us = usin_.data();
-  for (std::size_t j = 0; j < px_.size(); ++j) {
-    const double x = px_[j], y = py_[j];
-    const double r2 = x * x + y * y;
-    if (r2 >= skip2) continue;
-    const double reach = r2 <= w2 ? std::numbers::pi / 2 : std::min(std::numbers::pi / 2, w / std::sqrt(r2 - w2));
-    // ceil and floor by truncation (no libm call): exact for spans that start
-    // at or above 0; one below 0 starts at candidate 0, which the test on lat
-    // then judges exactly.
-    const double from = (pa_[j] - reach + kCandidateMax) / kCandidateStep;
-    const double to = (pa_[j] + reach + kCandidateMax) / kCandidateStep;
-    const long k0 = from <= 0.0 ? 0L : static_cast<long>(from) + (static_cast<double>(static_cast<long>(from)) < from);
-    const long k1 = std::min(last, static_cast<long>(to));
-    // Branch-free (which way a test goes is data, not pattern, and a
-    // mispredicted branch costs more than the arithmetic): a candidate whose
-    // corridor the point misses keeps its free distance.
-    for (long k = k0; k <= k1; ++k) {
-      const double along = x * uc[k] + y * us[k];
-      const double lat = x * us[k] - y * uc[k];
-      const double lat2 = lat * lat;
-      const double half_chord = std::sqrt(std::max(w2 - lat2, 0.0));
-      const double gap = std::max(along - half_chord, 0.0);
-      const double this_point = along > 0.0 && lat2 < w2 ? gap : free_at[k];
-      free_at[k] = std::min(free_at[k], this_point);
-    }
-  }
+  front_min_ = front_min;
+  left_min_ = left_min;
+  right_min_ = right_min;
+  left_space_ = left_space;
+  right_space_ = right_space;
+  // Free distance along each candidate (free_space.hpp): exact below
+  // exact_within, and beyond it says only so.
+  fan_.free_distances(points_, p_.body_radius + p_.path_margin, exact_within, scan.range_max, free_);
   // A direction opens at open_distance and closes only below it less a
   // margin, so openings do not flicker at the threshold.
   openings_.clear();

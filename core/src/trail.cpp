@@ -38,9 +38,11 @@ std::size_t Trail::CellKeyHash::operator()(const CellKey& k) const noexcept {
 
 Trail::Trail(double cell_m, double decay_s, std::size_t max_crumbs)
     : cell_m_(cell_m), decay_s_(decay_s),
-      max_crumbs_(std::min<std::size_t>(max_crumbs, std::numeric_limits<std::uint32_t>::max())),
+      max_crumbs_(std::min(max_crumbs, kMaxCrumbs)),
       max_offset_(static_cast<double>(static_cast<float>(cell_m)) > cell_m ? std::nextafter(static_cast<float>(cell_m), 0.0f)
-                                                                           : static_cast<float>(cell_m)) {}
+                                                                           : static_cast<float>(cell_m)) {
+  static_assert(sizeof(Stored) == 20, "a large team's trails are sized by it (add_crumb)");
+}
 
 void Trail::experience(EventId e, const Vec2& at, double now) {
   auto it = std::lower_bound(places_.begin(), places_.end(), e,
@@ -65,7 +67,7 @@ Trail::CellKey Trail::key_of(EventId e, const Vec2& p) const {
 
 Crumb Trail::unpack(const Stored& s, double t_created) const {
   const CellKey& key = cells_[s.cell].key;
-  return Crumb{key.event, location(s), s.d, t_created, s.t_received, s.own, s.sender};
+  return Crumb{key.event, location(s), s.d, t_created, s.t_received, s.own != 0, sender_of(s)};
 }
 
 void Trail::add_crumb(Crumb c) {
@@ -93,8 +95,9 @@ void Trail::add_crumb(Crumb c) {
   // Within the cell's closed square, as the sparse search in nearest_crumb() assumes.
   const Vec2 offset = c.location - corner(key);
   const auto inside = [&](double v) { return std::clamp(static_cast<float>(v), 0.0f, max_offset_); };
+  const std::uint32_t sender = c.sender <= kMaxStoredSender ? c.sender : kStoredUnknown;
   const std::uint32_t seq =
-      ring_.push_back(Stored{inside(offset.x()), inside(offset.y()), static_cast<float>(c.d), t_received, id, c.sender, c.own});
+      ring_.push_back(Stored{inside(offset.x()), inside(offset.y()), static_cast<float>(c.d), t_received, id, c.own, sender});
   cells_[id].seqs.push_back(seq);
   if (c.own) own_created_.push_back(OwnCreated{seq, c.t_created});
   while (ring_.size() > max_crumbs_) pop_oldest();
@@ -149,7 +152,7 @@ std::optional<Hint> Trail::best_crumb_near(EventId goal, const Vec2& at, double 
     for (std::size_t i = cell.head; i < cell.seqs.size(); ++i) {
       const Stored& s = ring_.at(cell.seqs[i]);
       const Vec2 where = base + Vec2{s.dx, s.dy};
-      const Candidate c{s.d, (where - at).squaredNorm(), s.t_received, where, s.sender};
+      const Candidate c{s.d, (where - at).squaredNorm(), s.t_received, where, sender_of(s)};
       if (c.dist2 <= r2 && (!best || c.better_than(*best))) best = c;
     }
   });
@@ -189,7 +192,7 @@ std::optional<Vec2> Trail::nearest_crumb(EventId e, const Vec2& at) const {
       const double d2 = (where - at).squaredNorm();
       if (!best || std::tie(d2, s.t_received, where.x(), where.y()) <
                        std::tie(best->dist2, best->t_received, best->location.x(), best->location.y()))
-        best = Candidate{s.d, d2, s.t_received, where, s.sender};
+        best = Candidate{s.d, d2, s.t_received, where, sender_of(s)};
     }
   };
   const CellKey centre = key_of(e, at);

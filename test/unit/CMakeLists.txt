@@ -10,6 +10,7 @@ lost_unit_test(test_core
   core/test_path_history.cpp
   core/test_reading.cpp
   core/test_sight.cpp
+  core/test_free_space.cpp
   core/test_drift.cpp
   core/test_team_mates.cpp
   core/test_units.cpp)

@@ -72,7 +72,7 @@ core::LostParams read_lost_params(const YAML::Node& l, core::LostParams p) {
   p.explore_by_team_goal = value<bool>(l, "explore_by_team_goal", "lost", p.explore_by_team_goal);
   p.explore_to_team_trail = value<bool>(l, "explore_to_team_trail", "lost", p.explore_to_team_trail);
   p.max_drift_deg_per_min = bounded(l, "max_drift_deg_per_min", "lost", p.max_drift_deg_per_min, 0.01, 360);
-  p.max_trail_crumbs = whole(l, "max_trail_crumbs", "lost", p.max_trail_crumbs, 1000, 100'000'000);
+  p.max_trail_crumbs = whole(l, "max_trail_crumbs", "lost", p.max_trail_crumbs, 1000, core::Trail::kMaxCrumbs);
   return p;
 }
 

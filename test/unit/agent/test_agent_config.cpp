@@ -248,6 +248,8 @@ INSTANTIATE_TEST_SUITE_P(
                                 "lost.place_mean_visits"},
                       BadConfig{"negative_bound", "name: a\ndriver: {scenario: s.yaml}\nlost: {max_trail_crumbs: -1}\n",
                                 "lost.max_trail_crumbs"},
+                      BadConfig{"bound_past_the_cell_index", "name: a\ndriver: {scenario: s.yaml}\nlost: {max_trail_crumbs: 8388608}\n",
+                                "lost.max_trail_crumbs"},
                       BadConfig{"word_for_bool", "name: a\ndriver: {scenario: s.yaml}\nlost: {explore_to_team_trail: maybe}\n",
                                 "lost.explore_to_team_trail"},
                       BadConfig{"zero_drift_bound", "name: a\ndriver: {scenario: s.yaml}\nlost: {max_drift_deg_per_min: 0}\n",

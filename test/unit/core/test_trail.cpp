@@ -218,7 +218,7 @@ TEST(Trail, ACopyHoldsItsOwnCrumbs) {
   EXPECT_EQ(moved.crumb_count(), 30u);
 }
 
-// A Trail keeps 24 bytes a crumb: a team-mate's creation time (its own clock)
+// A Trail keeps 20 bytes a crumb: a team-mate's creation time (its own clock)
 // goes, this robot's own stays (its path says where the crumb was dropped).
 TEST(Trail, KeepsTheCreationTimeOfItsOwnCrumbsOnly) {
   Trail trail(1.5, 1000.0, 1000);
@@ -241,4 +241,29 @@ TEST(Trail, KeepsTheCreationTimeOfItsOwnCrumbsOnly) {
     ++i;
   });
   EXPECT_EQ(seen, 499);
+}
+
+// The Trail keeps a crumb's sender in a byte: one past it comes back
+// unknown, never as another robot.
+TEST(Trail, KeepsSendersUpToItsByteAndTheRestUnknown) {
+  Trail trail(1.5, 1000.0, 1000);
+  const std::vector<std::uint16_t> sent{0, 1, Trail::kMaxStoredSender, Trail::kMaxStoredSender + 1, 1000,
+                                        Trail::kUnknownSender};
+  for (std::size_t i = 0; i < sent.size(); ++i)
+    trail.add_crumb(Crumb{A, {0.3 * static_cast<double>(i), 0.0}, 1.0, 0.0, 1.0, false, sent[i]});
+  std::vector<std::uint16_t> kept;
+  trail.for_each_crumb([&](const Crumb& c) { kept.push_back(c.sender); });
+  EXPECT_EQ(kept, (std::vector<std::uint16_t>{0, 1, Trail::kMaxStoredSender, Trail::kUnknownSender,
+                                              Trail::kUnknownSender, Trail::kUnknownSender}));
+  const auto hint = trail.best_crumb_near(A, {0.3 * 2, 0.0}, 0.1);
+  ASSERT_TRUE(hint);
+  EXPECT_EQ(hint->sender, Trail::kMaxStoredSender);
+}
+
+// max_crumbs above what a cell's index can number is held to kMaxCrumbs.
+TEST(Trail, HoldsItsBoundToWhatItsCellIndexCanNumber) {
+  Trail trail(1.5, 1000.0, std::size_t{1} << 30);
+  for (int i = 0; i < 10; ++i) trail.add_crumb(Crumb{A, {1.0 * i, 0.0}, 1.0, 0.0, 1.0 * i});
+  EXPECT_EQ(trail.crumb_count(), 10u);
+  EXPECT_EQ(trail.max_crumbs(), Trail::kMaxCrumbs);
 }

@@ -163,7 +163,7 @@ class Agent {
   void calibrate_late(double now);
   bool fit_drift();
   std::uint16_t sender_id(const std::string& name);
-  static constexpr std::uint16_t kUnknownSender = 0xFFFF;
+  static constexpr std::uint16_t kUnknownSender = Trail::kUnknownSender;
   double max_drift_rate() const { return deg_to_rad(config_.lost.max_drift_deg_per_min) / 60.0; }   // rad/s
   Vec2 mean_visit(EventId e) const;
 

@@ -50,6 +50,7 @@
 #include <string_view>
 #include <vector>
 
+#include "lost/core/free_space.hpp"
 #include "lost/core/geometry.hpp"
 
 namespace lost::core {
@@ -162,9 +163,10 @@ class Controller {
 
   // Per-scan analysis.
   std::vector<double> cos_, sin_;
-  std::vector<double> px_, py_, pa_;       // scan points in the robot frame (returns only) and their bearings
-  std::vector<double> ucos_, usin_;        // candidate directions as unit vectors
+  FanPoints points_;                       // scan points (returns only), as fan_ takes them
+  std::vector<double> steps_;              // each beam's bearing in fan_'s steps from the first candidate
   std::vector<double> candidate_;          // candidate bearings
+  CorridorFan fan_;                        // their free distances
   std::vector<double> free_;               // free distance along each candidate
   std::vector<bool> is_open_, was_open_;   // per candidate, this scan and the last
   std::vector<Opening> openings_;

@@ -54,8 +54,12 @@ struct Hint {
 class Trail {
  public:
   // cell_m sizes the spatial index (the read radius is the natural choice);
-  // decay_s is a; max_crumbs bounds memory, the oldest crumbs going first.
+  // decay_s is a; max_crumbs bounds memory, the oldest crumbs going first. It
+  // is held to kMaxCrumbs, which bounds the live cells too (each holds a crumb).
   Trail(double cell_m, double decay_s, std::size_t max_crumbs);
+  static constexpr std::size_t kMaxCrumbs = (std::size_t{1} << 23) - 1;
+  static constexpr std::uint16_t kMaxStoredSender = 254;
+  static constexpr std::uint16_t kUnknownSender = 0xFFFF;
 
   // --- Places (II-A.4: at most one Place per Event) ---
   // This robot experienced `e` at `at`: replaces any Place for `e`.
@@ -67,15 +71,18 @@ class Trail {
   // Adds a crumb already in this frame. `t_received` is forced monotone so the
   // decay order stays the insertion order.
   // A robot of a large team holds tens of thousands of crumbs, so the Trail
-  // keeps each in 24 bytes: its location within its cell, d and the receipt
+  // keeps each in 20 bytes: its location within its cell, d and the receipt
   // time as floats (a location to a ten-millionth of a metre; d and times
-  // to a millisecond over hours). A team-mate's t_created is not kept (it is
-  // the sender's clock, which only the packet's reader uses); this robot's
-  // own crumbs keep theirs, which says where its path was.
+  // to a millisecond over hours), and its cell, own flag and sender in one
+  // word. A sender above kMaxStoredSender comes back as kUnknownSender. A
+  // team-mate's t_created is not kept (it is the sender's clock, which only
+  // the packet's reader uses); this robot's own crumbs keep theirs, which
+  // says where its path was.
   void add_crumb(Crumb c);
   // II-B: destroys every crumb whose age since receipt exceeds a. Returns how many.
   std::size_t decay(double now);
   std::size_t crumb_count() const { return ring_.size(); }
+  std::size_t max_crumbs() const { return max_crumbs_; }
 
   // II-D: among crumbs of Event `goal` within `radius` of `at`, the one with the
   // lowest d. Ties break by distance to `at`, then by age, then by position,
@@ -120,14 +127,18 @@ class Trail {
   struct CellKeyHash {
     std::size_t operator()(const CellKey& k) const noexcept;
   };
-  struct Stored {               // one crumb as kept: 24 bytes
+  struct Stored {               // one crumb as kept: 20 bytes
     float dx, dy;               // from its cell's corner
     float d;
     float t_received;
-    std::uint32_t cell;         // its index in cells_
-    std::uint16_t sender;
-    bool own;
+    std::uint32_t cell : 23;    // its index in cells_ (at most kMaxCrumbs)
+    std::uint32_t own : 1;
+    std::uint32_t sender : 8;   // kStoredUnknown for a sender above kMaxStoredSender
   };
+  static constexpr std::uint32_t kStoredUnknown = 255;
+  static std::uint16_t sender_of(const Stored& s) {
+    return s.sender == kStoredUnknown ? kUnknownSender : static_cast<std::uint16_t>(s.sender);
+  }
   struct Cell {
     CellKey key;
     std::vector<std::uint32_t> seqs;   // its crumbs' numbers in ring_, oldest first

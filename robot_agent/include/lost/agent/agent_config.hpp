@@ -42,7 +42,7 @@
 //     explore_by_team_goal: false
 //     explore_to_team_trail: true
 //     max_drift_deg_per_min: 20  drift estimates beyond this are ignored, 0.01-360
-//     max_trail_crumbs: 4000000  bound on the Trail, 1000-100000000
+//     max_trail_crumbs: 4000000  bound on the Trail, 1000-8388607
 //   controller:                  core::ControllerParams, every member by its name (angles as NAME_deg,
 //                                in degrees); each key optional, with its range: see docs/agent.md
 //   reading:                     core::ReadingParams, every member by its name; see docs/agent.md

@@ -1,0 +1,88 @@
+#include "lost/core/free_space.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace lost::core {
+
+namespace {
+constexpr std::size_t kPad = 2;   // the widest lane count
+}  // namespace
+
+CorridorFan::CorridorFan(std::span<const double> bearings, double step)
+    : first_(bearings.empty() ? 0.0 : bearings.front()), step_(step), count_(bearings.size()),
+      cos_(bearings.size() + kPad, 0.0), sin_(bearings.size() + kPad, 0.0), free_(bearings.size() + kPad) {
+  for (std::size_t k = 0; k < count_; ++k) {
+    cos_[k] = std::cos(bearings[k]);
+    sin_[k] = std::sin(bearings[k]);
+  }
+}
+
+void CorridorFan::free_distances(const FanPoints& points, double w, double exact_within, double cap,
+                                 std::span<double> free, Lanes lanes) {
+  const double w2 = w * w;
+  const double w_steps = w / step_;
+  const double quarter_turn_steps = std::numbers::pi / 2 / step_;
+  const double skip2 = (exact_within + w) * (exact_within + w);
+  std::fill(free_.begin(), free_.end(), cap);
+  const auto last = static_cast<long>(count_) - 1;
+  // Locals and raw pointers: a store to free_ could otherwise alias the
+  // point and direction arrays, and force them to be read again each time.
+  double* const free_at = free_.data();
+  const double* const uc = cos_.data();
+  const double* const us = sin_.data();
+  for (std::size_t j = 0; j < points.x.size(); ++j) {
+    const double x = points.x[j], y = points.y[j];
+    const double r2 = x * x + y * y;
+    if (r2 >= skip2) continue;
+    const double reach = r2 <= w2 ? quarter_turn_steps : std::min(quarter_turn_steps, w_steps / std::sqrt(r2 - w2));
+    // ceil and floor by truncation (no libm call): exact for spans that start
+    // at or above 0; one below 0 starts at direction 0, which the corridor
+    // test then judges exactly.
+    const double from = points.steps[j] - reach;
+    const double to = points.steps[j] + reach;
+    const long k0 = from <= 0.0 ? 0L : static_cast<long>(from) + (static_cast<double>(static_cast<long>(from)) < from);
+    const long k1 = std::min(last, static_cast<long>(to));
+#if defined(__SSE2__)
+    if (lanes == Lanes::two) {
+      // Two directions at a time; one past k1 is judged as exactly (the point
+      // misses its corridor, or it is padding with no direction at all).
+      const __m128d px = _mm_set1_pd(x), py = _mm_set1_pd(y), pw2 = _mm_set1_pd(w2), zero = _mm_setzero_pd();
+      for (long k = k0; k <= k1; k += 2) {
+        const __m128d c = _mm_loadu_pd(uc + k), s = _mm_loadu_pd(us + k), f = _mm_loadu_pd(free_at + k);
+        const __m128d along = _mm_add_pd(_mm_mul_pd(px, c), _mm_mul_pd(py, s));
+        const __m128d lat = _mm_sub_pd(_mm_mul_pd(px, s), _mm_mul_pd(py, c));
+        const __m128d lat2 = _mm_mul_pd(lat, lat);
+        const __m128d half_chord = _mm_sqrt_pd(_mm_max_pd(_mm_sub_pd(pw2, lat2), zero));
+        const __m128d gap = _mm_max_pd(_mm_sub_pd(along, half_chord), zero);
+        const __m128d inside = _mm_and_pd(_mm_cmpgt_pd(along, zero), _mm_cmplt_pd(lat2, pw2));
+        const __m128d this_point = _mm_or_pd(_mm_and_pd(inside, gap), _mm_andnot_pd(inside, f));
+        _mm_storeu_pd(free_at + k, _mm_min_pd(this_point, f));
+      }
+      continue;
+    }
+#else
+    (void)lanes;   // one at a time is all there is
+#endif
+    // Branch-free (which way a test goes is data, not pattern, and a
+    // mispredicted branch costs more than the arithmetic): a direction whose
+    // corridor the point misses keeps its free distance.
+    for (long k = k0; k <= k1; ++k) {
+      const double along = x * uc[k] + y * us[k];
+      const double lat = x * us[k] - y * uc[k];
+      const double lat2 = lat * lat;
+      const double half_chord = std::sqrt(std::max(w2 - lat2, 0.0));
+      const double gap = std::max(along - half_chord, 0.0);
+      const double this_point = along > 0.0 && lat2 < w2 ? gap : free_at[k];
+      free_at[k] = std::min(free_at[k], this_point);
+    }
+  }
+  std::copy_n(free_.begin(), std::min(free.size(), count_), free.begin());
+}
+
+}  // namespace lost::core
