@@ -27,7 +27,9 @@ cleanup() {
 }
 trap cleanup EXIT
 
-"$src/deploy/lost-team" --scenario "$src/deploy/scenarios/office.yaml" --robots 4 --time-scale 20 --duration 25min \
+# 40 min of robot time: the map draws a robot's crumbs once its frame is
+# known (its first trip), and in 25 min one robot of four sometimes made none.
+"$src/deploy/lost-team" --scenario "$src/deploy/scenarios/office.yaml" --robots 4 --time-scale 20 --duration 40min \
   --domain "$domain" --team "web-$domain" --bin-dir "$bin" --out "$work/team" --no-console > "$work/team.log" 2>&1 &
 team=$!
 pids+=($team)
@@ -53,7 +55,7 @@ show="[$counter, $robots, document.getElementById(\"events\").dataset.marks]"
 
 # Live: within the run, trips and every robot's crumbs appear on the page.
 check "live: the page counts trips and maps crumbs of all four robots" \
-      "python3 '$here/browser.py' '$url' --seconds 75 --until '$counter >= 2 && $robots === \"ant,bug,fly,tanis\"' --show '$show'"
+      "python3 '$here/browser.py' '$url' --seconds 120 --until '$counter >= 2 && $robots === \"ant,bug,fly,tanis\"' --show '$show'"
 
 wait "$team" || true
 trips=$(logged_trips "$work/mon/trips.csv")
