@@ -47,10 +47,9 @@ class CorridorFan {
   // The fan's directions (rad, robot frame), rising about `step` apart.
   CorridorFan(std::span<const double> bearings, double step);
 
-  std::size_t size() const { return count_; }
   double steps_from_first(double bearing) const { return (bearing - first_) / step_; }
 
-  // free[k] (free.size() == size()): the free distance along direction k,
+  // free[k] (one per direction): the free distance along direction k,
   // at most `cap`, for a corridor of half-width `w`.
   void free_distances(const FanPoints& points, double w, double exact_within, double cap, std::span<double> free,
                       Lanes lanes = Lanes::two);
