@@ -41,7 +41,7 @@ Trail::Trail(double cell_m, double decay_s, std::size_t max_crumbs)
       max_crumbs_(std::min(max_crumbs, kMaxCrumbs)),
       max_offset_(static_cast<double>(static_cast<float>(cell_m)) > cell_m ? std::nextafter(static_cast<float>(cell_m), 0.0f)
                                                                            : static_cast<float>(cell_m)) {
-  static_assert(sizeof(Stored) == 20, "a large team's trails are sized by it (add_crumb)");
+  static_assert(sizeof(Stored) == 24, "a large team's trails are sized by it (add_crumb)");
 }
 
 void Trail::experience(EventId e, const Vec2& at, double now) {
@@ -96,9 +96,11 @@ void Trail::add_crumb(Crumb c) {
   const Vec2 offset = c.location - corner(key);
   const auto inside = [&](double v) { return std::clamp(static_cast<float>(v), 0.0f, max_offset_); };
   const std::uint32_t sender = c.sender <= kMaxStoredSender ? c.sender : kStoredUnknown;
-  const std::uint32_t seq =
-      ring_.push_back(Stored{inside(offset.x()), inside(offset.y()), static_cast<float>(c.d), t_received, id, c.own, sender});
-  cells_[id].seqs.push_back(seq);
+  Cell& cell = cells_[id];
+  const std::uint32_t seq = ring_.push_back(
+      Stored{inside(offset.x()), inside(offset.y()), static_cast<float>(c.d), t_received, id, c.own, sender, cell.newest});
+  cell.newest = seq;
+  ++cell.count;
   if (c.own) own_created_.push_back(OwnCreated{seq, c.t_created});
   while (ring_.size() > max_crumbs_) pop_oldest();
 }
@@ -109,20 +111,14 @@ void Trail::pop_oldest() {
   const std::uint32_t id = oldest.cell;
   ring_.pop_front();
   Cell& cell = cells_[id];
-  ++cell.head;   // the globally oldest crumb is the oldest of its cell
-  if (cell.head == cell.seqs.size()) {
+  if (--cell.count == 0) {   // the globally oldest crumb is the oldest of its cell
     auto& of_event = cells_of_event_[cell.key.event];
     const std::uint32_t last = of_event.back();   // takes the erased cell's slot
     of_event[cell.slot] = last;
     cells_[last].slot = cell.slot;
     of_event.pop_back();
     index_.erase(cell.key);
-    std::vector<std::uint32_t>().swap(cell.seqs);
-    cell.head = 0;
     free_cells_.push_back(id);
-  } else if (cell.head >= 64 && cell.head * 2 >= cell.seqs.size()) {
-    cell.seqs.erase(cell.seqs.begin(), cell.seqs.begin() + cell.head);
-    cell.head = 0;
   }
 }
 
@@ -144,17 +140,28 @@ void Trail::for_cells_near(EventId e, const Vec2& at, double radius, F&& visit) 
       if (auto it = index_.find(CellKey{ix, iy, e}); it != index_.end()) visit(cells_[it->second]);
 }
 
+template <class F>
+void Trail::for_crumbs_of(const Cell& cell, F&& visit) const {
+  std::uint32_t seq = cell.newest;
+  for (std::uint32_t left = cell.count; left > 0; --left) {
+    const Stored& s = ring_.at(seq);
+    if (!visit(s)) return;
+    seq = s.older;
+  }
+}
+
 std::optional<Hint> Trail::best_crumb_near(EventId goal, const Vec2& at, double radius) const {
   const double r2 = radius * radius;
   std::optional<Candidate> best;
   for_cells_near(goal, at, radius, [&](const Cell& cell) {
     const Vec2 base = corner(cell.key);
-    for (std::size_t i = cell.head; i < cell.seqs.size(); ++i) {
-      const Stored& s = ring_.at(cell.seqs[i]);
+    for_crumbs_of(cell, [&](const Stored& s) {
       const Vec2 where = base + Vec2{s.dx, s.dy};
       const Candidate c{s.d, (where - at).squaredNorm(), s.t_received, where, sender_of(s)};
-      if (c.dist2 <= r2 && (!best || c.better_than(*best))) best = c;
-    }
+      // Newest first, so an exact tie goes to the older crumb, as in the linear scan.
+      if (c.dist2 <= r2 && (!best || !best->better_than(c))) best = c;
+      return true;
+    });
   });
   if (!best) return std::nullopt;
   return make_hint(*best, at);
@@ -166,13 +173,11 @@ std::optional<double> Trail::newest_near(const Vec2& at, double radius, std::siz
   for (EventId e = 0; e < event_count; ++e)
     for_cells_near(e, at, radius, [&](const Cell& cell) {
       const Vec2 base = corner(cell.key);
-      // Crumbs in a cell are in receipt order: scan from the newest.
-      for (std::size_t i = cell.seqs.size(); i-- > cell.head;) {
-        const Stored& s = ring_.at(cell.seqs[i]);
-        if ((mates_only && s.own) || (base + Vec2{s.dx, s.dy} - at).squaredNorm() > r2) continue;
+      for_crumbs_of(cell, [&](const Stored& s) {   // newest first: the first in reach is the cell's answer
+        if ((mates_only && s.own) || (base + Vec2{s.dx, s.dy} - at).squaredNorm() > r2) return true;
         if (!newest || s.t_received > *newest) newest = s.t_received;
-        break;
-      }
+        return false;
+      });
     });
   return newest;
 }
@@ -186,14 +191,15 @@ std::optional<Vec2> Trail::nearest_crumb(EventId e, const Vec2& at) const {
   std::optional<Candidate> best;
   const auto consider = [&](const Cell& cell) {
     const Vec2 base = corner(cell.key);
-    for (std::size_t i = cell.head; i < cell.seqs.size(); ++i) {
-      const Stored& s = ring_.at(cell.seqs[i]);
+    for_crumbs_of(cell, [&](const Stored& s) {
       const Vec2 where = base + Vec2{s.dx, s.dy};
       const double d2 = (where - at).squaredNorm();
-      if (!best || std::tie(d2, s.t_received, where.x(), where.y()) <
+      // Newest first, so an exact tie goes to the older crumb.
+      if (!best || std::tie(d2, s.t_received, where.x(), where.y()) <=
                        std::tie(best->dist2, best->t_received, best->location.x(), best->location.y()))
         best = Candidate{s.d, d2, s.t_received, where, sender_of(s)};
-    }
+      return true;
+    });
   };
   const CellKey centre = key_of(e, at);
   std::size_t lookups = 0;

@@ -153,13 +153,29 @@ TEST(TrailReading, TiesBreakByDistanceThenAge) {
   EXPECT_EQ(hint->target, Vec2(0.5, 0.0));
 }
 
+// A cell lists its crumbs newest first; two crumbs alike in all the reading
+// compares (a trail heard twice) must still give the linear scan's answer.
+TEST(TrailReading, AnExactTieGoesToTheOlderCrumbAsInTheLinearScan) {
+  Trail trail(1.5, 240.0, 1000);
+  for (std::uint16_t sender : {3, 4, 5}) {
+    Crumb c = crumb(A, {0.5, 0.0}, 5.0, 2.0);
+    c.sender = sender;
+    trail.add_crumb(c);
+  }
+  const auto fast = trail.best_crumb_near(A, {0.0, 0.0}, 1.5);
+  const auto slow = trail.best_crumb_near_linear(A, {0.0, 0.0}, 1.5);
+  ASSERT_TRUE(fast && slow);
+  EXPECT_EQ(fast->sender, 3);
+  EXPECT_EQ(slow->sender, 3);
+}
+
 TEST(TrailReading, IndexAgreesWithLinearScanOnRandomTrails) {
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> pos(-30.0, 30.0), d(0.0, 50.0);
   Trail trail(1.5, 240.0, 100'000);
   for (int i = 0; i < 20'000; ++i)
     trail.add_crumb(crumb(static_cast<EventId>(i % 2), {pos(rng), pos(rng)}, std::round(d(rng)), i * 0.01));
-  trail.decay(240.0 + 50.0);   // drop the oldest quarter, exercising compaction
+  trail.decay(240.0 + 50.0);   // drop the oldest quarter: cells lose their oldest crumbs, some empty
   for (int q = 0; q < 2000; ++q) {
     const Vec2 at{pos(rng), pos(rng)};
     const double r = q % 3 == 0 ? 4.0 : 1.5;   // radii beyond the cell size too

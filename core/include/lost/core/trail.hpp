@@ -71,10 +71,10 @@ class Trail {
   // Adds a crumb already in this frame. `t_received` is forced monotone so the
   // decay order stays the insertion order.
   // A robot of a large team holds tens of thousands of crumbs, so the Trail
-  // keeps each in 20 bytes: its location within its cell, d and the receipt
+  // keeps each in 24 bytes: its location within its cell, d and the receipt
   // time as floats (a location to a ten-millionth of a metre; d and times
-  // to a millisecond over hours), and its cell, own flag and sender in one
-  // word. A sender above kMaxStoredSender comes back as kUnknownSender. A
+  // to a millisecond over hours), its cell, own flag and sender in one
+  // word, and the number of the crumb before it in its cell. A sender above kMaxStoredSender comes back as kUnknownSender. A
   // team-mate's t_created is not kept (it is the sender's clock, which only
   // the packet's reader uses); this robot's own crumbs keep theirs, which
   // says where its path was.
@@ -127,23 +127,27 @@ class Trail {
   struct CellKeyHash {
     std::size_t operator()(const CellKey& k) const noexcept;
   };
-  struct Stored {               // one crumb as kept: 20 bytes
+  struct Stored {               // one crumb as kept: 24 bytes
     float dx, dy;               // from its cell's corner
     float d;
     float t_received;
     std::uint32_t cell : 23;    // its index in cells_ (at most kMaxCrumbs)
     std::uint32_t own : 1;
     std::uint32_t sender : 8;   // kStoredUnknown for a sender above kMaxStoredSender
+    std::uint32_t older;        // the number of the crumb before it in its cell, if it has one
   };
   static constexpr std::uint32_t kStoredUnknown = 255;
   static std::uint16_t sender_of(const Stored& s) {
     return s.sender == kStoredUnknown ? kUnknownSender : static_cast<std::uint16_t>(s.sender);
   }
+  // A cell's crumbs are a list through Stored::older, newest first. Its last
+  // live crumb's link is left pointing at a crumb gone by: the globally
+  // oldest crumb is the oldest of its cell, so decay only counts it off.
   struct Cell {
     CellKey key;
-    std::vector<std::uint32_t> seqs;   // its crumbs' numbers in ring_, oldest first
-    std::uint32_t head = 0;            // seqs before head have decayed
-    std::uint32_t slot = 0;            // its place in cells_of_event_[key.event]
+    std::uint32_t newest = 0;   // its newest crumb's number in ring_
+    std::uint32_t count = 0;    // its live crumbs
+    std::uint32_t slot = 0;     // its place in cells_of_event_[key.event]
   };
   struct OwnCreated {
     std::uint32_t seq;
@@ -156,6 +160,9 @@ class Trail {
   Crumb unpack(const Stored& s, double t_created) const;
   template <class F>
   void for_cells_near(EventId e, const Vec2& at, double radius, F&& visit) const;
+  // Visits a cell's crumbs newest first while `visit` returns true.
+  template <class F>
+  void for_crumbs_of(const Cell& cell, F&& visit) const;
   void pop_oldest();
 
   double cell_m_;
