@@ -39,9 +39,8 @@ std::size_t Trail::CellKeyHash::operator()(const CellKey& k) const noexcept {
 Trail::Trail(double cell_m, double decay_s, std::size_t max_crumbs)
     : cell_m_(cell_m), decay_s_(decay_s),
       max_crumbs_(std::min(max_crumbs, kMaxCrumbs)),
-      max_offset_(static_cast<double>(static_cast<float>(cell_m)) > cell_m ? std::nextafter(static_cast<float>(cell_m), 0.0f)
-                                                                           : static_cast<float>(cell_m)) {
-  static_assert(sizeof(Stored) == 24, "a large team's trails are sized by it (add_crumb)");
+      step_(cell_m / 65535.0) {
+  static_assert(sizeof(Stored) == 20, "a large team's trails are sized by it (add_crumb)");
 }
 
 void Trail::experience(EventId e, const Vec2& at, double now) {
@@ -94,7 +93,7 @@ void Trail::add_crumb(Crumb c) {
   const std::uint32_t id = it->second;
   // Within the cell's closed square, as the sparse search in nearest_crumb() assumes.
   const Vec2 offset = c.location - corner(key);
-  const auto inside = [&](double v) { return std::clamp(static_cast<float>(v), 0.0f, max_offset_); };
+  const auto inside = [&](double v) { return static_cast<std::uint16_t>(std::clamp(std::lround(v / step_), 0L, 65535L)); };
   const std::uint32_t sender = c.sender <= kMaxStoredSender ? c.sender : kStoredUnknown;
   Cell& cell = cells_[id];
   const std::uint32_t seq = ring_.push_back(
@@ -156,7 +155,7 @@ std::optional<Hint> Trail::best_crumb_near(EventId goal, const Vec2& at, double 
   for_cells_near(goal, at, radius, [&](const Cell& cell) {
     const Vec2 base = corner(cell.key);
     for_crumbs_of(cell, [&](const Stored& s) {
-      const Vec2 where = base + Vec2{s.dx, s.dy};
+      const Vec2 where = base + offset(s);
       const Candidate c{s.d, (where - at).squaredNorm(), s.t_received, where, sender_of(s)};
       // Newest first, so an exact tie goes to the older crumb, as in the linear scan.
       if (c.dist2 <= r2 && (!best || !best->better_than(c))) best = c;
@@ -174,7 +173,7 @@ std::optional<double> Trail::newest_near(const Vec2& at, double radius, std::siz
     for_cells_near(e, at, radius, [&](const Cell& cell) {
       const Vec2 base = corner(cell.key);
       for_crumbs_of(cell, [&](const Stored& s) {   // newest first: the first in reach is the cell's answer
-        if ((mates_only && s.own) || (base + Vec2{s.dx, s.dy} - at).squaredNorm() > r2) return true;
+        if ((mates_only && s.own) || (base + offset(s) - at).squaredNorm() > r2) return true;
         if (!newest || s.t_received > *newest) newest = s.t_received;
         return false;
       });
@@ -192,7 +191,7 @@ std::optional<Vec2> Trail::nearest_crumb(EventId e, const Vec2& at) const {
   const auto consider = [&](const Cell& cell) {
     const Vec2 base = corner(cell.key);
     for_crumbs_of(cell, [&](const Stored& s) {
-      const Vec2 where = base + Vec2{s.dx, s.dy};
+      const Vec2 where = base + offset(s);
       const double d2 = (where - at).squaredNorm();
       // Newest first, so an exact tie goes to the older crumb.
       if (!best || std::tie(d2, s.t_received, where.x(), where.y()) <=

@@ -52,16 +52,18 @@ TEST(MergeTrail, PaperExampleCarriedThroughKnownTransformAndBack) {
   const auto crumbs = f.crumbs();
   ASSERT_EQ(crumbs.size(), 1u);
   const Vec2 expected = f.sender_to_receiver.apply({3.0, 4.0});
-  // The Trail keeps a location to a ten-millionth of a metre (trail.hpp).
-  EXPECT_NEAR(crumbs[0].location.x(), expected.x(), 1e-6);
-  EXPECT_NEAR(crumbs[0].location.y(), expected.y(), 1e-6);
+  // The Trail keeps a location to half its location_step() (trail.hpp).
+  const double kept = 0.5 * f.receiver.location_step() + 1e-12;
+  EXPECT_NEAR(crumbs[0].location.x(), expected.x(), kept);
+  EXPECT_NEAR(crumbs[0].location.y(), expected.y(), kept);
   EXPECT_DOUBLE_EQ(crumbs[0].d, 20.0);
   EXPECT_DOUBLE_EQ(crumbs[0].t_created, 0.0);   // the sender's clock (201 s) is not kept for a team-mate's crumb
   EXPECT_DOUBLE_EQ(crumbs[0].t_received, 300.0);
   // And back: the inverse transform returns the crumb to (3, 4) in the sender's frame.
   const Vec2 back = result->transform.inverse().apply(crumbs[0].location);
-  EXPECT_NEAR(back.x(), 3.0, 1e-6);
-  EXPECT_NEAR(back.y(), 4.0, 1e-6);
+  const double kept_back = kept / result->transform.scale;
+  EXPECT_NEAR(back.x(), 3.0, kept_back);
+  EXPECT_NEAR(back.y(), 4.0, kept_back);
 }
 
 TEST(MergeTrail, PoliciesSideBySide) {
@@ -82,8 +84,8 @@ TEST(MergeTrail, PoliciesSideBySide) {
       const Vec2 got = f.crumbs().at(0).location;
       Vec2 want{3.0, 4.0};   // none, or optimistic with nothing common: copied as-is
       if (policy == MergePolicy::optimistic && knows_a) want += f.sender_to_receiver.apply({0.0, 0.0});   // translation only
-      EXPECT_NEAR(got.x(), want.x(), 1e-6);
-      EXPECT_NEAR(got.y(), want.y(), 1e-6);
+      EXPECT_NEAR(got.x(), want.x(), 0.5 * f.receiver.location_step() + 1e-12);
+      EXPECT_NEAR(got.y(), want.y(), 0.5 * f.receiver.location_step() + 1e-12);
     }
   }
   // With two common Places, none still copies as-is while the others transform.
@@ -92,7 +94,7 @@ TEST(MergeTrail, PoliciesSideBySide) {
     f.receiver_knows({"A", "B"});
     ASSERT_TRUE(merge_trail(f.receiver, f.checked(f.paper_trail()), policy, f.limits, 1.0));
     const Vec2 want = policy == MergePolicy::none ? Vec2{3.0, 4.0} : f.sender_to_receiver.apply({3.0, 4.0});
-    EXPECT_NEAR(f.crumbs().at(0).location.x(), want.x(), 1e-6);
+    EXPECT_NEAR(f.crumbs().at(0).location.x(), want.x(), 0.5 * f.receiver.location_step() + 1e-12);
   }
 }
 

@@ -235,7 +235,8 @@ TEST(Trail, ACopyHoldsItsOwnCrumbs) {
 }
 
 // A Trail keeps 20 bytes a crumb: a team-mate's creation time (its own clock)
-// goes, this robot's own stays (its path says where the crumb was dropped).
+// goes, this robot's own stays (its path says where the crumb was dropped);
+// a location is kept to half a step of cell_m / 65535.
 TEST(Trail, KeepsTheCreationTimeOfItsOwnCrumbsOnly) {
   Trail trail(1.5, 1000.0, 1000);
   for (int i = 0; i < 600; ++i) {   // over two of the store's blocks
@@ -250,13 +251,14 @@ TEST(Trail, KeepsTheCreationTimeOfItsOwnCrumbsOnly) {
     EXPECT_EQ(c.own, i % 3 == 0);
     EXPECT_DOUBLE_EQ(c.t_created, c.own ? 5000.0 + i : 0.0);
     EXPECT_EQ(c.sender, c.own ? 0 : 7);
-    EXPECT_NEAR(c.location.x(), 0.01 * i, 1e-6);
-    EXPECT_NEAR(c.location.y(), -3.0 + 0.002 * i, 1e-6);
+    EXPECT_NEAR(c.location.x(), 0.01 * i, 0.5 * trail.location_step() + 1e-12);
+    EXPECT_NEAR(c.location.y(), -3.0 + 0.002 * i, 0.5 * trail.location_step() + 1e-12);
     EXPECT_DOUBLE_EQ(c.t_received, 1.0 * i);
     ++seen;
     ++i;
   });
   EXPECT_EQ(seen, 499);
+  EXPECT_NEAR(trail.location_step(), 1.5 / 65535, 1e-15);   // 23 micrometres
 }
 
 // The Trail keeps a crumb's sender in a byte: one past it comes back

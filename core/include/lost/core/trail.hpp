@@ -71,10 +71,10 @@ class Trail {
   // Adds a crumb already in this frame. `t_received` is forced monotone so the
   // decay order stays the insertion order.
   // A robot of a large team holds tens of thousands of crumbs, so the Trail
-  // keeps each in 24 bytes: its location within its cell, d and the receipt
-  // time as floats (a location to a ten-millionth of a metre; d and times
-  // to a millisecond over hours), its cell, own flag and sender in one
-  // word, and the number of the crumb before it in its cell. A sender above kMaxStoredSender comes back as kUnknownSender. A
+  // keeps each in 20 bytes: its location within its cell in two 16-bit
+  // steps (cell_m / 65535: 23 micrometres in a 1.5 m cell), d and the
+  // receipt time as floats (to a millisecond over hours), its cell, own flag
+  // and sender in one word, and the number of the crumb before it in its cell. A sender above kMaxStoredSender comes back as kUnknownSender. A
   // team-mate's t_created is not kept (it is the sender's clock, which only
   // the packet's reader uses); this robot's own crumbs keep theirs, which
   // says where its path was.
@@ -83,6 +83,8 @@ class Trail {
   std::size_t decay(double now);
   std::size_t crumb_count() const { return ring_.size(); }
   std::size_t max_crumbs() const { return max_crumbs_; }
+  // A crumb's location comes back within half of this of what was added.
+  double location_step() const { return step_; }
 
   // II-D: among crumbs of Event `goal` within `radius` of `at`, the one with the
   // lowest d. Ties break by distance to `at`, then by age, then by position,
@@ -127,8 +129,8 @@ class Trail {
   struct CellKeyHash {
     std::size_t operator()(const CellKey& k) const noexcept;
   };
-  struct Stored {               // one crumb as kept: 24 bytes
-    float dx, dy;               // from its cell's corner
+  struct Stored {               // one crumb as kept: 20 bytes
+    std::uint16_t dx, dy;       // from its cell's corner, in steps of step_
     float d;
     float t_received;
     std::uint32_t cell : 23;    // its index in cells_ (at most kMaxCrumbs)
@@ -156,7 +158,8 @@ class Trail {
 
   CellKey key_of(EventId e, const Vec2& p) const;
   Vec2 corner(const CellKey& k) const { return Vec2{static_cast<double>(k.ix) * cell_m_, static_cast<double>(k.iy) * cell_m_}; }
-  Vec2 location(const Stored& s) const { return corner(cells_[s.cell].key) + Vec2{s.dx, s.dy}; }
+  Vec2 offset(const Stored& s) const { return Vec2{s.dx * step_, s.dy * step_}; }
+  Vec2 location(const Stored& s) const { return corner(cells_[s.cell].key) + offset(s); }
   Crumb unpack(const Stored& s, double t_created) const;
   template <class F>
   void for_cells_near(EventId e, const Vec2& at, double radius, F&& visit) const;
@@ -168,7 +171,7 @@ class Trail {
   double cell_m_;
   double decay_s_;
   std::size_t max_crumbs_;
-  float max_offset_;            // the largest float offset that stays within a cell
+  double step_;                 // a stored offset's unit: cell_m / 65535, so 65535 steps end on the cell's far side
   float last_received_ = std::numeric_limits<float>::lowest();
   std::vector<Place> places_;
   SeqRing<Stored> ring_;                  // every live crumb in receipt order: decay pops the front
