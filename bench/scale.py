@@ -26,7 +26,8 @@ robot's body), lets them run for --seconds of wall time, and prints a table:
 With --hosts H the agents are spread over H hosts, network namespaces on one
 bridge (10.77.0.1 ... on veth pairs, as the multi-host system tests make
 them; needs root), with the monitor and the discovery server on one more,
-all on the UDP-only profile lost_participant; the namespaces are removed
+all on the UDP-only profile lost_participant (or the --participant-profile
+given, unless it is a loopback-only *_local* one); the namespaces are removed
 however the run ends.
 
 With --security secure (or both), each run first makes a keystore with
@@ -171,7 +172,7 @@ def start(n, mode, domain, work, secure, hosts=None, host_count=0):
     # The monitor and the server: on the host after the agents' hosts, or here.
     home = hosts.on(host_count + 1) if hosts else []
     address = Hosts.address(host_count + 1) if hosts else "127.0.0.1"
-    profile = "lost_participant" if hosts else PROFILE
+    profile = "lost_participant" if hosts and "_local" in PROFILE else PROFILE
     server = []
     ds_args, ds_key = [], ""
     if mode == "server":

@@ -27,6 +27,7 @@
 #include "lost/dds/interfaces.hpp"
 #include "lost/dds/profiles.hpp"
 #include "lost/dds/security.hpp"
+#include "lost/dds/static_discovery.hpp"
 #include "lost/dds/wire_types.hpp"
 
 namespace lost::dds {
@@ -53,11 +54,30 @@ std::string member_tag(const std::string& team, const std::string& name) {
 }
 
 // Each remote writer's TAG, from the partition TEAM/TAG that discovery
-// announces. Discovery calls it (its own thread) before it matches the writer
-// to a reader, so a sample's writer is always known when the sample is taken.
+// announces, or with static discovery its participant's kMemberProperty
+// (dds/static_discovery.hpp). Discovery calls it (its own thread) before it
+// matches the writer to a reader, so a sample's writer is always known when
+// the sample is taken.
 class TeamParticipant::WriterTags : public fdds::DomainParticipantListener {
  public:
-  explicit WriterTags(std::string team) : team_(std::move(team)) {}
+  WriterTags(std::string team, bool by_participant) : team_(std::move(team)), by_participant_(by_participant) {}
+  // Static discovery announces a participant before any of its writers.
+  void on_participant_discovery(fdds::DomainParticipant*, rtps::ParticipantDiscoveryInfo&& info) override {
+    if (!by_participant_) return;
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const auto& prefix = info.info.m_guid.guidPrefix;
+    if (info.status != rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT &&
+        info.status != rtps::ParticipantDiscoveryInfo::CHANGED_QOS_PARTICIPANT) {
+      members_.erase(prefix);
+      return;
+    }
+    for (const auto& property : info.info.m_properties)
+      if (property.first() == kMemberProperty && core::is_plain_name(property.second())) {
+        members_[prefix] = property.second();
+        return;
+      }
+    members_.erase(prefix);
+  }
   // A removed writer's tag stays a while: its last samples may still wait in
   // a reader (lost-ctl writes an Event and exits at once). GUIDs are never
   // reused, so only the count of kept ones needs a bound.
@@ -72,7 +92,7 @@ class TeamParticipant::WriterTags : public fdds::DomainParticipantListener {
       }
       return;
     }
-    const auto tag = tag_in(info.info);
+    const auto tag = by_participant_ ? member(guid.guidPrefix) : tag_in(info.info);
     if (tag.empty()) tags_.erase(guid);
     else tags_[guid] = tag;
   }
@@ -100,9 +120,15 @@ class TeamParticipant::WriterTags : public fdds::DomainParticipantListener {
     }
     return core::is_plain_name(tag) ? tag : std::string();
   }
+  std::string member(const rtps::GuidPrefix_t& participant) const {
+    const auto it = members_.find(participant);
+    return it == members_.end() ? std::string() : it->second;
+  }
   static constexpr std::size_t kKeptRemoved = 1024;
   const std::string team_;
+  const bool by_participant_;
   mutable std::mutex mutex_;
+  std::map<rtps::GuidPrefix_t, std::string> members_;   // by_participant_ only
   std::map<rtps::GUID_t, std::string> tags_;
   std::deque<rtps::GUID_t> removed_;   // oldest first
 };
@@ -169,23 +195,35 @@ TeamParticipant::TeamParticipant(const ParticipantConfig& config, const Endpoint
                         " on team " + config.team + " (lost-keys add KEYSTORE " + config.name + " makes it)");
     secure_participant(pqos, config.security_enclave);
   }
-  writer_tags_ = std::make_unique<WriterTags>(config.team);
+  // The participant owns the types (TypeSupport); refusals_ reads their counts while it lives.
+  auto checked = [&](auto* t, const Refusals*& refusals) {
+    refusals = t;
+    return fdds::TypeSupport(t);
+  };
+  fdds::TypeSupport types[] = {checked(new TrailMsgType(), refusals_[0]), checked(new TripEventType(), refusals_[1]),
+                               checked(new AgentStatusType(), refusals_[2]), checked(new TaskEventType(), refusals_[3])};
+  const std::vector<StaticTopic> topics = {
+      {"lost/trail", types[0].get_type_name(), types[0]->m_isGetKeyDefined, "lost_trail_writer", "lost_trail_reader"},
+      {"lost/trip", types[1].get_type_name(), types[1]->m_isGetKeyDefined, "lost_trip_writer", "lost_trip_reader"},
+      {"lost/status", types[2].get_type_name(), types[2]->m_isGetKeyDefined, "lost_status_writer", "lost_status_reader"},
+      {"lost/event", types[3].get_type_name(), types[3]->m_isGetKeyDefined, "lost_event_writer", "lost_event_reader"}};
+  auto& discovery = pqos.wire_protocol().builtin.discovery_config;
+  const bool static_edp = discovery.use_STATIC_EndpointDiscoveryProtocol;
+  if (static_edp) {
+    if (!config.security_enclave.empty() || discovery.discoveryProtocol != rtps::DiscoveryProtocol_t::SIMPLE)
+      throw ConfigError("participant profile '" + config.participant_profile +
+                        "': static endpoint discovery goes with neither DDS Security nor a discovery server");
+    discovery.static_edp_xml_config(static_discovery_config(config.team, topics).c_str());
+    pqos.properties().properties().emplace_back(kMemberProperty, member_tag(config.team, config.name), true);
+  }
+  writer_tags_ = std::make_unique<WriterTags>(config.team, static_edp);
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(config.domain), pqos, writer_tags_.get(),
                                              fdds::StatusMask::none());   // discovery only: the readers' data stays theirs
   if (participant_ == nullptr) fail("cannot create a participant on domain " + std::to_string(config.domain));
 
   try {
-    auto register_type = [&](auto* t, const Refusals*& refusals) {
-      refusals = t;
-      fdds::TypeSupport type(t);
+    for (auto& type : types)
       if (type.register_type(participant_) != ReturnCode::RETCODE_OK) fail("cannot register type " + type.get_type_name());
-      return type.get_type_name();
-    };
-    // The participant owns the types (TypeSupport); refusals_ reads their counts while it lives.
-    const auto trail_type = register_type(new TrailMsgType(), refusals_[0]);
-    const auto trip_type = register_type(new TripEventType(), refusals_[1]);
-    const auto status_type = register_type(new AgentStatusType(), refusals_[2]);
-    const auto event_type = register_type(new TaskEventType(), refusals_[3]);
 
     // Write as TEAM/TAG, read all of TEAM/*: see the header.
     fdds::PublisherQos pub_qos = fdds::PUBLISHER_QOS_DEFAULT;
@@ -199,29 +237,36 @@ TeamParticipant::TeamParticipant(const ParticipantConfig& config, const Endpoint
 
     // Each channel is in its slot before its entities are made: a failure
     // half-way leaves it to the destructor, like the rest.
-    auto make = [&](Channel*& slot, const char* name, const std::string& type, bool want_writer, bool want_reader,
-                    const char* writer_profile, const char* reader_profile) {
+    // With static discovery each endpoint carries its user id in the team's description.
+    auto make = [&](Channel*& slot, std::size_t k, bool want_writer, bool want_reader) {
+      const StaticTopic& t = topics[k];
       slot = new Channel();
       Channel* c = slot;
-      c->topic = participant_->create_topic(name, type, fdds::TOPIC_QOS_DEFAULT);
-      if (c->topic == nullptr) fail(std::string("cannot create topic ") + name);
+      c->topic = participant_->create_topic(t.name, t.type, fdds::TOPIC_QOS_DEFAULT);
+      if (c->topic == nullptr) fail("cannot create topic " + t.name);
       if (want_writer) {
-        c->writer = publisher_->create_datawriter_with_profile(c->topic, writer_profile);
-        if (c->writer == nullptr) fail(std::string("cannot create a writer on ") + name + " with profile " + writer_profile);
+        fdds::DataWriterQos qos;
+        if (publisher_->get_datawriter_qos_from_profile(t.writer_profile, qos) == ReturnCode::RETCODE_OK) {
+          if (static_edp) qos.endpoint().user_defined_id = static_cast<std::int16_t>(static_writer_id(k));
+          c->writer = publisher_->create_datawriter(c->topic, qos);
+        }
+        if (c->writer == nullptr) fail("cannot create a writer on " + t.name + " with profile " + t.writer_profile);
       }
       if (want_reader) {
-        c->reader = subscriber_->create_datareader_with_profile(c->topic, reader_profile);
-        if (c->reader == nullptr) fail(std::string("cannot create a reader on ") + name + " with profile " + reader_profile);
+        fdds::DataReaderQos qos;
+        if (subscriber_->get_datareader_qos_from_profile(t.reader_profile, qos) == ReturnCode::RETCODE_OK) {
+          if (static_edp) qos.endpoint().user_defined_id = static_cast<std::int16_t>(static_reader_id(k));
+          c->reader = subscriber_->create_datareader(c->topic, qos);
+        }
+        if (c->reader == nullptr) fail("cannot create a reader on " + t.name + " with profile " + t.reader_profile);
         c->reader->get_statuscondition().set_enabled_statuses(fdds::StatusMask::data_available());
         waitset_->attach_condition(c->reader->get_statuscondition());
       }
     };
-    make(trail_, "lost/trail", trail_type, endpoints.trail_writer, endpoints.trail_reader, "lost_trail_writer", "lost_trail_reader");
-    make(trip_, "lost/trip", trip_type, endpoints.trip_writer, endpoints.trip_reader, "lost_trip_writer", "lost_trip_reader");
-    make(status_, "lost/status", status_type, endpoints.status_writer, endpoints.status_reader, "lost_status_writer",
-         "lost_status_reader");
-    make(event_, "lost/event", event_type, endpoints.event_writer, endpoints.event_reader, "lost_event_writer",
-         "lost_event_reader");
+    make(trail_, 0, endpoints.trail_writer, endpoints.trail_reader);
+    make(trip_, 1, endpoints.trip_writer, endpoints.trip_reader);
+    make(status_, 2, endpoints.status_writer, endpoints.status_reader);
+    make(event_, 3, endpoints.event_writer, endpoints.event_reader);
   } catch (...) {
     release();
     throw;

@@ -96,6 +96,36 @@
       </rtps>
     </participant>
 
+    <!-- lost_participant_local_multicast with static endpoint discovery
+         (<EDP>STATIC</EDP>), for the largest teams on one host. Every member
+         has the same few endpoints, so TeamParticipant describes them once
+         (dds/static_discovery.hpp) and a trail writer and reader match as
+         soon as participant discovery has found the other: no reliable
+         endpoint exchange per pair, whose heartbeats and acknacks kept 100
+         agents from hearing each other for half a minute. Every participant
+         of the team's domain must use it (lost-monitor and lost-ctl too),
+         one team per domain, and neither DDS Security nor a discovery
+         server goes with it. Loopback only: across network namespaces Fast
+         DDS 2.9 crashed with it (a data race in EDPStatic when a
+         participant's announcements came on two receive threads; with them
+         all by multicast, its statistics module's assertion at exit). -->
+    <participant profile_name="lost_participant_local_static">
+      <rtps>
+        <name>lost</name>
+        <builtin>
+          <discovery_config>
+            <EDP>STATIC</EDP>
+          </discovery_config>
+          <avoid_builtin_multicast>false</avoid_builtin_multicast>
+          <use_WriterLivelinessProtocol>false</use_WriterLivelinessProtocol>
+        </builtin>
+        <userTransports>
+          <transport_id>lost_udp_local</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+      </rtps>
+    </participant>
+
     <!-- Shared memory and loopback UDP, for processes on one host that want
          shared memory; see above for what a killed process leaves behind.
          Never across network namespaces: shared memory crosses them on one

@@ -7,7 +7,7 @@ using lost::dds::check_profiles;
 
 TEST(Profiles, TheProjectsFileHasEveryProfileTheToolsUse) {
   for (const char* p : {"lost_participant", "lost_participant_local", "lost_participant_local_multicast",
-                        "lost_participant_shm", "lost_participant_client", "lost_participant_local_client",
+                        "lost_participant_local_static", "lost_participant_shm", "lost_participant_client", "lost_participant_local_client",
                         "ros2_participant", "ros2_participant_local"})
     EXPECT_FALSE(check_profiles(LOST_DDS_PROFILES, p)) << p;
 }

@@ -7,7 +7,10 @@
 // its authenticated identity; take() tells the caller whether a trail, trip
 // or status came from the robot it names, and the caller rejects it if not.
 // Tags, not names, because a grant and a certificate cross the wire in the
-// clear during the security handshake: no robot's name is readable there. Every entity is created and checked in the
+// clear during the security handshake: no robot's name is readable there.
+// A profile with static endpoint discovery gets the team's endpoints
+// described instead (dds/static_discovery.hpp), and a writer's TAG is then
+// its participant's. Every entity is created and checked in the
 // constructor, which throws std::runtime_error naming what failed; the
 // destructor deletes them all. QoS come from XML profiles, by name
 // (deploy/dds/profiles.xml); the code holds none.
