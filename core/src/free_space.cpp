@@ -7,16 +7,50 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+#define LOST_FAN_AVX 1
+#endif
 
 namespace lost::core {
 
 namespace {
-constexpr std::size_t kPad = 2;   // the widest lane count
+constexpr std::size_t kPad = 4;   // the widest lane count
+
+#if defined(LOST_FAN_AVX)
+// Four directions at a time, compiled for AVX whatever the build's target
+// and called only where the CPU has it: the same operations as two lanes
+// and one, so the same distances to the bit.
+__attribute__((target("avx"))) void judge_four(const double* uc, const double* us, double* free_at, long k0, long k1,
+                                               double x, double y, double w2) {
+  const __m256d px = _mm256_set1_pd(x), py = _mm256_set1_pd(y), pw2 = _mm256_set1_pd(w2), zero = _mm256_setzero_pd();
+  for (long k = k0; k <= k1; k += 4) {
+    const __m256d c = _mm256_loadu_pd(uc + k), s = _mm256_loadu_pd(us + k), f = _mm256_loadu_pd(free_at + k);
+    const __m256d along = _mm256_add_pd(_mm256_mul_pd(px, c), _mm256_mul_pd(py, s));
+    const __m256d lat = _mm256_sub_pd(_mm256_mul_pd(px, s), _mm256_mul_pd(py, c));
+    const __m256d lat2 = _mm256_mul_pd(lat, lat);
+    const __m256d half_chord = _mm256_sqrt_pd(_mm256_max_pd(_mm256_sub_pd(pw2, lat2), zero));
+    const __m256d gap = _mm256_max_pd(_mm256_sub_pd(along, half_chord), zero);
+    const __m256d inside = _mm256_and_pd(_mm256_cmp_pd(along, zero, _CMP_GT_OQ), _mm256_cmp_pd(lat2, pw2, _CMP_LT_OQ));
+    const __m256d this_point = _mm256_or_pd(_mm256_and_pd(inside, gap), _mm256_andnot_pd(inside, f));
+    _mm256_storeu_pd(free_at + k, _mm256_min_pd(this_point, f));
+  }
+}
+#endif
+
+bool cpu_has_avx() {
+#if defined(LOST_FAN_AVX)
+  return __builtin_cpu_supports("avx");
+#else
+  return false;
+#endif
+}
 }  // namespace
 
 CorridorFan::CorridorFan(std::span<const double> bearings, double step)
     : first_(bearings.empty() ? 0.0 : bearings.front()), step_(step), count_(bearings.size()),
-      cos_(bearings.size() + kPad, 0.0), sin_(bearings.size() + kPad, 0.0), free_(bearings.size() + kPad) {
+      cos_(bearings.size() + kPad, 0.0), sin_(bearings.size() + kPad, 0.0), free_(bearings.size() + kPad),
+      avx_(cpu_has_avx()) {
   for (std::size_t k = 0; k < count_; ++k) {
     cos_[k] = std::cos(bearings[k]);
     sin_[k] = std::sin(bearings[k]);
@@ -48,8 +82,14 @@ void CorridorFan::free_distances(const FanPoints& points, double w, double exact
     const double to = points.steps[j] + reach;
     const long k0 = from <= 0.0 ? 0L : static_cast<long>(from) + (static_cast<double>(static_cast<long>(from)) < from);
     const long k1 = std::min(last, static_cast<long>(to));
+#if defined(LOST_FAN_AVX)
+    if (lanes == Lanes::four && avx_) {
+      judge_four(uc, us, free_at, k0, k1, x, y, w2);   // one past k1 up to three: as with two lanes
+      continue;
+    }
+#endif
 #if defined(__SSE2__)
-    if (lanes == Lanes::two) {
+    if (lanes != Lanes::one) {
       // Two directions at a time; one past k1 is judged as exactly (the point
       // misses its corridor, or it is padding with no direction at all).
       const __m128d px = _mm_set1_pd(x), py = _mm_set1_pd(y), pw2 = _mm_set1_pd(w2), zero = _mm_setzero_pd();

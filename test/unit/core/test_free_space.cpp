@@ -56,9 +56,9 @@ TEST(CorridorFan, PointsBehindOrFarLeaveTheCorridorsFree) {
     for (double d : free) EXPECT_DOUBLE_EQ(d, 8.0);
 }
 
-// Two at a time and one at a time give the same distances to the bit, on
-// scans of every kind: near clutter, far walls, points on the fan's edges.
-TEST(CorridorFan, TwoLanesGiveTheSameDistancesAsOne) {
+// Four and two at a time and one at a time give the same distances to the
+// bit, on scans of every kind: near clutter, far walls, points on the fan's edges.
+TEST(CorridorFan, FourAndTwoLanesGiveTheSameDistancesAsOne) {
   Fan f;
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> range(0.05, 4.0), bearing(-deg_to_rad(90.0), deg_to_rad(90.0));
@@ -69,7 +69,12 @@ TEST(CorridorFan, TwoLanesGiveTheSameDistancesAsOne) {
     const double w = 0.2 + 0.05 * (scan % 6);
     const auto one = f.free(p, CorridorFan::Lanes::one, w);
     const auto two = f.free(p, CorridorFan::Lanes::two, w);
+    const auto four = f.free(p, CorridorFan::Lanes::four, w);
     ASSERT_EQ(one.size(), two.size());
-    for (std::size_t k = 0; k < one.size(); ++k) ASSERT_EQ(one[k], two[k]) << "scan " << scan << ", direction " << k;
+    ASSERT_EQ(one.size(), four.size());
+    for (std::size_t k = 0; k < one.size(); ++k) {
+      ASSERT_EQ(one[k], two[k]) << "scan " << scan << ", direction " << k;
+      ASSERT_EQ(one[k], four[k]) << "scan " << scan << ", direction " << k << " (four lanes)";
+    }
   }
 }

@@ -15,9 +15,10 @@
 // (at least its cube over 3) dwarfs any rounding of the span. A point beyond
 // exact_within + w leaves every corridor free at least that far, so it is
 // skipped: a free distance is exact below exact_within, and beyond it says
-// only so. Where the machine has SSE2, two directions are judged side by
-// side; the one-at-a-time way gives the same distances to the bit (the same
-// operations in the same order) and is what other machines run.
+// only so. Where the CPU has AVX, four directions are judged side by side,
+// and two where the build has SSE2; the one-at-a-time way gives the same
+// distances to the bit (the same operations in the same order) and is what
+// other machines run.
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -42,7 +43,8 @@ struct FanPoints {
 
 class CorridorFan {
  public:
-  enum class Lanes { one, two };   // two: SSE2 where there is one, else one
+  // four: AVX where the CPU has it, else as two; two: SSE2 where the build has it, else one.
+  enum class Lanes { one, two, four };
 
   // The fan's directions (rad, robot frame), rising about `step` apart.
   CorridorFan(std::span<const double> bearings, double step);
@@ -52,7 +54,7 @@ class CorridorFan {
   // free[k] (one per direction): the free distance along direction k,
   // at most `cap`, for a corridor of half-width `w`.
   void free_distances(const FanPoints& points, double w, double exact_within, double cap, std::span<double> free,
-                      Lanes lanes = Lanes::two);
+                      Lanes lanes = Lanes::four);
 
  private:
   double first_, step_;
@@ -61,6 +63,7 @@ class CorridorFan {
   // time, and a zero direction puts no point ahead of the robot.
   std::vector<double> cos_, sin_;
   std::vector<double> free_;   // free distances as found, run on past the last direction
+  bool avx_;                   // the CPU runs four lanes
 };
 
 }  // namespace lost::core
