@@ -19,20 +19,21 @@ struct EndpointQos {
   bool transient_local = false;
 };
 
-EndpointQos writer_qos(const std::string& profile) {
-  fastrtps::PublisherAttributes a;
-  if (xml::XMLProfileManager::fillPublisherAttributes(profile, a, false) != xml::XMLP_ret::XML_OK)
-    throw ConfigError("static discovery: no data writer profile '" + profile + "' is loaded");
+// The reliability and durability of a loaded data writer or reader profile.
+template <class Attributes>
+EndpointQos qos_of(const std::string& profile, const char* kind,
+                   xml::XMLP_ret (*fill)(const std::string&, Attributes&, bool)) {
+  Attributes a;
+  if (fill(profile, a, false) != xml::XMLP_ret::XML_OK)
+    throw ConfigError(std::string("static discovery: no data ") + kind + " profile '" + profile + "' is loaded");
   return {a.qos.m_reliability.kind == fastrtps::RELIABLE_RELIABILITY_QOS,
           a.qos.m_durability.kind == fastrtps::TRANSIENT_LOCAL_DURABILITY_QOS};
 }
-
+EndpointQos writer_qos(const std::string& profile) {
+  return qos_of<fastrtps::PublisherAttributes>(profile, "writer", &xml::XMLProfileManager::fillPublisherAttributes);
+}
 EndpointQos reader_qos(const std::string& profile) {
-  fastrtps::SubscriberAttributes a;
-  if (xml::XMLProfileManager::fillSubscriberAttributes(profile, a, false) != xml::XMLP_ret::XML_OK)
-    throw ConfigError("static discovery: no data reader profile '" + profile + "' is loaded");
-  return {a.qos.m_reliability.kind == fastrtps::RELIABLE_RELIABILITY_QOS,
-          a.qos.m_durability.kind == fastrtps::TRANSIENT_LOCAL_DURABILITY_QOS};
+  return qos_of<fastrtps::SubscriberAttributes>(profile, "reader", &xml::XMLProfileManager::fillSubscriberAttributes);
 }
 
 void endpoint(std::ostringstream& out, const char* kind, std::uint16_t id, const StaticTopic& topic, const EndpointQos& qos,
