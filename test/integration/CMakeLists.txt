@@ -1,8 +1,18 @@
-# DDS inside one process. Each test uses its own DDS domain id (60 to 69 and 97 here; 71 and up are system tests).
+# DDS inside one process. Each test uses its own DDS domain id (60 to 69, 97 and 98 here; 71 and up are system tests).
 add_executable(test_dds test_team_participant.cpp test_interfaces.cpp)
 target_link_libraries(test_dds PRIVATE lost::dds GTest::gtest GTest::gtest_main lost::warnings)
 target_compile_definitions(test_dds PRIVATE LOST_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml")
 gtest_discover_tests(test_dds PROPERTIES LABELS integration TIMEOUT 120 DISCOVERY_TIMEOUT 60)
+
+# Static endpoint discovery between processes (one participant each, as lost-agent runs): domain 98.
+add_executable(static_peer static_peer.cpp)
+target_link_libraries(static_peer PRIVATE lost::dds lost::warnings)
+add_executable(test_static_discovery test_static_discovery.cpp)
+target_link_libraries(test_static_discovery PRIVATE lost::dds GTest::gtest GTest::gtest_main lost::warnings)
+target_compile_definitions(test_static_discovery PRIVATE LOST_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml"
+                                                         LOST_STATIC_PEER="$<TARGET_FILE:static_peer>")
+add_dependencies(test_static_discovery static_peer)
+gtest_discover_tests(test_static_discovery PROPERTIES LABELS integration TIMEOUT 120 DISCOVERY_TIMEOUT 60)
 
 add_executable(test_agent_node test_agent_node.cpp)
 target_link_libraries(test_agent_node PRIVATE lost::agent_node GTest::gtest GTest::gtest_main lost::warnings)

@@ -8,7 +8,6 @@
 #include <thread>
 
 #include "lost/dds/convert.hpp"
-#include "lost/dds/profiles.hpp"
 #include "lost/dds/team_participant.hpp"
 #include "lost/core/agent.hpp"
 
@@ -79,8 +78,7 @@ TEST_P(TrailRoundTrip, ThroughLostTrail) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EachParticipantProfile, TrailRoundTrip,
-                         ::testing::Values(std::pair{"lost_participant_local", 61}, std::pair{"lost_participant_shm", 62},
-                                           std::pair{"lost_participant_local_static", 98}),
+                         ::testing::Values(std::pair{"lost_participant_local", 61}, std::pair{"lost_participant_shm", 62}),
                          [](const auto& param_info) { return std::string(param_info.param.first); });
 
 TEST(HostileTrails, AreRejectedCountedAndLeaveTheTrailAsItWas) {
@@ -193,46 +191,6 @@ TEST(HostileTrails, AMembersTrailOutlivesForgeriesOfItsNameBeforeTheTake) {
   while (ant.take(m, &by_its_robot)) ++(by_its_robot ? own : forged);
   EXPECT_EQ(own, 1) << "bug's own trail was replaced by forgeries of its name";
   EXPECT_GE(forged, 1);
-}
-
-// Static discovery describes every remote writer as TEAM/*, so what a writer
-// publishes as is its participant's announced member tag. A writer of
-// another team that names the same robot is matched (no partition keeps
-// teams apart) but is never taken as that robot's.
-TEST(StaticDiscovery, AWriterPublishesAsItsParticipantsMemberAndNoOther) {
-  constexpr int kDomain = 99;
-  const auto config = [](const char* team, const char* name) {
-    return dds::ParticipantConfig{kDomain, team, LOST_DDS_PROFILES, "lost_participant_local_static", name, {}, {}};
-  };
-  dds::TeamParticipant bug(config("it-team", "bug"), trail_writer());
-  dds::TeamParticipant impostor(config("other-team", "bug"), trail_writer());
-  dds::TeamParticipant ant(config("it-team", "ant"), trail_reader());
-  const auto until = std::chrono::steady_clock::now() + 10s;
-  const auto matched = [&] { return ant.matched_trail_writers() == 2 && bug.matched_trail_readers() == 1; };
-  while (!matched() && std::chrono::steady_clock::now() < until) std::this_thread::sleep_for(20ms);
-  ASSERT_TRUE(matched()) << "no static discovery on domain " << kDomain;
-
-  int own = 0, forged = 0;
-  msg::TrailMsg m;
-  bool by_its_robot = false;
-  for (int i = 0; i < 50 && (own == 0 || forged == 0); ++i) {   // best effort: send until both have arrived
-    ASSERT_TRUE(bug.write(dds::to_msg(paper_trail("bug"))));
-    ASSERT_TRUE(impostor.write(dds::to_msg(paper_trail("bug"))));
-    ant.wait(100ms);
-    while (ant.take(m, &by_its_robot)) ++(by_its_robot ? own : forged);
-  }
-  EXPECT_GE(own, 1) << "bug's trail was not known as bug's";
-  EXPECT_GE(forged, 1) << "no trail of the other team arrived, so the check was not exercised";
-}
-
-TEST(StaticDiscovery, RefusesSecurityAndADiscoveryServer) {
-  dds::ParticipantConfig c{99, "it-team", LOST_DDS_PROFILES, "lost_participant_local_static", "ant", "127.0.0.1:11811", {}};
-  try {
-    dds::TeamParticipant p(c, trail_reader());
-    FAIL() << "static discovery with a discovery server was accepted";
-  } catch (const dds::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("static endpoint discovery"), std::string::npos) << e.what();
-  }
 }
 
 TEST(TripHistory, ALateReaderGetsEveryTripBack) {
