@@ -34,17 +34,20 @@ trap cleanup EXIT
 team=$!
 pids+=($team)
 wait_for 20 "[ -f '$work/team/run.yaml' ]"
-# start_monitor: the web console's monitor; sets url from its log.
+# start_monitor N: starts the web console's Nth monitor and sets url to its address.
 start_monitor() {
   "$bin/lost-monitor" --run "$work/team" --out "$work/mon" --scenario "$src/deploy/scenarios/office.yaml" \
                       --http 127.0.0.1:0 >> "$work/monitor.log" 2>&1 &
   monitor=$!
   pids+=($monitor)
+  # The Nth monitor's address, from one read of the log: a second read (to
+  # count the lines) could see a line the first did not, and pair the count
+  # of N with the address of monitor N-1.
   url=""
   for _ in $(seq 1 100); do
-    url=$(sed -n 's/.*web console at \(http:[^ ]*\)$/\1/p' "$work/monitor.log" | tail -1)
-    [ -n "$url" ] && [ "$(grep -c 'web console at' "$work/monitor.log")" -ge "$1" ] && break
-    url=""; sleep 0.1
+    url=$(sed -n 's/.*web console at \(http:[^ ]*\)$/\1/p' "$work/monitor.log" | sed -n "${1}p")
+    [ -n "$url" ] && break
+    sleep 0.1
   done
 }
 start_monitor 1
