@@ -13,6 +13,7 @@ add_library(lost_sim_world STATIC
   sim/src/shortest_path.cpp
   sim/src/sim_driver.cpp
   sim/src/solo_sim_driver.cpp
+  sim/src/wall_edges.cpp
   sim/src/world.cpp)
 add_library(lost::sim_world ALIAS lost_sim_world)
 target_include_directories(lost_sim_world PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/sim/include>)

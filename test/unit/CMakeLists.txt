@@ -22,6 +22,7 @@ target_link_libraries(test_report PRIVATE lost::report)
 
 lost_unit_test(test_sim
   sim/test_map.cpp
+  sim/test_wall_edges.cpp
   sim/test_world.cpp
   sim/test_scenario.cpp
   sim/test_controller_worlds.cpp

@@ -1,20 +1,15 @@
 #include "lost/sim/world.hpp"
 
-#include "lost/sim/rough_angles.hpp"
-
 #include <algorithm>
 #include <cmath>
 
 namespace lost::sim {
 
-namespace {
-constexpr double kSpanSlack = 1e-4;   // rad: above twice rough_atan2's error
-}  // namespace
-
 using core::Vec2;
 
 World::World(OccupancyMap map, std::vector<Place> places, BodyParams body, LaserParams laser, std::uint64_t seed)
-    : map_(std::move(map)), field_(map_), places_(std::move(places)), body_(body), laser_(laser), seed_(seed) {
+    : map_(std::move(map)), field_(map_), places_(std::move(places)), body_(body), laser_(laser), seed_(seed),
+      walls_(map_) {
   cos_.resize(laser_.beams);
   sin_.resize(laser_.beams);
   for (int i = 0; i < laser_.beams; ++i) {
@@ -22,7 +17,6 @@ World::World(OccupancyMap map, std::vector<Place> places, BodyParams body, Laser
     cos_[i] = std::cos(a);
     sin_[i] = std::sin(a);
   }
-  build_edges();
   grid_w_ = std::max(1, static_cast<int>(std::ceil(map_.size_x() / grid_cell_)));
   grid_h_ = std::max(1, static_cast<int>(std::ceil(map_.size_y() / grid_cell_)));
   grid_.resize(static_cast<std::size_t>(grid_w_) * grid_h_);
@@ -191,95 +185,6 @@ double World::trace(const Vec2& origin, const Vec2& dir, double max_range) const
   return max_range;
 }
 
-void World::build_edges() {
-  const int w = map_.width(), h = map_.height();
-  const double res = map_.resolution();
-  const Vec2 o = map_.origin();
-  // Horizontal edges lie between rows r-1 and r; vertical ones between columns c-1 and c.
-  for (int r = 0; r <= h; ++r) {
-    for (int c = 0; c < w;) {
-      const bool below = map_.occupied(c, r - 1), above = map_.occupied(c, r);
-      if (below == above) { ++c; continue; }
-      const int start = c;
-      while (c < w && map_.occupied(c, r - 1) == below && map_.occupied(c, r) == above) ++c;
-      edges_.push_back(Edge{o.y() + r * res, o.x() + start * res, o.x() + c * res, true, below});
-    }
-  }
-  for (int c = 0; c <= w; ++c) {
-    for (int r = 0; r < h;) {
-      const bool left = map_.occupied(c - 1, r), right = map_.occupied(c, r);
-      if (left == right) { ++r; continue; }
-      const int start = r;
-      while (r < h && map_.occupied(c - 1, r) == left && map_.occupied(c, r) == right) ++r;
-      edges_.push_back(Edge{o.x() + c * res, o.y() + start * res, o.y() + r * res, false, left});
-    }
-  }
-  edge_w_ = std::max(1, static_cast<int>(std::ceil(map_.size_x() / edge_bucket_)) + 1);
-  edge_h_ = std::max(1, static_cast<int>(std::ceil(map_.size_y() / edge_bucket_)) + 1);
-  edge_buckets_.resize(static_cast<std::size_t>(edge_w_) * edge_h_);
-  auto bucket = [&](double v, double origin, int n) {
-    return std::clamp(static_cast<int>(std::floor((v - origin) / edge_bucket_)), 0, n - 1);
-  };
-  for (std::uint32_t i = 0; i < edges_.size(); ++i) {
-    Edge& e = edges_[i];
-    const double x0 = e.horizontal ? e.from : e.fixed, x1 = e.horizontal ? e.to : e.fixed;
-    const double y0 = e.horizontal ? e.fixed : e.from, y1 = e.horizontal ? e.fixed : e.to;
-    e.first_bx = bucket(x0, o.x(), edge_w_);
-    e.first_by = bucket(y0, o.y(), edge_h_);
-    for (int by = e.first_by; by <= bucket(y1, o.y(), edge_h_); ++by)
-      for (int bx = e.first_bx; bx <= bucket(x1, o.x(), edge_w_); ++bx)
-        edge_buckets_[static_cast<std::size_t>(by) * edge_w_ + bx].push_back(i);
-  }
-}
-
-void World::cast_edges(const Vec2& origin, double heading, double range_max, double angle_min, double increment,
-                       int beams, const Vec2* dirs, float* ranges) const {
-  const Vec2 o = map_.origin();
-  const int bx0 = std::clamp(static_cast<int>(std::floor((origin.x() - range_max - o.x()) / edge_bucket_)), 0, edge_w_ - 1);
-  const int bx1 = std::clamp(static_cast<int>(std::floor((origin.x() + range_max - o.x()) / edge_bucket_)), 0, edge_w_ - 1);
-  const int by0 = std::clamp(static_cast<int>(std::floor((origin.y() - range_max - o.y()) / edge_bucket_)), 0, edge_h_ - 1);
-  const int by1 = std::clamp(static_cast<int>(std::floor((origin.y() + range_max - o.y()) / edge_bucket_)), 0, edge_h_ - 1);
-  const double fov_lo = angle_min - 1e-9, fov_hi = angle_min + (beams - 1) * increment + 1e-9;
-  const double facing = core::wrap_angle(heading);
-  for (int by = by0; by <= by1; ++by) {
-    for (int bx = bx0; bx <= bx1; ++bx) {
-      for (const std::uint32_t id : edge_buckets_[static_cast<std::size_t>(by) * edge_w_ + bx]) {
-        const Edge& e = edges_[id];
-        // An edge in several buckets is cast once: in the first of them that the scan's reach covers.
-        if (bx != std::max(e.first_bx, bx0) || by != std::max(e.first_by, by0)) continue;
-        // Seen only from its free side, and only if within range.
-        const double across = e.fixed - (e.horizontal ? origin.y() : origin.x());
-        if ((across < 0.0) != e.faces_positive || across == 0.0 || std::abs(across) > range_max) continue;
-        const double along = e.horizontal ? origin.x() : origin.y();
-        const double near = std::clamp(along, e.from, e.to) - along;
-        if (near * near + across * across > range_max * range_max) continue;
-        // The beams the edge subtends.
-        auto bearing = [&](double s) {
-          return e.horizontal ? rough_atan2(across, s - along) : rough_atan2(s - along, across);
-        };
-        // Wrap the interval's centre, not an end, so an interval straddling
-        // +-180 degrees keeps the part inside the field of view.
-        const double b0 = bearing(e.from);
-        const double spread = rough_wrap(bearing(e.to) - b0);
-        const double half = 0.5 * std::abs(spread) + kSpanSlack;
-        const double centre = rough_wrap(b0 + 0.5 * spread - facing);
-        const double a0 = centre - half, a1 = centre + half;
-        if (a1 < fov_lo || a0 > fov_hi) continue;
-        const int i0 = std::max(0, static_cast<int>(std::ceil((std::max(a0, fov_lo) - angle_min) / increment - 1e-9)));
-        const int i1 = std::min(beams - 1, static_cast<int>(std::floor((std::min(a1, fov_hi) - angle_min) / increment + 1e-9)));
-        for (int i = i0; i <= i1; ++i) {
-          const double d_across = e.horizontal ? dirs[i].y() : dirs[i].x();
-          if (d_across * across <= 0.0) continue;
-          const double t = across / d_across;
-          if (t >= ranges[i]) continue;
-          const double hit = along + t * (e.horizontal ? dirs[i].x() : dirs[i].y());
-          if (hit >= e.from - 1e-9 && hit <= e.to + 1e-9) ranges[i] = static_cast<float>(t);
-        }
-      }
-    }
-  }
-}
-
 double World::cast_ray(const Vec2& origin, double angle, double max_range) const {
   return trace(origin, Vec2{std::cos(angle), std::sin(angle)}, max_range);
 }
@@ -294,7 +199,7 @@ void World::scan(BodyId id, std::vector<float>& ranges) {
   dirs.resize(laser_.beams);
   for (int i = 0; i < laser_.beams; ++i) dirs[i] = Vec2{c * cos_[i] - s * sin_[i], s * cos_[i] + c * sin_[i]};
   std::fill(ranges.begin(), ranges.end(), static_cast<float>(laser_.range_max));
-  cast_edges(origin, b.pose.theta, laser_.range_max, laser_angle_min(), inc, laser_.beams, dirs.data(), ranges.data());
+  walls_.cast(origin, b.pose.theta, laser_.range_max, laser_angle_min(), inc, laser_.beams, dirs.data(), ranges.data());
   // Other bodies: each shadows the beams its disc subtends.
   for_bodies_near(origin, laser_.range_max + body_.radius, [&](BodyId other) {
     if (other == id) return;

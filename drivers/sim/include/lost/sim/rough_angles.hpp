@@ -1,5 +1,5 @@
 #pragma once
-// Cheap angles for choosing candidates, never for answers: World::cast_edges
+// Cheap angles for choosing candidates, never for answers: WallEdges::cast
 // picks the beams an edge may cover with these, widened by more than their
 // error, and then tests each picked beam exactly. libm's atan2 and remainder
 // were over half of a scan's time on a noisy SLAM map.

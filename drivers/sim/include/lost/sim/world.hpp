@@ -15,6 +15,7 @@
 #include "lost/core/odometry.hpp"
 #include "lost/sim/distance_field.hpp"
 #include "lost/sim/map.hpp"
+#include "lost/sim/wall_edges.hpp"
 
 namespace lost::sim {
 
@@ -97,7 +98,6 @@ class World {
   // (no bodies), by sphere tracing on the distance field: the reference that
   // the scan's wall-edge casting is tested and benchmarked against.
   double cast_ray(const core::Vec2& origin, double angle, double max_range) const;
-  std::size_t wall_edge_count() const { return edges_.size(); }
   // True when a disc of the body radius at p touches no wall.
   bool free_of_walls(const core::Vec2& p) const { return field_.clearance(p) >= body_.radius; }
 
@@ -116,19 +116,6 @@ class World {
     std::mt19937_64 rng;
   };
   double trace(const core::Vec2& origin, const core::Vec2& dir, double max_range) const;
-  // Walls as the boundary between free and wall cells: axis-aligned edges,
-  // merged into maximal runs, each facing its free side.
-  struct Edge {
-    double fixed;        // y of a horizontal edge, x of a vertical one
-    double from, to;     // extent along the other axis
-    bool horizontal;
-    bool faces_positive; // free side toward +y (horizontal) or +x (vertical)
-    int first_bx = 0, first_by = 0;   // the first bucket it lies in
-  };
-  void build_edges();
-  // Lowers ranges[i] to the hit distance of beam i on every edge in reach.
-  void cast_edges(const core::Vec2& origin, double heading, double range_max, double angle_min, double increment,
-                  int beams, const core::Vec2* dirs, float* ranges) const;
   void move(BodyId id, double dt);
   bool blocked_by_body(BodyId id, const core::Vec2& p) const;
   void rebuild_body_grid();
@@ -145,10 +132,7 @@ class World {
   std::vector<Body> bodies_;
   std::vector<double> cos_, sin_;
 
-  std::vector<Edge> edges_;
-  double edge_bucket_ = 2.0;
-  int edge_w_ = 0, edge_h_ = 0;
-  std::vector<std::vector<std::uint32_t>> edge_buckets_;
+  WallEdges walls_;
 
   // Uniform grid of bodies, rebuilt every step: cell -> body ids.
   double grid_cell_ = 2.0;
