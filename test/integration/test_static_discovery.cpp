@@ -8,7 +8,6 @@
 
 #include <chrono>
 #include <string>
-#include <thread>
 
 #include "lost/dds/profiles.hpp"
 #include "lost/dds/team_participant.hpp"
