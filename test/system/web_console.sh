@@ -3,11 +3,13 @@
 # scale 20, a second lost-monitor attaches with --http on an ephemeral
 # loopback port, and headless Chromium (test/system/browser.py, over the
 # DevTools protocol) loads the page:
-#   - live: the page's trip counter and its map follow the team (crumbs of
-#     every robot on the map);
+#   - live: the page's trip counter and its map follow the team (trips
+#     counted, crumbs of two robots or more on the map);
 #   - after the run: the counter equals the trips in the monitor's trips.csv,
-#     and a screenshot is saved as the test's artefact;
-#   - lost-monitor report --html: the file, opened, shows the same trips;
+#     the map holds the crumbs of exactly the robots with a trip there, and a
+#     screenshot is saved as the test's artefact;
+#   - lost-monitor report --html: the file, opened, shows the same trips and
+#     robots;
 #   - kill -9 the monitor, start it again on the same folder: the reloaded
 #     page shows the same trips;
 #   - any error in the browser's console fails the test.
@@ -28,7 +30,9 @@ cleanup() {
 trap cleanup EXIT
 
 # 40 min of robot time: the map draws a robot's crumbs once its frame is
-# known (its first trip), and in 25 min one robot of four sometimes made none.
+# known (its first trip). Which robots that is comes from trips.csv: in 40 min
+# one robot of four sometimes makes none (lost-sim, office, 40 min: fly, the
+# 2 deg/min robot, in 3 seeds of 30).
 "$src/deploy/lost-team" --scenario "$src/deploy/scenarios/office.yaml" --robots 4 --time-scale 20 --duration 40min \
   --domain "$domain" --team "web-$domain" --bin-dir "$bin" --out "$work/team" --no-console > "$work/team.log" 2>&1 &
 team=$!
@@ -56,22 +60,24 @@ counter='Number(document.getElementById("trip-count").textContent)'
 robots='document.getElementById("map").dataset.robots'
 show="[$counter, $robots, document.getElementById(\"events\").dataset.marks]"
 
-# Live: within the run, trips and every robot's crumbs appear on the page.
-check "live: the page counts trips and maps crumbs of all four robots" \
-      "python3 '$here/browser.py' '$url' --seconds 120 --until '$counter >= 2 && $robots === \"ant,bug,fly,tanis\"' --show '$show'"
+# Live: within the run, trips and robots' crumbs appear on the page.
+check "live: the page counts trips and maps crumbs of two robots or more" \
+      "python3 '$here/browser.py' '$url' --seconds 120 --until '$counter >= 2 && $robots.split(\",\").length >= 2' --show '$show'"
 
 wait "$team" || true
 trips=$(logged_trips "$work/mon/trips.csv")
-echo "trips.csv: $trips trips"
-check "after the run: the page's counter equals trips.csv ($trips)" \
-      "python3 '$here/browser.py' '$url' --seconds 20 --until '$counter === $trips && $trips > 0' --show '$show' --screenshot '$artefacts/web_console.png'"
+# The robots with a trip, sorted and comma-separated as the map lists them.
+placed=$(tail -n +2 "$work/mon/trips.csv" | cut -d, -f1 | sort -u | paste -sd, -)
+echo "trips.csv: $trips trips, by $placed"
+check "after the run: the page's counter equals trips.csv ($trips), its map the robots with a trip ($placed)" \
+      "python3 '$here/browser.py' '$url' --seconds 20 --until '$counter === $trips && $trips > 0 && $robots === \"$placed\"' --show '$show' --screenshot '$artefacts/web_console.png'"
 check "the screenshot is a PNG" "[ \"\$(head -c 4 '$artefacts/web_console.png' | od -An -c | tr -d ' ')\" = '211PNG' ]"
 
 # The HTML report of the same logs: one file, replayed at its last frame.
 "$bin/lost-monitor" report "$work/mon" --scenario "$src/deploy/scenarios/office.yaml" --out "$work/figures" \
                     --html "$work/report.html" > "$work/report.txt" 2>&1
-check "the HTML report shows all $trips trips and the crumbs of every robot" \
-      "python3 '$here/browser.py' 'file://$work/report.html' --seconds 20 --until '$counter === $trips && $robots === \"ant,bug,fly,tanis\"' --show '$show' --screenshot '$artefacts/web_report.png'"
+check "the HTML report shows all $trips trips and the crumbs of $placed" \
+      "python3 '$here/browser.py' 'file://$work/report.html' --seconds 20 --until '$counter === $trips && $robots === \"$placed\"' --show '$show' --screenshot '$artefacts/web_report.png'"
 kill -KILL "$monitor"
 wait "$monitor" 2>/dev/null || true
 start_monitor 2

@@ -15,6 +15,18 @@ constexpr double kPi = std::numbers::pi;
 // of fewer edges is cast without it. 4, 8 and 12 were alike on the office and
 // the three SLAM maps; testing every bucket cost the office 10%.
 constexpr std::uint32_t kOcclusionTestFrom = 8;
+
+// The beams whose bearings (relative to the laser's facing) lie in [a0, a1]:
+// indices first..last, empty when first > last.
+struct BeamSpan {
+  int first = 0, last = -1;
+};
+BeamSpan beams_between(double a0, double a1, double angle_min, double increment, int beams) {
+  const double fov_lo = angle_min - 1e-9, fov_hi = angle_min + (beams - 1) * increment + 1e-9;
+  if (a1 < fov_lo || a0 > fov_hi) return {};
+  return {std::max(0, static_cast<int>(std::ceil((std::max(a0, fov_lo) - angle_min) / increment - 1e-9))),
+          std::min(beams - 1, static_cast<int>(std::floor((std::min(a1, fov_hi) - angle_min) / increment + 1e-9)))};
+}
 }  // namespace
 
 using core::Vec2;
@@ -176,12 +188,9 @@ double WallEdges::longest_range_into(const Box& box, double dist, const Vec2& or
   const double centre = rough_wrap(cb - facing);
   const double a0 = centre + lo - kSpanSlack, a1 = centre + hi + kSpanSlack;
   if (a0 < -kPi || a1 > kPi) return kAny;   // across the back: an edge's own interval may wrap the other way
-  const double fov_lo = angle_min - 1e-9, fov_hi = angle_min + (beams - 1) * increment + 1e-9;
-  if (a1 < fov_lo || a0 > fov_hi) return -kAny;
-  const int i0 = std::max(0, static_cast<int>(std::ceil((std::max(a0, fov_lo) - angle_min) / increment - 1e-9)));
-  const int i1 = std::min(beams - 1, static_cast<int>(std::floor((std::min(a1, fov_hi) - angle_min) / increment + 1e-9)));
-  float longest = -INFINITY;
-  for (int i = i0; i <= i1; ++i) longest = std::max(longest, ranges[i]);
+  const BeamSpan span = beams_between(a0, a1, angle_min, increment, beams);
+  float longest = -INFINITY;   // no beam reaches the box: -infinity, so it is skipped
+  for (int i = span.first; i <= span.last; ++i) longest = std::max(longest, ranges[i]);
   return longest;
 }
 
@@ -204,11 +213,8 @@ void WallEdges::cast_edge(const Edge& e, const Vec2& origin, double facing, doub
   const double half = 0.5 * std::abs(spread) + kSpanSlack;
   const double centre = rough_wrap(b0 + 0.5 * spread - facing);
   const double a0 = centre - half, a1 = centre + half;
-  const double fov_lo = angle_min - 1e-9, fov_hi = angle_min + (beams - 1) * increment + 1e-9;
-  if (a1 < fov_lo || a0 > fov_hi) return;
-  const int i0 = std::max(0, static_cast<int>(std::ceil((std::max(a0, fov_lo) - angle_min) / increment - 1e-9)));
-  const int i1 = std::min(beams - 1, static_cast<int>(std::floor((std::min(a1, fov_hi) - angle_min) / increment + 1e-9)));
-  for (int i = i0; i <= i1; ++i) {
+  const BeamSpan span = beams_between(a0, a1, angle_min, increment, beams);
+  for (int i = span.first; i <= span.last; ++i) {
     const double d_across = e.horizontal ? dirs[i].y() : dirs[i].x();
     if (d_across * across <= 0.0) continue;
     const double t = across / d_across;
