@@ -73,9 +73,8 @@ void Trail::add_crumb(Crumb c) {
   const float t_received = std::max(static_cast<float>(c.t_received), last_received_);
   last_received_ = t_received;
   const CellKey key = key_of(c.event, c.location);
-  auto [it, fresh] = index_.try_emplace(key, 0);
-  if (fresh) {
-    std::uint32_t id;
+  std::uint32_t id = find_cell(key);
+  if (id == FlatIndex::kNone) {
     if (free_cells_.empty()) {
       id = static_cast<std::uint32_t>(cells_.size());
       cells_.emplace_back();
@@ -83,14 +82,13 @@ void Trail::add_crumb(Crumb c) {
       id = free_cells_.back();
       free_cells_.pop_back();
     }
-    it->second = id;
+    index_.insert(CellKeyHash{}(key), id);
     if (cells_of_event_.size() <= c.event) cells_of_event_.resize(c.event + std::size_t{1});
     auto& of_event = cells_of_event_[c.event];
     cells_[id].key = key;
     cells_[id].slot = static_cast<std::uint32_t>(of_event.size());
     of_event.push_back(id);
   }
-  const std::uint32_t id = it->second;
   // Within the cell's closed square, as the sparse search in nearest_crumb() assumes.
   const Vec2 offset = c.location - corner(key);
   const auto inside = [&](double v) { return static_cast<std::uint16_t>(std::clamp(std::lround(v / step_), 0L, 65535L)); };
@@ -116,7 +114,7 @@ void Trail::pop_oldest() {
     of_event[cell.slot] = last;
     cells_[last].slot = cell.slot;
     of_event.pop_back();
-    index_.erase(cell.key);
+    index_.erase(CellKeyHash{}(cell.key), [&](std::uint32_t other) { return other == id; });
     free_cells_.push_back(id);
   }
 }
@@ -136,7 +134,7 @@ void Trail::for_cells_near(EventId e, const Vec2& at, double radius, F&& visit) 
   const auto hi = key_of(e, at + Vec2{radius, radius});
   for (std::int64_t ix = lo.ix; ix <= hi.ix; ++ix)
     for (std::int64_t iy = lo.iy; iy <= hi.iy; ++iy)
-      if (auto it = index_.find(CellKey{ix, iy, e}); it != index_.end()) visit(cells_[it->second]);
+      if (const std::uint32_t id = find_cell(CellKey{ix, iy, e}); id != FlatIndex::kNone) visit(cells_[id]);
 }
 
 template <class F>
@@ -209,7 +207,7 @@ std::optional<Vec2> Trail::nearest_crumb(EventId e, const Vec2& at) const {
       const bool edge = ix == centre.ix - ring || ix == centre.ix + ring;
       for (std::int64_t iy = centre.iy - ring; iy <= centre.iy + ring; iy += edge || ring == 0 ? 1 : 2 * ring) {
         ++lookups;
-        if (auto it = index_.find(CellKey{ix, iy, e}); it != index_.end()) consider(cells_[it->second]);
+        if (const std::uint32_t id = find_cell(CellKey{ix, iy, e}); id != FlatIndex::kNone) consider(cells_[id]);
       }
     }
   }

@@ -2,6 +2,7 @@ lost_unit_test(test_core
   core/test_transform.cpp
   core/test_trail.cpp
   core/test_seq_ring.cpp
+  core/test_flat_index.cpp
   core/test_merge.cpp
   core/test_task_cycle.cpp
   core/test_odometry.cpp

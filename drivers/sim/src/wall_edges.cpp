@@ -15,18 +15,6 @@ constexpr double kPi = std::numbers::pi;
 // of fewer edges is cast without it. 4, 8 and 12 were alike on the office and
 // the three SLAM maps; testing every bucket cost the office 10%.
 constexpr std::uint32_t kOcclusionTestFrom = 8;
-
-// The beams whose bearings (relative to the laser's facing) lie in [a0, a1]:
-// indices first..last, empty when first > last.
-struct BeamSpan {
-  int first = 0, last = -1;
-};
-BeamSpan beams_between(double a0, double a1, double angle_min, double increment, int beams) {
-  const double fov_lo = angle_min - 1e-9, fov_hi = angle_min + (beams - 1) * increment + 1e-9;
-  if (a1 < fov_lo || a0 > fov_hi) return {};
-  return {std::max(0, static_cast<int>(std::ceil((std::max(a0, fov_lo) - angle_min) / increment - 1e-9))),
-          std::min(beams - 1, static_cast<int>(std::floor((std::min(a1, fov_hi) - angle_min) / increment + 1e-9)))};
-}
 }  // namespace
 
 using core::Vec2;
@@ -105,8 +93,9 @@ double WallEdges::length_m() const {
 void WallEdges::cast(const Vec2& origin, double heading, double range_max, double angle_min, double increment,
                      int beams, const Vec2* dirs, float* ranges, Culling culling) const {
   const double facing = core::wrap_angle(heading);
+  const Fan fan(angle_min, increment, beams);
   if (culling == Culling::none) {
-    for (const Edge& e : edges_) cast_edge(e, origin, facing, range_max, angle_min, increment, beams, dirs, ranges);
+    for (const Edge& e : edges_) cast_edge(e, origin, facing, range_max, fan, dirs, ranges);
     return;
   }
   // An edge crossing several buckets is cast once, from the first of them not skipped.
@@ -145,17 +134,17 @@ void WallEdges::cast(const Vec2& origin, double heading, double range_max, doubl
     // that can reach the box, no edge of it can lower anything.
     double reach = range_max;
     if (first_[b + 1] - first_[b] >= kOcclusionTestFrom) {
-      const double longest = longest_range_into(box, dist, origin, facing, angle_min, increment, beams, ranges);
+      const double longest = longest_range_into(box, dist, origin, facing, fan, ranges);
       if (longest < dist - 1e-6) return;
       reach = std::min(range_max, longest + 1e-6);
     }
     for (std::uint32_t k = first_[b]; k < first_[b + 1]; ++k) {
       const std::uint32_t id = ids_[k];
       if (id >= shared_) {
-        cast_edge(edges_[id], origin, facing, reach, angle_min, increment, beams, dirs, ranges);
+        cast_edge(edges_[id], origin, facing, reach, fan, dirs, ranges);
       } else if (cast_in[id] != scan) {   // cast whole, once: reach says nothing of its parts elsewhere
         cast_in[id] = scan;
-        cast_edge(edges_[id], origin, facing, range_max, angle_min, increment, beams, dirs, ranges);
+        cast_edge(edges_[id], origin, facing, range_max, fan, dirs, ranges);
       }
     }
   };
@@ -172,8 +161,14 @@ void WallEdges::cast(const Vec2& origin, double heading, double range_max, doubl
   }
 }
 
-double WallEdges::longest_range_into(const Box& box, double dist, const Vec2& origin, double facing, double angle_min,
-                                     double increment, int beams, const float* ranges) const {
+inline WallEdges::Fan::Span WallEdges::Fan::between(double a0, double a1) const {
+  if (a1 < fov_lo || a0 > fov_hi) return {};
+  return {std::max(0, static_cast<int>(std::ceil((std::max(a0, fov_lo) - angle_min) * per_rad - 1e-9))),
+          std::min(beams - 1, static_cast<int>(std::floor((std::min(a1, fov_hi) - angle_min) * per_rad + 1e-9)))};
+}
+
+double WallEdges::longest_range_into(const Box& box, double dist, const Vec2& origin, double facing, const Fan& fan,
+                                     const float* ranges) const {
   constexpr double kAny = INFINITY;
   if (dist < 0.5 * bucket_) return kAny;   // around the origin the box's angles say little
   // The origin is outside the box, so its corners bound the bearings it subtends.
@@ -188,14 +183,14 @@ double WallEdges::longest_range_into(const Box& box, double dist, const Vec2& or
   const double centre = rough_wrap(cb - facing);
   const double a0 = centre + lo - kSpanSlack, a1 = centre + hi + kSpanSlack;
   if (a0 < -kPi || a1 > kPi) return kAny;   // across the back: an edge's own interval may wrap the other way
-  const BeamSpan span = beams_between(a0, a1, angle_min, increment, beams);
+  const Fan::Span span = fan.between(a0, a1);
   float longest = -INFINITY;   // no beam reaches the box: -infinity, so it is skipped
   for (int i = span.first; i <= span.last; ++i) longest = std::max(longest, ranges[i]);
   return longest;
 }
 
-void WallEdges::cast_edge(const Edge& e, const Vec2& origin, double facing, double reach, double angle_min,
-                           double increment, int beams, const Vec2* dirs, float* ranges) const {
+void WallEdges::cast_edge(const Edge& e, const Vec2& origin, double facing, double reach, const Fan& fan,
+                           const Vec2* dirs, float* ranges) const {
   // Seen only from its free side, and only if within reach.
   const double across = e.fixed - (e.horizontal ? origin.y() : origin.x());
   if ((across < 0.0) != e.faces_positive || across == 0.0 || std::abs(across) > reach) return;
@@ -213,7 +208,7 @@ void WallEdges::cast_edge(const Edge& e, const Vec2& origin, double facing, doub
   const double half = 0.5 * std::abs(spread) + kSpanSlack;
   const double centre = rough_wrap(b0 + 0.5 * spread - facing);
   const double a0 = centre - half, a1 = centre + half;
-  const BeamSpan span = beams_between(a0, a1, angle_min, increment, beams);
+  const Fan::Span span = fan.between(a0, a1);
   for (int i = span.first; i <= span.last; ++i) {
     const double d_across = e.horizontal ? dirs[i].y() : dirs[i].x();
     if (d_across * across <= 0.0) continue;

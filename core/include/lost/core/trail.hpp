@@ -6,10 +6,10 @@
 #include <limits>
 #include <optional>
 #include <span>
-#include <unordered_map>
 #include <vector>
 
 #include "lost/core/events.hpp"
+#include "lost/core/flat_index.hpp"
 #include "lost/core/geometry.hpp"
 #include "lost/core/seq_ring.hpp"
 
@@ -157,6 +157,9 @@ class Trail {
   };
 
   CellKey key_of(EventId e, const Vec2& p) const;
+  std::uint32_t find_cell(const CellKey& k) const {   // its index in cells_, or FlatIndex::kNone
+    return index_.find(CellKeyHash{}(k), [&](std::uint32_t id) { return cells_[id].key == k; });
+  }
   Vec2 corner(const CellKey& k) const { return Vec2{static_cast<double>(k.ix) * cell_m_, static_cast<double>(k.iy) * cell_m_}; }
   Vec2 offset(const Stored& s) const { return Vec2{s.dx * step_, s.dy * step_}; }
   Vec2 location(const Stored& s) const { return corner(cells_[s.cell].key) + offset(s); }
@@ -178,7 +181,7 @@ class Trail {
   std::deque<OwnCreated> own_created_;    // t_created of this robot's own live crumbs, in ring order
   std::vector<Cell> cells_;               // a cell's index stays while it lives; free ones are reused
   std::vector<std::uint32_t> free_cells_;
-  std::unordered_map<CellKey, std::uint32_t, CellKeyHash> index_;   // the live cells
+  FlatIndex index_;                       // the live cells, by CellKeyHash of their keys
   std::vector<std::vector<std::uint32_t>> cells_of_event_;          // the live cells, by Event
 };
 

@@ -50,15 +50,30 @@ class WallEdges {
   struct Box {
     double x0, y0, x1, y1;
   };
+  // The scan's beams, as cast() was given them.
+  struct Fan {
+    Fan(double angle_min_rad, double increment_rad, int count)
+        : angle_min(angle_min_rad), per_rad(1.0 / increment_rad), beams(count),
+          fov_lo(angle_min - 1e-9), fov_hi(angle_min + (beams - 1) * increment_rad + 1e-9) {}
+    double angle_min;
+    double per_rad;   // 1 / increment: a multiply where each edge would pay two divisions
+    int beams;
+    double fov_lo, fov_hi;   // the first and last beams' bearings, widened by a rounding's worth
+    struct Span {
+      int first = 0, last = -1;   // empty when first > last
+    };
+    // The beams whose bearings (from the facing) lie in [a0, a1].
+    Span between(double a0, double a1) const;
+  };
   int bucket_x(double x) const;
   int bucket_y(double y) const;
   // The longest range among the beams that can reach box (dist away): -inf
   // when none can, +inf when the box is too near or too wide to tell.
-  double longest_range_into(const Box& box, double dist, const core::Vec2& origin, double facing, double angle_min,
-                            double increment, int beams, const float* ranges) const;
+  double longest_range_into(const Box& box, double dist, const core::Vec2& origin, double facing, const Fan& fan,
+                            const float* ranges) const;
   // Lowers the ranges of the beams that meet e nearer than reach.
-  void cast_edge(const Edge& e, const core::Vec2& origin, double facing, double reach, double angle_min,
-                 double increment, int beams, const core::Vec2* dirs, float* ranges) const;
+  void cast_edge(const Edge& e, const core::Vec2& origin, double facing, double reach, const Fan& fan,
+                 const core::Vec2* dirs, float* ranges) const;
 
   core::Vec2 origin_;
   double bucket_;
