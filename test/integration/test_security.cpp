@@ -158,6 +158,25 @@ TEST(Security, TheGrantsAreEnforcedByTheLibrary) {
   EXPECT_THROW(lost::dds::TeamParticipant(config(96, keystore().enclave("ant")), trail_writer()), std::runtime_error);
 }
 
+TEST(Security, StaticEndpointDiscoveryIsRefusedWithAClearReason) {
+  // Static EDP describes every remote writer as publishing in TEAM/*, so who
+  // wrote would rest on the sender's own word, not on the partition its
+  // permissions grant: a secure participant must not be given it.
+  auto c = config(93, keystore().enclave("ant"));
+  c.participant_profile = "lost_participant_local_static";
+  try {
+    lost::dds::TeamParticipant ant(c, trail_writer());
+    FAIL() << "a secure participant was created with static endpoint discovery";
+  } catch (const lost::dds::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("lost_participant_local_static"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("DDS Security"), std::string::npos) << e.what();
+  }
+  // The same profile without keys is accepted: the refusal is for security alone.
+  c.security_enclave.clear();
+  c.name = "ant";
+  EXPECT_NO_THROW(lost::dds::TeamParticipant(c, trail_writer()));
+}
+
 namespace {
 namespace fdds = eprosima::fastdds::dds;
 // Whether the library lets ant's identity create a trail writer in these
