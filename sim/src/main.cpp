@@ -138,8 +138,12 @@ int main(int argc, char** argv) {
       return fail(e.what());
     }
   }
-  const auto optimal_trip_s = lost::sim::optimal_trip_s(*scenario, team.world().field(), team.world().body_params().radius,
-                                                        options.controller.cruise_speed);
+  const auto optimal_trip_s = [&] {
+    lost::team::ParallelFor legs_pool(a.threads);   // for the set-up alone: its workers end with it
+    return lost::sim::optimal_trip_s(*scenario, team.world().field(), team.world().body_params().radius,
+                                     options.controller.cruise_speed,
+                                     [&](std::size_t n, const std::function<void(std::size_t)>& f) { legs_pool.run(n, f); });
+  }();
   const double setup_s = wall();
   std::optional<lost::team::ReportRecording> recording;
   if (!a.no_html) recording.emplace(team, options.duration_s, optimal_trip_s);

@@ -17,7 +17,8 @@ using core::Expected;
 
 OccupancyMap::OccupancyMap(int width, int height, double resolution, core::Vec2 origin,
                            std::vector<std::uint8_t> occupied)
-    : width_(width), height_(height), resolution_(resolution), origin_(origin), occupied_(std::move(occupied)) {}
+    : width_(width), height_(height), resolution_(resolution), cells_per_m_(1.0 / resolution), origin_(origin),
+      occupied_(std::move(occupied)) {}
 
 namespace {
 Error<FileError> fail(const std::filesystem::path& file, std::string field, std::string message) {

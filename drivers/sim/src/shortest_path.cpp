@@ -86,16 +86,23 @@ std::optional<PathResult> shortest_path(const DistanceField& field, const Vec2& 
 }
 
 std::optional<double> optimal_trip_s(const Scenario& scenario, const DistanceField& field, double radius,
-                                     double cruise_speed) {
+                                     double cruise_speed, const ForEachLeg& for_each) {
+  const std::size_t legs = scenario.task.size();
+  std::vector<std::optional<PathResult>> paths(legs);
+  const auto find = [&](std::size_t i) {
+    const auto& from = scenario.task[(i + legs - 1) % legs];
+    paths[i] = shortest_path(field, scenario.place(from)->position, scenario.place(scenario.task[i])->position, radius);
+  };
+  if (for_each)
+    for_each(legs, find);
+  else
+    for (std::size_t i = 0; i < legs; ++i) find(i);
   double sum = 0.0;
-  for (std::size_t i = 0; i < scenario.task.size(); ++i) {
-    const auto& from = scenario.task[(i + scenario.task.size() - 1) % scenario.task.size()];
-    const auto& to = scenario.task[i];
-    const auto path = shortest_path(field, scenario.place(from)->position, scenario.place(to)->position, radius);
+  for (const auto& path : paths) {
     if (!path) return std::nullopt;
     sum += path->length / cruise_speed;
   }
-  return sum / static_cast<double>(scenario.task.size());
+  return sum / static_cast<double>(legs);
 }
 
 }  // namespace lost::sim

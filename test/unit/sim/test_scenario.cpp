@@ -2,6 +2,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <thread>
+#include <vector>
 
 #include "lost/sim/scenario.hpp"
 #include "lost/sim/shortest_path.hpp"
@@ -76,6 +79,33 @@ TEST(Scenario, OfficeRouteIs31MetresWithTwoCorners) {
     }
   }
   EXPECT_EQ(corners, 2) << "path length " << path->length;
+}
+
+TEST(Scenario, TheOptimalTripIsTheSameHoweverItsLegsRun) {
+  auto s = load_scenario(kDeploy / "scenarios/office.yaml");
+  ASSERT_TRUE(s);
+  const DistanceField field(s->map);
+  const auto serial = optimal_trip_s(*s, field, 0.25, 0.25);
+  ASSERT_TRUE(serial);
+  // The legs one after another, in reverse order, and on two threads at once.
+  std::vector<std::size_t> order;
+  const auto reversed = optimal_trip_s(*s, field, 0.25, 0.25, [&](std::size_t n, const std::function<void(std::size_t)>& f) {
+    for (std::size_t i = n; i-- > 0;) {
+      order.push_back(i);
+      f(i);
+    }
+  });
+  const auto threaded = optimal_trip_s(*s, field, 0.25, 0.25, [](std::size_t n, const std::function<void(std::size_t)>& f) {
+    std::vector<std::thread> legs;
+    for (std::size_t i = 0; i < n; ++i) legs.emplace_back(f, i);
+    for (auto& t : legs) t.join();
+  });
+  EXPECT_EQ(order, (std::vector<std::size_t>{1, 0}));   // [source, home]: two legs
+  ASSERT_TRUE(reversed && threaded);
+  EXPECT_EQ(*reversed, *serial);
+  EXPECT_EQ(*threaded, *serial);
+  // Each leg is the route's length over the speed: about 31 m at 0.25 m/s.
+  EXPECT_NEAR(*serial, 31.0 / 0.25, 4.0);
 }
 
 TEST(Scenario, DefaultStartEventIsTheTasksLast) {

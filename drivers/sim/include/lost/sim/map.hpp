@@ -33,8 +33,9 @@ class OccupancyMap {
     return col < 0 || row < 0 || col >= width_ || row >= height_ || occupied_[index(col, row)] != 0;
   }
   bool occupied_at(const core::Vec2& p) const { return occupied(col_of(p.x()), row_of(p.y())); }
-  int col_of(double x) const { return static_cast<int>(std::floor((x - origin_.x()) / resolution_)); }
-  int row_of(double y) const { return static_cast<int>(std::floor((y - origin_.y()) / resolution_)); }
+  // A multiply, not a division: every ray step, collision check and sight line asks.
+  int col_of(double x) const { return static_cast<int>(std::floor((x - origin_.x()) * cells_per_m_)); }
+  int row_of(double y) const { return static_cast<int>(std::floor((y - origin_.y()) * cells_per_m_)); }
   core::Vec2 center_of(int col, int row) const {
     return origin_ + core::Vec2{(col + 0.5) * resolution_, (row + 0.5) * resolution_};
   }
@@ -47,6 +48,7 @@ class OccupancyMap {
  private:
   int width_ = 0, height_ = 0;
   double resolution_ = 0.05;
+  double cells_per_m_ = 1.0 / resolution_;
   core::Vec2 origin_{0.0, 0.0};
   std::vector<std::uint8_t> occupied_;
 };

@@ -5,6 +5,8 @@
 // so this is Dijkstra over the visibility graph of the start, the goal and the
 // convex corners of the region where the disc fits: the any-angle optimum,
 // up to the map's resolution.
+#include <cstddef>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -22,9 +24,16 @@ struct PathResult {
 std::optional<PathResult> shortest_path(const DistanceField& field, const core::Vec2& start,
                                         const core::Vec2& goal, double radius);
 
+// Runs f(i) for every i in [0, n), on as many threads as it likes, and
+// returns once all have returned.
+using ForEachLeg = std::function<void(std::size_t n, const std::function<void(std::size_t)>& f)>;
+
 // The paper's optimum for a task: each leg's shortest path over the cruise
-// speed, averaged over the legs. Nothing when a leg has no path.
+// speed, averaged over the legs. Nothing when a leg has no path. The legs are
+// found through for_each (one after another when it is empty) and summed in
+// task order, so the answer is the same however they ran: on a SLAM map a
+// leg costs a large share of a run's set-up.
 std::optional<double> optimal_trip_s(const Scenario& scenario, const DistanceField& field, double radius,
-                                     double cruise_speed);
+                                     double cruise_speed, const ForEachLeg& for_each = {});
 
 }  // namespace lost::sim
