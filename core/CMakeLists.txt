@@ -1,6 +1,7 @@
 # The robot's mind: plain C++ on Eigen. No DDS, no I/O, no threads, no wall clock.
 add_library(lost_core STATIC
   src/agent.cpp
+  src/compass.cpp
   src/controller.cpp
   src/drift.cpp
   src/free_space.cpp

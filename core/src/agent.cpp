@@ -58,6 +58,7 @@ Agent::Agent(const AgentConfig& config, double start_time)
     : config_(config),
       events_(events_of(config)),
       odometry_(config.wheel_base_m),
+      compass_(config.compass),
       trail_(config.lost.read_radius_m, config.lost.decay_s, config.lost.max_trail_crumbs),
       task_(cycle_of(config, events_), start_event_of(config, events_), start_time, 0.0),
       controller_(config.controller, config.seed),
@@ -104,7 +105,7 @@ void Agent::receive(const TrailPacket& packet, double now) {
   }
   const std::uint16_t sender = sender_id(packet.robot);
   for (Crumb& c : heard_.crumbs) c.sender = sender;
-  if (counters_.drift_updates == 0 && config_.lost.drift_from_team && config_.lost.calibrate_drift &&
+  if (counters_.drift_updates == 0 && config_.lost.drift_from_team && calibrates_drift() &&
       config_.lost.policy == MergePolicy::optimistic && team_.hear(packet.robot, heard_))
     calibrate_late(now);
   auto merged = merge_trail(trail_, heard_, config_.lost.policy, config_.lost.limits, now);
@@ -136,7 +137,7 @@ void Agent::experience(EventId e, const Vec2& at, double now) {
     visits_.erase(visits_.begin());
   const bool corrects_frame = lp.policy != MergePolicy::none;   // see MergePolicy::none
   Vec2 here = at;
-  if (corrects_frame && lp.calibrate_drift && revisit && fit_drift() && lp.recalibrate_path) {
+  if (corrects_frame && calibrates_drift() && revisit && fit_drift() && lp.recalibrate_path) {
     recalibrate_path(now);
     here = mean_visit(e);   // the robot stands at odometry_.pose(), its Place is the mean of its visits
   }
@@ -228,10 +229,12 @@ StepOutput Agent::step(const StepInput& in) {
   last_now_ = now;
 
   odometry_.integrate(in.odometry);
-  if (config_.lost.calibrate_drift) {
+  if (calibrates_drift()) {
     odometry_.correct_heading(-drift_rate_ * dt);
     drift_applied_ += drift_rate_ * dt;
   }
+  const double turn_rate = dt > 0.0 ? (in.odometry.right - in.odometry.left) / config_.wheel_base_m / dt : 0.0;
+  odometry_.correct_heading(compass_.step(in.scan, odometry_.pose().theta, turn_rate, now, dt));
   path_.record(now, odometry_.pose().position, drift_applied_, !in.events.empty());
   const Pose2& pose = odometry_.pose();
 

@@ -110,7 +110,7 @@ core::Expected<AgentFileConfig, sim::FileError> load_agent_config(const std::fil
   std::filesystem::path security_keystore;   // dds.security, resolved once the name is final
   std::string security_enclave_name;
   try {
-    only_keys(doc, "", {"name", "team", "domain", "task", "start_event", "driver", "lost", "controller", "reading", "dds",
+    only_keys(doc, "", {"name", "team", "domain", "task", "start_event", "driver", "lost", "controller", "reading", "compass", "dds",
                         "log", "max_trails_per_s", "state_dir"});
     c.name = value<std::string>(doc, "name", "", "");
     c.team = value<std::string>(doc, "team", "", c.team);
@@ -144,6 +144,7 @@ core::Expected<AgentFileConfig, sim::FileError> load_agent_config(const std::fil
     if (const YAML::Node l = doc["lost"]) c.lost = sim::read_lost_params(l);
     if (const YAML::Node n = doc["controller"]) c.controller = sim::read_controller_params(n);
     if (const YAML::Node n = doc["reading"]) c.reading = sim::read_reading_params(n);
+    if (const YAML::Node n = doc["compass"]) c.compass = sim::read_compass_params(n);
     if (const YAML::Node d = doc["dds"]) {
       only_keys(d, "dds",
                 {"profiles", "participant_profile", "ros2_participant_profile", "discovery_server", "interfaces", "operators",

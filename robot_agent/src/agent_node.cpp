@@ -46,6 +46,7 @@ AgentNode::AgentNode(const AgentFileConfig& config)
   ac.lost = config_.lost;
   ac.controller = config_.controller;
   ac.reading = config_.reading;
+  ac.compass = config_.compass;
   if (config_.driver_kind == "sim") {
     auto scenario = sim::load_scenario(config_.scenario);
     if (!scenario) throw dds::ConfigError(scenario.error().code.what());

@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"optimistic", "pessimistic", "none"}));
   app.add_option("--loss", a.loss, "probability a trail is lost, per receiver")->check(CLI::Range(0.0, 1.0))->capture_default_str();
   app.add_option("--out", a.out, "output folder")->capture_default_str();
-  app.add_option("--set", a.settings, "SECTION.KEY=VALUE over the scenario's lost, controller or reading section "
+  app.add_option("--set", a.settings, "SECTION.KEY=VALUE over the scenario's lost, controller, reading or compass section "
                  "(repeatable), e.g. --set lost.decay_s=720");
   app.add_option("--trace", a.trace, "write OUT/trace.jsonl for these robots, one line per second")->delimiter(',');
   app.add_option("--threads", a.threads, "threads for the robots' sensing and thinking (default: the machine's cores); "
@@ -104,10 +104,11 @@ int main(int argc, char** argv) {
   options.lost = scenario->lost;
   options.controller = scenario->controller;
   options.reading = scenario->reading;
+  options.compass = scenario->compass;
   options.threads = a.threads;
   for (const auto& setting : a.settings) {
     try {
-      lost::sim::apply_setting(setting, options.lost, options.controller, options.reading);
+      lost::sim::apply_setting(setting, options.lost, options.controller, options.reading, options.compass);
     } catch (const lost::sim::yaml::KeyError& e) {
       return fail("--set " + setting + ": " + e.field + ": " + e.message);
     }

@@ -55,6 +55,7 @@ void Team::try_start(std::size_t i) {
   config.lost = options_.lost;
   config.controller = options_.controller;
   config.reading = options_.reading;
+  config.compass = options_.compass;
   config.wheel_base_m = world_.body_params().wheel_base;
   config.seed = static_cast<std::uint32_t>(options_.seed * 7919 + i);
   m.agent = std::make_unique<core::Agent>(config, world_.time());

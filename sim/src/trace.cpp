@@ -39,6 +39,8 @@ std::string trace_line(double t, const std::string& name, const core::Pose2& tru
           core::to_string(agent.goal_source()) + "\"}";
   line += ",\"goal_estimate\":" + (agent.goal_estimate() ? point(*agent.goal_estimate()) : std::string("null"));
   line += ",\"drift_deg_per_min\":" + num(core::rad_to_deg(agent.drift_estimate()) * 60.0, 4);
+  const auto compass = agent.compass_direction();
+  line += ",\"compass_deg\":" + (compass ? num(core::rad_to_deg(*compass), 2) : std::string("null"));
   line += ",\"crumbs\":" + std::to_string(agent.trail().crumb_count()) + "}";
   return line;
 }

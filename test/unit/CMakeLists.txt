@@ -8,6 +8,7 @@ lost_unit_test(test_core
   core/test_odometry.cpp
   core/test_laying.cpp
   core/test_agent.cpp
+  core/test_compass.cpp
   core/test_path_history.cpp
   core/test_reading.cpp
   core/test_sight.cpp

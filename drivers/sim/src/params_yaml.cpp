@@ -135,8 +135,26 @@ core::ReadingParams read_reading_params(const YAML::Node& node, core::ReadingPar
   return p;
 }
 
+core::CompassParams read_compass_params(const YAML::Node& node, core::CompassParams p) {
+  using C = core::CompassParams;
+  const double deg = core::deg_to_rad(1.0);
+  static const std::vector<Field<C>> fields = {
+      flag("enabled", &C::enabled),
+      num("period_s", &C::period_s, 0.0, 3600.0),
+      num("gain", &C::gain, 0.0, 1.0),
+      num("window_deg", &C::window_rad, 0.5, 44.0, deg),
+      num("min_wall_m", &C::min_wall_m, 0.1, 100.0),
+      num("segment_m", &C::segment_m, 0.1, 10.0),
+      num("max_residual_m", &C::max_residual_m, 0.001, 1.0),
+      num("max_turn_rad_s", &C::max_turn_rad_s, 0.0, 100.0),
+      num("rate_window_s", &C::rate_window_s, 0.0, 86400.0),
+  };
+  read_fields(node, "compass", fields, p);
+  return p;
+}
+
 void apply_setting(const std::string& setting, core::LostParams& lost, core::ControllerParams& controller,
-                   core::ReadingParams& reading) {
+                   core::ReadingParams& reading, core::CompassParams& compass) {
   const auto eq = setting.find('=');
   const auto dot = setting.find('.');
   if (eq == std::string::npos || dot == std::string::npos || dot > eq || dot == 0 || eq == dot + 1)
@@ -152,7 +170,8 @@ void apply_setting(const std::string& setting, core::LostParams& lost, core::Con
   if (section == "lost") lost = read_lost_params(node, lost);
   else if (section == "controller") controller = read_controller_params(node, controller);
   else if (section == "reading") reading = read_reading_params(node, reading);
-  else throw yaml::KeyError{section, "unknown section (lost, controller or reading)"};
+  else if (section == "compass") compass = read_compass_params(node, compass);
+  else throw yaml::KeyError{section, "unknown section (lost, controller, reading or compass)"};
 }
 
 }  // namespace lost::sim

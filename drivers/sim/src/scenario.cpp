@@ -54,10 +54,11 @@ Expected<Scenario, FileError> load_scenario(const std::filesystem::path& path, c
   Scenario s;
   s.file = path;
   try {
-    only_keys(doc, "", {"map", "places", "task", "start_event", "robots", "lost", "controller", "reading"});
+    only_keys(doc, "", {"map", "places", "task", "start_event", "robots", "lost", "controller", "reading", "compass"});
     if (const YAML::Node n = doc["lost"]) s.lost = read_lost_params(n);
     if (const YAML::Node n = doc["controller"]) s.controller = read_controller_params(n);
     if (const YAML::Node n = doc["reading"]) s.reading = read_reading_params(n);
+    if (const YAML::Node n = doc["compass"]) s.compass = read_compass_params(n);
     if (!doc["map"] || !doc["map"].IsScalar()) throw KeyError{"map", "missing (path of a map_server YAML)"};
     s.map_file = doc["map"].as<std::string>();
     if (s.map_file.is_relative()) s.map_file = path.parent_path() / s.map_file;

@@ -115,10 +115,11 @@ TEST(AgentConfigFile, ReadsTheInterfacesByNameOrAddress) {
   EXPECT_EQ(c->interfaces, (std::vector<std::string>{"wlan0", "192.168.1.5"}));
 }
 
-TEST(AgentConfigFile, ReadsControllerAndReadingKeysAndLeavesTheRestAtTheirDefaults) {
+TEST(AgentConfigFile, ReadsControllerReadingAndCompassKeysAndLeavesTheRestAtTheirDefaults) {
   ConfigFile f("name: bug\ndriver: {scenario: s.yaml}\n"
                "controller: {cruise_speed: 0.4, stop_bearing_deg: 90, explore_by_memory: true, keep_right: 0}\n"
-               "reading: {search_s: 45, meeting_radius_m: 2, home_in_m: 2.5, sight_tolerance_m: 0.5}\n");
+               "reading: {search_s: 45, meeting_radius_m: 2, home_in_m: 2.5, sight_tolerance_m: 0.5}\n"
+               "compass: {enabled: false, period_s: 2}\n");
   auto c = load_agent_config(f.path);
   ASSERT_TRUE(c) << c.error().code.what();
   const lost::core::ControllerParams dc;
@@ -135,6 +136,9 @@ TEST(AgentConfigFile, ReadsControllerAndReadingKeysAndLeavesTheRestAtTheirDefaul
   EXPECT_DOUBLE_EQ(c->reading.sight_tolerance_m, 0.5);
   EXPECT_DOUBLE_EQ(c->reading.stuck_after_s, dr.stuck_after_s);
   EXPECT_DOUBLE_EQ(c->reading.circle_radius_m, dr.circle_radius_m);
+  EXPECT_FALSE(c->compass.enabled);
+  EXPECT_DOUBLE_EQ(c->compass.period_s, 2.0);
+  EXPECT_DOUBLE_EQ(c->compass.min_wall_m, lost::core::CompassParams{}.min_wall_m);
 }
 
 TEST(AgentConfigFile, ReadsEveryRos2DriverKeyAndTheTask) {
@@ -291,6 +295,10 @@ INSTANTIATE_TEST_SUITE_P(
                       BadConfig{"misspelt_ros2_profile",
                                 "name: a\ndriver: {kind: ros2}\ndds: {profiles: ../dds/profiles.xml, ros2_participant_profile: ros_participant}\n",
                                 "dds.ros2_participant_profile"},
+                      BadConfig{"compass_window_a_word", "name: a\ndriver: {scenario: s.yaml}\ncompass: {window_deg: wide}\n",
+                                "compass.window_deg"},
+                      BadConfig{"compass_window_a_half_turn", "name: a\ndriver: {scenario: s.yaml}\ncompass: {window_deg: 180}\n",
+                                "compass.window_deg"},
                       BadConfig{"reading_not_a_map", "name: a\ndriver: {scenario: s.yaml}\nreading: 3\n", "reading"},
                       BadConfig{"interface_a_map", "name: a\ndriver: {scenario: s.yaml}\ndds: {interfaces: [{name: wlan0}]}\n",
                                 "dds.interfaces[0]"},

@@ -133,7 +133,7 @@ TEST(Scenario, EachRobotMayStartAtItsOwnEventOrKnowingNone) {
 TEST(Scenario, CarriesTheTeamsParametersForItsBuilding) {
   ScenarioFile f(std::string(kPlaces) + "task: [source, home]\n" + kRobot +
                  "lost: {decay_s: 480, policy: pessimistic}\ncontroller: {keep_right: 0.3, behind_angle_deg: 90}\n"
-                 "reading: {search_s: 50}\n");
+                 "reading: {search_s: 50}\ncompass: {window_deg: 5, enabled: false}\n");
   auto s = load_scenario(f.path);
   ASSERT_TRUE(s) << s.error().code.what();
   EXPECT_DOUBLE_EQ(s->lost.decay_s, 480.0);
@@ -143,6 +143,9 @@ TEST(Scenario, CarriesTheTeamsParametersForItsBuilding) {
   EXPECT_NEAR(s->controller.behind_angle, lost::core::deg_to_rad(90.0), 1e-12);
   EXPECT_DOUBLE_EQ(s->controller.cruise_speed, 0.25);
   EXPECT_DOUBLE_EQ(s->reading.search_s, 50.0);
+  EXPECT_FALSE(s->compass.enabled);
+  EXPECT_NEAR(s->compass.window_rad, lost::core::deg_to_rad(5.0), 1e-12);
+  EXPECT_DOUBLE_EQ(s->compass.gain, lost::core::CompassParams{}.gain);
   auto office = load_scenario(kDeploy / "scenarios/office.yaml");
   ASSERT_TRUE(office);
   EXPECT_DOUBLE_EQ(office->lost.decay_s, lost::core::LostParams{}.decay_s);   // none given: the defaults
@@ -192,6 +195,10 @@ INSTANTIATE_TEST_SUITE_P(
                     "lost.decay_s"},
         BadScenario{"reading_word", std::string(kPlaces) + "task: [source, home]\n" + kRobot + "reading: {search_s: ages}\n",
                     "reading.search_s"},
+        BadScenario{"compass_gain_above_one", std::string(kPlaces) + "task: [source, home]\n" + kRobot + "compass: {gain: 2}\n",
+                    "compass.gain"},
+        BadScenario{"compass_unknown_key", std::string(kPlaces) + "task: [source, home]\n" + kRobot + "compass: {north: 0}\n",
+                    "compass.north"},
         BadScenario{"bad_number", std::string(kPlaces) + "task: [source, home]\nrobots:\n  - {name: a, x: two, y: 2}\n", "robots[0].x"}),
     [](const ::testing::TestParamInfo<BadScenario>& param_info) { return std::string(param_info.param.name); });
 

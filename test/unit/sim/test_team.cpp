@@ -117,6 +117,7 @@ TEST(DriftCalibration, EachRobotLearnsItsOwnHeadingDrift) {
   Office o;
   team::TeamOptions options;
   options.duration_s = 7200.0;
+  options.compass.enabled = false;   // with it the compass takes the drift out (below)
   team::Team team(o.scenario, options);
   while (!team.done()) team.step();
   int calibrated = 0;
@@ -130,11 +131,46 @@ TEST(DriftCalibration, EachRobotLearnsItsOwnHeadingDrift) {
   EXPECT_GE(calibrated, 2);
 }
 
+TEST(WallCompass, HoldsEachRobotsHeadingAndMeasuresItsDrift) {
+  // The paper's four robots for an hour in the office, whose walls are square:
+  // the compass holds every robot's heading within a degree and a half of the
+  // truth (its frame starts on the true pose) and its rate comes within 0.3
+  // deg/min of the robot's drift, sign included.
+  Office o;
+  team::TeamOptions options;
+  options.duration_s = 3600.0;
+  options.compass.enabled = true;
+  team::Team team(o.scenario, options);
+  double worst_deg = 0.0;
+  std::vector<std::optional<core::Pose2>> sensed(team.robots().size());
+  for (int k = 0; !team.done(); ++k) {
+    for (std::size_t i = 0; i < sensed.size(); ++i) sensed[i] = team.true_pose(i);   // where this step senses
+    team.step();
+    if (k % 50 != 0) continue;
+    for (std::size_t i = 0; i < sensed.size(); ++i) {
+      const core::Agent* agent = team.agent(i);
+      if (agent == nullptr || !sensed[i]) continue;
+      const double error = core::wrap_angle(sensed[i]->theta - team.robots()[i].pose.theta - agent->pose().theta);
+      worst_deg = std::max(worst_deg, std::abs(core::rad_to_deg(error)));
+    }
+  }
+  std::printf("worst heading error over the hour: %.2f deg\n", worst_deg);
+  EXPECT_LT(worst_deg, 1.5);
+  for (std::size_t i = 0; i < team.robots().size(); ++i) {
+    ASSERT_TRUE(team.agent(i)->compass_direction()) << team.robots()[i].name;
+    std::printf("%s: drift %.2f deg/min, compass rate %.3f\n", team.robots()[i].name.c_str(),
+                team.robots()[i].odometry.drift_deg_per_min, core::rad_to_deg(team.agent(i)->drift_estimate()) * 60.0);
+    EXPECT_NEAR(core::rad_to_deg(team.agent(i)->drift_estimate()) * 60.0, team.robots()[i].odometry.drift_deg_per_min, 0.3)
+        << team.robots()[i].name;
+  }
+}
+
 TEST(DriftCalibration, OffMeansNoCorrection) {
   Office o;
   team::TeamOptions options;
   options.duration_s = 1200.0;
   options.lost.calibrate_drift = false;
+  options.compass.enabled = false;
   team::Team team(o.scenario, options);
   while (!team.done()) team.step();
   for (std::size_t i = 0; i < team.robots().size(); ++i) EXPECT_EQ(team.agent(i)->drift_estimate(), 0.0);
@@ -154,6 +190,7 @@ TEST(Policies, UnderStrongDriftNoneFallsBehindLost) {
     options.drift_deg_per_min = 2.0;
     options.seed = seed;
     options.lost.policy = policy;
+    options.compass.enabled = false;   // what LOST's frame corrections do alone
     team::Team team(o.scenario, options);
     while (!team.done()) team.step();
     return team.trips().size();

@@ -63,6 +63,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "lost/core/compass.hpp"
 #include "lost/core/controller.hpp"
 #include "lost/core/drift.hpp"
 #include "lost/core/events.hpp"
@@ -87,6 +88,7 @@ struct AgentConfig {
   LostParams lost{};
   ControllerParams controller{};
   ReadingParams reading{};
+  CompassParams compass{};
   double wheel_base_m = 0.33;        // Pioneer 2DX
   std::uint32_t seed = 1;            // the controller's random choices
 };
@@ -153,7 +155,9 @@ class Agent {
   // The robot a crumb's Crumb::sender names: this robot for 0, "" when unknown.
   std::string_view sender_name(std::uint16_t id) const;
   // The estimated systematic heading drift of this robot's odometry (rad/s).
-  double drift_estimate() const { return drift_rate_; }
+  double drift_estimate() const { return compass_.direction() ? compass_.rate() : drift_rate_; }
+  // The building's direction the compass holds the heading to (rad, this robot's frame), once noted.
+  std::optional<double> compass_direction() const { return compass_.direction(); }
   void count_rejection(Reject r) { ++counters_.rejected[static_cast<std::size_t>(r)]; }
 
  private:
@@ -162,6 +166,8 @@ class Agent {
   void calibrate_from_team(EventId reached, double now);   // `reached`: this robot's second Place
   void calibrate_late(double now);
   bool fit_drift();
+  // Loop closures and team-mates calibrate the drift until the compass holds the heading.
+  bool calibrates_drift() const { return config_.lost.calibrate_drift && !compass_.direction(); }
   std::uint16_t sender_id(const std::string& name);
   static constexpr std::uint16_t kUnknownSender = Trail::kUnknownSender;
   double max_drift_rate() const { return deg_to_rad(config_.lost.max_drift_deg_per_min) / 60.0; }   // rad/s
@@ -179,6 +185,7 @@ class Agent {
   AgentConfig config_;
   EventSet events_;
   Odometry odometry_;
+  WallCompass compass_;
   Trail trail_;
   TaskCycle task_;
   Controller controller_;

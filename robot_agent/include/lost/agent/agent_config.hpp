@@ -94,6 +94,7 @@ struct AgentFileConfig {
   core::LostParams lost{};
   core::ControllerParams controller{};
   core::ReadingParams reading{};
+  core::CompassParams compass{};
   std::filesystem::path profiles;
   std::string profiles_from = "dds.profiles";   // why that file: the key, or dds::find_profiles's lookup
   std::string participant_profile = "lost_participant";

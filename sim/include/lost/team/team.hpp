@@ -31,6 +31,7 @@ struct TeamOptions {
   core::LostParams lost{};                   // policy lives here
   core::ControllerParams controller{};
   core::ReadingParams reading{};
+  core::CompassParams compass{};
   std::size_t threads = 1;                   // the robots' sensing and thinking in parallel; outputs are the same for any count
 };
 

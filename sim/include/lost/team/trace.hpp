@@ -7,7 +7,7 @@
 //    "state":"follow","goal":"source","last_event":"home" or null,"last_event_t":0.0,
 //    "hint":{"d":..,"x":..,"y":..,"distance":..,"from":"tanis"} or null,
 //    "why":{"reading":"hint","goal_from":"own_place"},
-//    "goal_estimate":{"x":..,"y":..} or null,"drift_deg_per_min":..,"crumbs":N}
+//    "goal_estimate":{"x":..,"y":..} or null,"drift_deg_per_min":..,"compass_deg":.. or null,"crumbs":N}
 //
 // state is the controller's (explore: no hint, heading for goal_estimate when
 // there is one; follow: steering for the hint; turn; panic); believed, hint
@@ -16,6 +16,9 @@
 // why.reading is core::ReadReason (why there is a hint or none: nothing in
 // reach, nothing better than reached, the trail set aside and why);
 // why.goal_from is core::GoalSource (own_place, team_goal, team_trail, none).
+// drift_deg_per_min is the drift estimate taken out of the heading (the
+// compass's once it holds the heading, core/compass.hpp); compass_deg the
+// building's direction it holds it to, in the robot's frame.
 //
 // Use: Trace trace(path, indices); after each Team::step(), trace.sample(team).
 #include <filesystem>

@@ -11,7 +11,7 @@
 //                 {name (required, unique), x, y (required, m), theta (0 rad), start (0 s),
 //                  start_event (the scenario's; "" for none), drift_deg_per_min (0, within +-360),
 //                  wheel_scale (0), odometry_noise (0.005)}
-//   lost:, controller:, reading:   optional; the team's parameters for this building, as in
+//   lost:, controller:, reading:, compass:   optional; the team's parameters for this building, as in
 //                 an agent config (params_yaml.hpp); lost-sim runs with them, its
 //                 --policy overriding lost.policy
 //
@@ -47,6 +47,7 @@ struct Scenario {
   core::LostParams lost{};
   core::ControllerParams controller{};
   core::ReadingParams reading{};
+  core::CompassParams compass{};
 
   const Place* place(const std::string& event) const;
 };
