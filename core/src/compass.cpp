@@ -77,13 +77,30 @@ void WallCompass::pieces_of(const ScanView& scan, std::vector<Piece>& out) {
   }
 }
 
+std::optional<double> WallCompass::agreeing_error(double heading, double direction) const {
+  double all = 0.0, length = 0.0, weighted = 0.0, squared = 0.0;
+  for (const Piece& piece : pieces_) {
+    all += piece.length;
+    const double d = quarter_wrap(heading + piece.angle - direction);
+    if (std::abs(d) >= p_.window_rad) continue;
+    length += piece.length;
+    weighted += d * piece.length;
+    squared += d * d * piece.length;
+  }
+  if (length < p_.min_wall_m || length < p_.min_share * all) return std::nullopt;
+  const double mean = weighted / length;
+  if (squared / length - mean * mean > p_.max_spread_rad * p_.max_spread_rad) return std::nullopt;
+  return mean;
+}
+
 std::optional<double> WallCompass::fix(const ScanView& scan, double heading, double now) {
   if (!p_.enabled || scan.ranges.empty() || now < next_fix_) return std::nullopt;
   next_fix_ = now + p_.period_s;
   pieces_of(scan, pieces_);
 
   if (!direction_) {
-    // The direction with the most straight wall within the window of it, to a degree, then its mean.
+    // The direction, to a degree, with the most straight wall within the window of it; noted
+    // where its walls agree, at their mean.
     double best_length = 0.0, best = 0.0;
     constexpr int kBins = 90;
     for (int b = 0; b < kBins; ++b) {
@@ -96,27 +113,17 @@ std::optional<double> WallCompass::fix(const ScanView& scan, double heading, dou
         best = c;
       }
     }
-    if (best_length < p_.min_wall_m) return std::nullopt;
-    double sum = 0.0;
-    for (const Piece& piece : pieces_) {
-      const double d = quarter_wrap(heading + piece.angle - best);
-      if (std::abs(d) < p_.window_rad) sum += d * piece.length;
-    }
-    double noted = best + sum / best_length;
+    const auto error = agreeing_error(heading, best);
+    if (!error) return std::nullopt;
+    double noted = best + *error;
     noted -= kQuarter * std::floor(noted / kQuarter);
     direction_ = noted;
     return std::nullopt;
   }
 
-  double weighted = 0.0, length = 0.0;
-  for (const Piece& piece : pieces_) {
-    const double d = quarter_wrap(heading + piece.angle - *direction_);
-    if (std::abs(d) >= p_.window_rad) continue;
-    weighted += d * piece.length;
-    length += piece.length;
-  }
-  if (length < p_.min_wall_m) return std::nullopt;
-  return -p_.gain * weighted / length;
+  const auto error = agreeing_error(heading, *direction_);
+  if (!error) return std::nullopt;
+  return -p_.gain * *error;
 }
 
 double WallCompass::step(const ScanView& scan, double heading, double turn_rate, double now, double dt) {

@@ -144,6 +144,8 @@ core::CompassParams read_compass_params(const YAML::Node& node, core::CompassPar
       num("gain", &C::gain, 0.0, 1.0),
       num("window_deg", &C::window_rad, 0.5, 44.0, deg),
       num("min_wall_m", &C::min_wall_m, 0.1, 100.0),
+      num("min_share", &C::min_share, 0.0, 1.0),
+      num("max_spread_deg", &C::max_spread_rad, 0.1, 45.0, deg),
       num("segment_m", &C::segment_m, 0.1, 10.0),
       num("max_residual_m", &C::max_residual_m, 0.001, 1.0),
       num("max_turn_rad_s", &C::max_turn_rad_s, 0.0, 100.0),

@@ -35,6 +35,17 @@ struct Room {
     return r;
   }
 
+  // A round hall of radius 4 m about the laser, as a polygon of 720 sides.
+  static Room round_hall() {
+    Room r;
+    constexpr int kSides = 720;
+    for (int k = 0; k < kSides; ++k) {
+      const double a = 2 * std::numbers::pi * k / kSides, b = 2 * std::numbers::pi * (k + 1) / kSides;
+      r.walls.emplace_back(Vec2{4.0 * std::cos(a), 4.0 * std::sin(a)}, Vec2{4.0 * std::cos(b), 4.0 * std::sin(b)});
+    }
+    return r;
+  }
+
   ScanView scan(double noise_m = 0.0, unsigned seed = 1) {
     std::mt19937 rng(seed);
     std::normal_distribution<double> n(0.0, 1.0);
@@ -114,6 +125,21 @@ TEST(WallCompass, LeavesAloneWallsOutsideItsWindow) {
   const auto fix = compass.fix(square.scan(0.0), std::numbers::pi / 2, 2.0);
   ASSERT_TRUE(fix);
   EXPECT_NEAR(*fix, 0.0, deg_to_rad(0.1));
+}
+
+TEST(WallCompass, ARoundHallGivesNoDirectionAndNoFix) {
+  // Cut into straight pieces, a round wall has some in any window; they agree on nothing.
+  WallCompass compass(every_step());
+  Room hall = Room::round_hall();
+  std::vector<WallCompass::Piece> pieces;
+  compass.pieces_of(hall.scan(0.01), pieces);
+  ASSERT_GE(pieces.size(), 10u);   // straight enough, piece by piece
+  EXPECT_FALSE(compass.fix(hall.scan(0.01), 0.0, 0.0));
+  EXPECT_FALSE(compass.direction());
+  Room square = Room::corridor(0.0);
+  compass.fix(square.scan(0.0), 0.0, 1.0);
+  ASSERT_TRUE(compass.direction());
+  EXPECT_FALSE(compass.fix(hall.scan(0.01), 0.0, 2.0));
 }
 
 TEST(WallCompass, WantsEnoughStraightWallAndKeepsItsPeriod) {

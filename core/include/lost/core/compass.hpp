@@ -8,7 +8,11 @@
 // back onto that direction. Only walls within window_deg of the direction
 // count: a wing built at another angle, a diagonal shelf or a heading that has
 // already erred further than that gives no fix, so the compass can only pull a
-// heading that is nearly right back to right. It is the robot's own frame that
+// heading that is nearly right back to right. And the walls that count must
+// agree with each other (their errors spread by at most max_spread_rad) and
+// be at least min_share of all the straight wall in view: a round hall or a
+// cave cut into straight pieces has some in any window, and they would pull
+// the heading at random. It is the robot's own frame that
 // it holds; nothing is shared.
 //
 // Call order: correction(scan, heading, now) once per control step, after the
@@ -26,6 +30,8 @@ struct CompassParams {
   double gain = 0.5;              // fraction of the measured error taken out at a fix
   double window_rad = 0.14;       // walls within this of the direction (mod a quarter turn) count (8 deg)
   double min_wall_m = 2.0;        // m of agreeing straight wall a fix needs
+  double min_share = 0.4;         // ... and at least this share of the straight wall in view
+  double max_spread_rad = 0.05;   // rad: the agreeing walls' errors spread (weighted SD) no more than this (3 deg)
   double segment_m = 0.5;         // m: the straight pieces a scan is cut into
   double max_residual_m = 0.02;   // m RMS off its fitted line: a piece with more is not straight
   double max_turn_rad_s = 0.3;    // rad/s: turning faster, no fix
@@ -60,6 +66,10 @@ class WallCompass {
   void pieces_of(const ScanView& scan, std::vector<Piece>& out);
 
  private:
+  // The length-weighted mean error of the pieces within the window of
+  // `direction` for a robot facing `heading`, if they are enough and agree.
+  std::optional<double> agreeing_error(double heading, double direction) const;
+
   CompassParams p_;
   std::optional<double> direction_;
   double next_fix_ = -1e300;
