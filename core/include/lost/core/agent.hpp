@@ -7,7 +7,8 @@
 //     StepOutput out = agent.step(input);     // odometry, Events, received trails, scan in
 //     send out.command to the body; broadcast out.broadcast; record out.trips
 //
-// Inside one step, in this order: integrate odometry; experience Events (a goal
+// Inside one step, in this order: integrate odometry and hold its heading to
+// the walls (WallCompass, compass.hpp); experience Events (a goal
 // Event sets its Place and completes a trip); check and merge received trails;
 // decay the Trail; read the Trail for the goal; run the controller; drop a
 // crumb if one is due. The same code runs in lost-sim and in lost-agent.
@@ -18,7 +19,10 @@
 // similarity, exactly as between two robots (II-A.5): the robot treats its
 // past self as a team-mate and carries its whole Trail into the present frame.
 //
-// Drift calibration (LostParams::calibrate_drift): the Agent keeps its path
+// Drift calibration (LostParams::calibrate_drift, until the compass has noted
+// the building's direction: a fit on a path the compass has already
+// corrected closes its loops at whatever rate it last had, and each change
+// of the estimate turns the heading past the compass's window): the Agent keeps its path
 // as keyframes (PathHistory, one per 4 s and one at every Event) and the
 // times of its Events. Each later visit of a Place closes a loop, and the
 // rate that best closes them all is the drift estimate (fit_loop_drift,

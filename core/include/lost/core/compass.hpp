@@ -5,18 +5,28 @@
 // the dominant one (modulo a quarter turn) in its own frame at its first scan
 // with enough straight wall, and from then on, every period_s, turns its
 // heading by gain times the mean angle that brings the straight walls it sees
-// back onto that direction. Only walls within window_deg of the direction
-// count: a wing built at another angle, a diagonal shelf or a heading that has
-// already erred further than that gives no fix, so the compass can only pull a
-// heading that is nearly right back to right. And the walls that count must
-// agree with each other (their errors spread by at most max_spread_rad) and
-// be at least min_share of all the straight wall in view: a round hall or a
-// cave cut into straight pieces has some in any window, and they would pull
-// the heading at random. It is the robot's own frame that
-// it holds; nothing is shared.
+// back onto that direction. It is the robot's own frame that it holds;
+// nothing is shared and no map is kept.
 //
-// Call order: correction(scan, heading, now) once per control step, after the
-// odometry step; add what it returns to the odometric heading.
+// Only walls within window_rad of the direction count: a wing built at
+// another angle, a diagonal shelf or a heading that has already erred further
+// than that gives no fix, so the compass can only pull a heading that is
+// nearly right back to right. And the walls that count must agree with each
+// other (their errors spread by at most max_spread_rad) and be at least
+// min_share of all the straight wall in view: a round hall or a cave cut into
+// straight pieces has some in any window, and they would pull the heading at
+// random.
+//
+// The fixes also measure the drift: each adds fix / rate_window_s to a rate
+// that is taken out of the heading every step, so the heading keeps right
+// through a hall or a stretch of clutter with no straight wall to fix on.
+// While turning faster than max_turn_rad_s there is no fix: a scan stamped a
+// few hundredths of a second off its odometry would read the turn as error.
+//
+// Call order: once per control step, after the odometry step,
+//   heading += compass.step(scan, heading, turn_rate, now, dt);
+// The Agent leaves drift calibration from loop closures to the compass once
+// the compass has noted its direction (agent.hpp).
 #include <optional>
 #include <vector>
 
