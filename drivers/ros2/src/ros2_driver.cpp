@@ -205,10 +205,11 @@ void Ros2Driver::write(const core::VelocityCommand& command, std::string_view) {
     std::lock_guard lock(mutex_);
     why = safety_.reason(host_seconds());
     if (why != stop_reason_) {
-      if (!why.empty() && stop_reason_.empty()) {
-        ++safety_stops_;
+      if (!why.empty()) {
+        if (stop_reason_.empty()) ++safety_stops_;
+        // Again when the reason grows ("no odometry", then "no odometry and scans"): the log names every stale input.
         spdlog::warn("safety stop: {}", why);
-      } else if (why.empty()) {
+      } else {
         spdlog::info("inputs fresh again: moving");
       }
       stop_reason_ = why;
