@@ -37,12 +37,30 @@ Hint hint_toward(const Vec2& target, const Vec2& at) {
 }
 }  // namespace
 
-std::optional<Hint> TrailReader::search(double now, ReadReason why, std::optional<Vec2> where) {
+std::optional<Hint> TrailReader::search(double now, ReadReason why, std::optional<Vec2> where,
+                                        const LineOfSight* sight) {
   search_until_ = now + params_.search_s;
   progress_.reset();
   chasing_.reset();
-  if (where && params_.circle_radius_m > 0.0) circle_ = Circle{*where, 0.0, -1, now};
+  if (where && params_.circle_radius_m > 0.0 && open_floor_round(*where, sight)) circle_ = Circle{*where, 0.0, -1, now};
   return none(why);
+}
+
+bool TrailReader::open_floor_round(const Vec2& centre, const LineOfSight* sight) const {
+  if (params_.open_floor_m <= 0.0 || !sight) return true;   // not asked, or nothing to judge by
+  constexpr int kPoints = 8;
+  constexpr int kMinJudged = 3;
+  int judged = 0;
+  int open = 0;
+  for (int i = 0; i < kPoints; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / kPoints;
+    const auto seen = sight->sees_past(centre + params_.open_floor_m * Vec2{std::cos(a), std::sin(a)},
+                                       params_.sight_tolerance_m);
+    if (!seen) continue;
+    ++judged;
+    open += *seen ? 1 : 0;
+  }
+  return judged >= kMinJudged && open >= params_.open_floor_share * judged;
 }
 
 std::optional<Hint> TrailReader::circle(const Vec2& at, double now, const LineOfSight* sight) {
@@ -77,7 +95,9 @@ std::optional<Hint> TrailReader::home_in(const Trail& trail, EventId goal, const
   const Place* place = trail.place(goal);
   if (!place) return std::nullopt;
   const double distance = (place->location - at).norm();
-  if (distance > params_.home_in_m || (sight && !sight->clear_to(place->location))) return std::nullopt;
+  if (distance > params_.home_in_m || (sight && !sight->clear_to(place->location)) ||
+      !open_floor_round(place->location, sight))
+    return std::nullopt;
   if (distance <= params_.reach_radius_m) {   // here, by this frame, and no Event: the Place is off
     homing_failed_ = true;
     return std::nullopt;
@@ -94,7 +114,7 @@ std::optional<Hint> TrailReader::read(const Trail& trail, EventId goal, const Ve
   const bool homing_had_failed = homing_failed_;
   if (auto home = home_in(trail, goal, at, sight)) return home;
   if (homing_failed_ && !homing_had_failed && p.circle_radius_m > 0.0)
-    return search(now, ReadReason::goal_not_here, trail.place(goal)->location);
+    return search(now, ReadReason::goal_not_here, trail.place(goal)->location, sight);
   if (circle_)
     if (auto point = circle(at, now, sight)) return point;
   if (now < search_until_) return none(ReadReason::searching);
@@ -108,7 +128,7 @@ std::optional<Hint> TrailReader::read(const Trail& trail, EventId goal, const Ve
     if (hint->d < p.goal_d_s) {   // the trail says "here", yet no Event
       const Place* place = trail.place(goal);
       const bool place_near = place && (place->location - hint->target).norm() <= p.circle_radius_m + 1.0;
-      return search(now, ReadReason::goal_not_here, place_near ? place->location : hint->target);
+      return search(now, ReadReason::goal_not_here, place_near ? place->location : hint->target, sight);
     }
   }
   if (!chasing_ || hint->d < chasing_->d) {

@@ -1,21 +1,41 @@
 #include "lost/core/sight.hpp"
 
 #include <cmath>
+#include <limits>
+#include <optional>
 
 namespace lost::core {
 
-bool LineOfSight::clear_to(const Vec2& point) const {
-  if (scan_.ranges.empty() || !(scan_.angle_increment > 0.0)) return true;
-  const Vec2 to = point - pose_.position;
+namespace {
+struct Beam {
+  double range;      // +inf for no return (inf, NaN, 0 or at range_max): nothing within the laser's reach
+  double distance;   // to the point
+};
+
+// The beam toward `point`, or none when the point is not judged.
+std::optional<Beam> beam_toward(const ScanView& scan, const Pose2& pose, const Vec2& point, double near_m) {
+  if (scan.ranges.empty() || !(scan.angle_increment > 0.0)) return std::nullopt;
+  const Vec2 to = point - pose.position;
   const double distance = to.norm();
-  if (distance <= tolerance_) return true;
-  const double bearing = wrap_angle(std::atan2(to.y(), to.x()) - pose_.theta);
-  const double beam = std::round((bearing - scan_.angle_min) / scan_.angle_increment);
-  if (beam < 0.0 || beam >= static_cast<double>(scan_.ranges.size())) return true;
-  const double r = scan_.ranges[static_cast<std::size_t>(beam)];
-  // No return (inf, NaN, 0 or at range_max): nothing in the way within the laser's reach.
-  if (!std::isfinite(r) || r <= 0.0 || r >= scan_.range_max) return true;
-  return r + tolerance_ >= distance;
+  if (distance <= near_m) return std::nullopt;
+  const double bearing = wrap_angle(std::atan2(to.y(), to.x()) - pose.theta);
+  const double beam = std::round((bearing - scan.angle_min) / scan.angle_increment);
+  if (beam < 0.0 || beam >= static_cast<double>(scan.ranges.size())) return std::nullopt;
+  const double r = scan.ranges[static_cast<std::size_t>(beam)];
+  const bool no_return = !std::isfinite(r) || r <= 0.0 || r >= scan.range_max;
+  return Beam{no_return ? std::numeric_limits<double>::infinity() : r, distance};
+}
+}  // namespace
+
+bool LineOfSight::clear_to(const Vec2& point) const {
+  const auto beam = beam_toward(scan_, pose_, point, tolerance_);
+  return !beam || beam->range + tolerance_ >= beam->distance;
+}
+
+std::optional<bool> LineOfSight::sees_past(const Vec2& point, double margin_m) const {
+  const auto beam = beam_toward(scan_, pose_, point, tolerance_);
+  if (!beam) return std::nullopt;
+  return beam->range >= beam->distance + margin_m;
 }
 
 }  // namespace lost::core

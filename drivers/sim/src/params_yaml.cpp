@@ -129,6 +129,8 @@ core::ReadingParams read_reading_params(const YAML::Node& node, core::ReadingPar
       num("circle_radius_m", &R::circle_radius_m, 0.0, 20.0),
       num("circle_leg_s", &R::circle_leg_s, 1.0, 600.0),
       num("home_in_m", &R::home_in_m, 0.0, 50.0),
+      num("open_floor_m", &R::open_floor_m, 0.0, 20.0),
+      num("open_floor_share", &R::open_floor_share, 0.0, 1.0),
       num("sight_tolerance_m", &R::sight_tolerance_m, 0.0, 10.0),
   };
   read_fields(node, "reading", fields, p);

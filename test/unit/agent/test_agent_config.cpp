@@ -118,7 +118,7 @@ TEST(AgentConfigFile, ReadsTheInterfacesByNameOrAddress) {
 TEST(AgentConfigFile, ReadsControllerReadingAndCompassKeysAndLeavesTheRestAtTheirDefaults) {
   ConfigFile f("name: bug\ndriver: {scenario: s.yaml}\n"
                "controller: {cruise_speed: 0.4, stop_bearing_deg: 90, explore_by_memory: true, keep_right: 0}\n"
-               "reading: {search_s: 45, meeting_radius_m: 2, home_in_m: 2.5, sight_tolerance_m: 0.5}\n"
+               "reading: {search_s: 45, meeting_radius_m: 2, home_in_m: 3, sight_tolerance_m: 0.5}\n"
                "compass: {enabled: false, period_s: 2}\n");
   auto c = load_agent_config(f.path);
   ASSERT_TRUE(c) << c.error().code.what();
@@ -132,7 +132,7 @@ TEST(AgentConfigFile, ReadsControllerReadingAndCompassKeysAndLeavesTheRestAtThei
   EXPECT_DOUBLE_EQ(c->controller.full_speed_bearing, dc.full_speed_bearing);
   EXPECT_DOUBLE_EQ(c->reading.search_s, 45.0);
   EXPECT_DOUBLE_EQ(c->reading.meeting_radius_m, 2.0);
-  EXPECT_DOUBLE_EQ(c->reading.home_in_m, 2.5);
+  EXPECT_DOUBLE_EQ(c->reading.home_in_m, 3.0);
   EXPECT_DOUBLE_EQ(c->reading.sight_tolerance_m, 0.5);
   EXPECT_DOUBLE_EQ(c->reading.stuck_after_s, dr.stuck_after_s);
   EXPECT_DOUBLE_EQ(c->reading.circle_radius_m, dr.circle_radius_m);

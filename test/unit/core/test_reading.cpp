@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -8,10 +10,18 @@
 using namespace lost::core;
 
 namespace {
+// The reading rules without homing in and circling (they have tests of their own below).
+ReadingParams trail_only() {
+  ReadingParams p;
+  p.home_in_m = 0.0;
+  p.circle_radius_m = 0.0;
+  return p;
+}
+
 // A trail of Event 0 along the x axis, d falling toward +x: the goal lies that way.
 struct TrailAlongX {
   Trail trail{1.5, 240.0, 1000};
-  TrailReader reader{ReadingParams{}, 1.5, 1};
+  TrailReader reader{trail_only(), 1.5, 1};
   TrailAlongX() {
     for (int i = 0; i <= 20; ++i) trail.add_crumb(Crumb{0, {1.0 * i, 0.0}, 100.0 - 4.0 * i, 0.0, 0.0, false});
   }
@@ -164,4 +174,41 @@ TEST(TrailReader, SkipsAPointOfTheCircleItCannotReach) {
   const auto next = s.reader.read(s.trail, 0, {20.9, 0.0}, 11.0 + p.circle_leg_s + 1.0);
   ASSERT_TRUE(next);
   EXPECT_GT((next->target - first->target).norm(), 1.0);
+}
+
+namespace {
+// A robot at (20.9, 0) facing +x, toward the Place at (21, 0), in a corridor
+// 2 m wide along x (walls at y = +-1) or on open floor.
+struct ScanAtTheTrailsEnd {
+  std::vector<float> ranges;
+  ScanView view;
+  explicit ScanAtTheTrailsEnd(bool corridor) : ranges(181, std::numeric_limits<float>::infinity()) {
+    for (int i = 0; i < 181; ++i) {
+      const double s = std::abs(std::sin(deg_to_rad(i - 90.0)));
+      if (corridor && s > 1e-6) ranges[i] = static_cast<float>(std::min(7.9, 1.0 / s));
+    }
+    view = ScanView{-std::numbers::pi / 2, deg_to_rad(1.0), 8.0, ranges};
+  }
+};
+}  // namespace
+
+TEST(TrailReader, CirclesAndHomesInOnlyOnOpenFloorWhenAskedTo) {
+  ReadingParams p = homing(2.5, 1.5);
+  p.open_floor_m = 1.5;
+  for (const bool corridor : {false, true}) {
+    SCOPED_TRACE(corridor ? "in a corridor" : "on open floor");
+    const ScanAtTheTrailsEnd scan(corridor);
+    TrailToAPlace s(p);
+    s.trail.add_crumb(Crumb{0, {21.0, 0.0}, 2.0, 0.0, 0.0, false});
+    const Vec2 at{19.5, 0.0};
+    const LineOfSight sight(scan.view, Pose2{at, 0.0}, p.sight_tolerance_m);
+    s.reader.read(s.trail, 0, at, 1.0, &sight);
+    EXPECT_EQ(s.reader.last_reason(), corridor ? ReadReason::hint : ReadReason::home_in);
+    // The trail's end reached with no Event: a circle on open floor, a search at once in the corridor.
+    const Vec2 end{20.9, 0.0};
+    const LineOfSight there(scan.view, Pose2{end, 0.0}, p.sight_tolerance_m);
+    s.reader.read(s.trail, 0, end, 2.0, &there);
+    s.reader.read(s.trail, 0, end, 3.0, &there);
+    EXPECT_EQ(s.reader.last_reason(), corridor ? ReadReason::searching : ReadReason::circling);
+  }
 }

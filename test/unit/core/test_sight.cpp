@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include "lost/core/sight.hpp"
@@ -51,4 +52,19 @@ TEST(LineOfSight, NoReturnMeansClearAndNoScanJudgesNothing) {
   EXPECT_TRUE(LineOfSight(view, origin, 0.3).clear_to({5.0, 0.0}));
   EXPECT_TRUE(LineOfSight(view, origin, 0.3).clear_to({5.0, 1.0}));
   EXPECT_TRUE(LineOfSight(ScanView{}, origin, 0.3).clear_to({5.0, 0.0}));
+}
+
+TEST(LineOfSight, SeesPastAPointOnlyWhenTheBeamGoesBeyondItByTheMargin) {
+  const Scan scan(8.0f, 0.0, 10.0, 2.0f);   // a wall 2 m ahead, 20 degrees wide
+  const LineOfSight sight(scan.view, origin, 0.3);
+  EXPECT_EQ(sight.sees_past({1.5, 0.0}, 0.3), std::optional<bool>(true));
+  EXPECT_EQ(sight.sees_past({1.8, 0.0}, 0.3), std::optional<bool>(false)) << "clear to it, but the wall is too near behind";
+  EXPECT_TRUE(sight.clear_to({1.8, 0.0}));
+  EXPECT_EQ(sight.sees_past({3.0, 0.0}, 0.3), std::optional<bool>(false));
+  EXPECT_EQ(sight.sees_past({-2.0, 0.1}, 0.3), std::nullopt) << "behind the robot: not judged";
+  EXPECT_EQ(sight.sees_past({0.1, 0.0}, 0.3), std::nullopt) << "at the robot: not judged";
+  EXPECT_EQ(LineOfSight(ScanView{}, origin, 0.3).sees_past({2.0, 0.0}, 0.3), std::nullopt);
+  std::vector<float> none(181, std::numeric_limits<float>::infinity());
+  const ScanView open{-std::numbers::pi / 2, deg_to_rad(1.0), 8.0, none};
+  EXPECT_EQ(LineOfSight(open, origin, 0.3).sees_past({5.0, 1.0}, 0.3), std::optional<bool>(true)) << "no return: open";
 }

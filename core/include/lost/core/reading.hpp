@@ -42,9 +42,17 @@
 // Event's radius, meet "the goal is here" and search away from it. If it
 // gets within reach_radius_m of the Place and no Event comes, the Place is
 // off in its frame: homing stops until the next goal, and the trail leads
-// (or, with circling on, the robot circles the Place). Both are off by
-// default: they help where Places lie in open floor, and cost time where a
-// Place lies in a corridor, most of a circle round it being wall.
+// (or, with circling on, the robot circles the Place).
+//
+// Open floor (open_floor_m): the robot circles a point, or homes in on a
+// Place, only where the laser shows open floor round it: of eight points
+// open_floor_m round it, at least three lie in the scan's view, and at
+// least open_floor_share of those are seen past (sight.hpp). Elsewhere the
+// reader behaves as with both off. Both help where a Place lies in open
+// floor, where the trail's end leaves a robot a metre or two from the
+// Place's middle with nothing to guide it on; where a Place lies in a
+// corridor, most of a circle round it is wall, its points cost time to
+// skip, and a search down the corridor finds the Place sooner.
 #include <cstddef>
 #include <optional>
 
@@ -65,9 +73,11 @@ struct ReadingParams {
   double still_radius_m = 1.5;
   double meeting_radius_m = 3.5;    // a team-mate's crumb this near, received within the last
                                     // still_after_s: a meeting, which the still rule waits out
-  double circle_radius_m = 0.0;     // m: a search where the goal should be first circles it at this radius (0: off)
+  double circle_radius_m = 1.5;     // m: a search where the goal should be first circles it at this radius (0: off)
   double circle_leg_s = 15.0;       // s: a point of the circle not reached in this long is skipped
-  double home_in_m = 0.0;           // m: this near its own Place of the goal, in view, the robot steers for it (0: off)
+  double home_in_m = 2.5;           // m: this near its own Place of the goal, in view, the robot steers for it (0: off)
+  double open_floor_m = 1.5;        // m: circle and home in only where a circle this far round the point is open (0: everywhere)
+  double open_floor_share = 1.0;    // ... the share of its points in view that the laser sees past
   double sight_tolerance_m = 0.3;   // m: a laser return this much short of a point hides it (sight.hpp)
 };
 
@@ -108,7 +118,9 @@ class TrailReader {
     Vec2 at;
     double time;
   };
-  std::optional<Hint> search(double now, ReadReason why, std::optional<Vec2> where = std::nullopt);
+  std::optional<Hint> search(double now, ReadReason why, std::optional<Vec2> where = std::nullopt,
+                             const LineOfSight* sight = nullptr);
+  bool open_floor_round(const Vec2& centre, const LineOfSight* sight) const;
   std::optional<Hint> circle(const Vec2& at, double now, const LineOfSight* sight);
   std::optional<Hint> none(ReadReason why);
 

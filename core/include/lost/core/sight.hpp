@@ -8,6 +8,8 @@
 // The TrailReader asks it before steering straight for a point that is not a
 // crumb (the goal's Place when homing in, a point of a search's circle;
 // reading.hpp): a robot steering for a point beyond a wall drives at the wall.
+#include <optional>
+
 #include "lost/core/controller.hpp"
 #include "lost/core/geometry.hpp"
 
@@ -20,6 +22,11 @@ class LineOfSight {
       : scan_(scan), pose_(pose), tolerance_(tolerance_m) {}
 
   bool clear_to(const Vec2& point) const;
+
+  // Whether the laser sees open floor at `point`: the beam toward it passed
+  // it by `margin_m` or more (or returned nothing). Nullopt when the point is
+  // not judged (outside the field of view, too near, or no scan).
+  std::optional<bool> sees_past(const Vec2& point, double margin_m) const;
 
  private:
   const ScanView& scan_;
