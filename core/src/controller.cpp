@@ -216,6 +216,18 @@ VelocityCommand Controller::panic(const ControlInput& in) {
   return {0.0, panic_dir_ * p_.max_turn_rate};
 }
 
+void Controller::wind(const ControlInput& in) {
+  // Only turns made while driving count: a robot that turns round on the
+  // spot (a dead end, a team-mate in the way) is not going round a room.
+  constexpr double kDriving = 0.05;   // m/s
+  if (wound_at_) {
+    const double turned = in.speed > kDriving ? wrap_angle(in.heading - *wound_at_) : 0.0;
+    winding_ = winding_ * std::exp(-(in.now - wound_time_) / p_.circling_window_s) + turned;
+  }
+  wound_at_ = in.heading;
+  wound_time_ = in.now;
+}
+
 std::size_t Controller::choose_opening(const ControlInput& in) {
   if (in.goal_heading && std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < p_.explore_toward_goal) {
     const auto o = nearest_opening(wrap_angle(*in.goal_heading - in.heading));
@@ -257,6 +269,8 @@ VelocityCommand Controller::step(const ControlInput& in) {
   const bool use_hint = in.hint_heading && in.hint_distance >= p_.hint_min_distance && in.now >= ignore_hint_until_;
   if (use_hint) {
     state_ = ControlState::follow;
+    winding_ = 0.0;   // a trail leads: whatever the explorer went round is left
+    wound_at_.reset();
     const double bearing = wrap_angle(*in.hint_heading - in.heading - std::atan2(p_.keep_right, in.hint_distance));
     if (std::abs(bearing) > p_.behind_angle) turning_ = true;
     if (turning_ && std::abs(bearing) < p_.turn_done_angle) turning_ = false;
@@ -288,6 +302,7 @@ VelocityCommand Controller::step(const ControlInput& in) {
   } else {
     state_ = ControlState::explore;
     turning_ = false;
+    wind(in);
     double bearing = wrap_angle(explore_heading_ - in.heading);
     if (openings_.empty() && free_along(0.0) < p_.dead_end_distance && std::abs(bearing) <= p_.behind_angle) {
       // A dead end, reached: turn round toward the side with more room.
@@ -301,8 +316,11 @@ VelocityCommand Controller::step(const ControlInput& in) {
       // III-D explores at random at intersections. Optionally the choice uses
       // the Trail as a memory of where the team has been: the opening whose
       // region was visited least recently (never, best), at random among equals.
+      // Going round a room, a door seen while driving past it is a choice at once.
+      const bool circling = p_.circling_turns > 0.0 && std::abs(winding_) > 2.0 * std::numbers::pi * p_.circling_turns &&
+                            in.speed >= 0.5 * p_.cruise_speed;
       const bool new_choice = openings_.size() > last_opening_count_ && openings_.size() >= 2 &&
-                              in.now - last_choice_time_ > p_.explore_commit_s;
+                              (circling || in.now - last_choice_time_ > p_.explore_commit_s);
       if (new_choice) {
         const std::size_t k = choose_opening(in);
         bearing = 0.5 * (openings_[k].lo + openings_[k].hi);

@@ -94,6 +94,8 @@ core::ControllerParams read_controller_params(const YAML::Node& node, core::Cont
       num("wall_keep", &C::wall_keep, 0.0, 5.0),
       num("behind_angle_deg", &C::behind_angle, 30.0, 180.0, deg),
       num("explore_commit_s", &C::explore_commit_s, 0.0, 600.0),
+      num("circling_turns", &C::circling_turns, 0.0, 100.0),
+      num("circling_window_s", &C::circling_window_s, 1.0, 3600.0),
       flag("explore_by_memory", &C::explore_by_memory),
       num("explore_toward_goal", &C::explore_toward_goal, 0.0, 1.0),
       num("explore_look_ahead", &C::explore_look_ahead, 0.1, 20.0),

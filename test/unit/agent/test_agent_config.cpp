@@ -117,7 +117,7 @@ TEST(AgentConfigFile, ReadsTheInterfacesByNameOrAddress) {
 
 TEST(AgentConfigFile, ReadsControllerReadingAndCompassKeysAndLeavesTheRestAtTheirDefaults) {
   ConfigFile f("name: bug\ndriver: {scenario: s.yaml}\n"
-               "controller: {cruise_speed: 0.4, stop_bearing_deg: 90, explore_by_memory: true, keep_right: 0}\n"
+               "controller: {cruise_speed: 0.4, stop_bearing_deg: 90, explore_by_memory: true, keep_right: 0, circling_turns: 0}\n"
                "reading: {search_s: 45, meeting_radius_m: 2, home_in_m: 3, sight_tolerance_m: 0.5}\n"
                "compass: {enabled: false, period_s: 2}\n");
   auto c = load_agent_config(f.path);
@@ -128,6 +128,7 @@ TEST(AgentConfigFile, ReadsControllerReadingAndCompassKeysAndLeavesTheRestAtThei
   EXPECT_NEAR(c->controller.stop_bearing, lost::core::deg_to_rad(90.0), 1e-12);   // degrees in the file
   EXPECT_TRUE(c->controller.explore_by_memory);
   EXPECT_DOUBLE_EQ(c->controller.keep_right, 0.0);
+  EXPECT_DOUBLE_EQ(c->controller.circling_turns, 0.0);
   EXPECT_DOUBLE_EQ(c->controller.max_turn_rate, dc.max_turn_rate);
   EXPECT_DOUBLE_EQ(c->controller.full_speed_bearing, dc.full_speed_bearing);
   EXPECT_DOUBLE_EQ(c->reading.search_s, 45.0);
@@ -264,6 +265,8 @@ INSTANTIATE_TEST_SUITE_P(
                                 "dds.interfaces[1]"},
                       BadConfig{"unknown_controller_key", "name: a\ndriver: {scenario: s.yaml}\ncontroller: {speed: 1}\n",
                                 "controller.speed"},
+                      BadConfig{"circling_window_zero", "name: a\ndriver: {scenario: s.yaml}\ncontroller: {circling_window_s: 0}\n",
+                                "controller.circling_window_s"},
                       BadConfig{"negative_keep_right", "name: a\ndriver: {scenario: s.yaml}\ncontroller: {keep_right: -1}\n",
                                 "controller.keep_right"},
                       BadConfig{"stop_before_full_speed",

@@ -129,6 +129,25 @@ TEST(ControllerWorlds, ExploresTowardTheGoalsPlaceWhenItHasOne) {
   EXPECT_GE(random_south, 1);
 }
 
+TEST(ControllerWorlds, FindsTheDoorOutOfARoom) {
+  // A 4.6 m office with a 1 m door in its south wall onto a corridor. An
+  // explorer goes round the room along its walls; it must take the door,
+  // whether or not it knows its goal lies beyond it.
+  const auto office = [] {
+    return sim::test::carve(12.5, 8.0, {{1.0, 3.0, 5.6, 7.6}, {3.0, 2.7, 4.0, 3.0}, {0.5, 0.7, 12.0, 2.7}});
+  };
+  for (const std::optional<double> goal : {std::optional<double>{}, std::optional<double>{-std::numbers::pi / 2}}) {
+    for (std::uint32_t seed = 1; seed <= 6; ++seed) {
+      SCOPED_TRACE((goal ? "goal south, seed " : "no goal, seed ") + std::to_string(seed));
+      Drive drive(office(), core::Pose2{{3.3, 5.3}, 0.0});
+      drive.controller = core::Controller(core::ControllerParams{}, seed);
+      drive.goal_heading = goal;
+      drive.run(600.0);
+      EXPECT_LT(drive.min_y, 2.5) << "never left the room in 10 minutes";
+    }
+  }
+}
+
 TEST(ControllerWorlds, TurnsRoundAtADeadEnd) {
   Drive drive(sim::test::carve(13.0, 4.0, {{0.5, 1.0, 12.0, 3.0}}), core::Pose2{{2.0, 2.0}, 0.0});
   drive.run(60.0);

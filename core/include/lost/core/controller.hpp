@@ -39,6 +39,13 @@
 // to face on one line (lost-sim, office, seeds 1 to 48: 302.0 to 315.0
 // trips per run, mean efficiency 88.1% to 91.95%; held-out seeds 49 to 96:
 // 298.7 to 319.7, 87.1% to 93.3%).
+// Going round a room: an explorer keeps to its way and holds each choice for
+// explore_commit_s, so one that follows a room's walls can meet the door
+// every lap a few seconds after its choice at the corner before, and never
+// take it. When its heading has wound circling_turns one way while it
+// drove (a leaky sum over circling_window_s, so a ring corridor's slow lap
+// does not count, nor turning round on the spot), a new opening seen while
+// it drives at half its cruise speed or more is a choice at once: the door.
 // Panic subsumes Navigate when anything is too close in front, or when the
 // robot has made no progress for a while: it turns in place, away from the
 // nearer obstacles, until there is room to navigate again. A disc can always
@@ -95,6 +102,9 @@ struct ControllerParams {
                                     // robot has one (path integration); 0 is III-D's pure random search.
                                     // lost-sim office, 24 seeds of 3 h: 0.5 made 263 trips per run, 0.8 made 261,
                                     // 0 made 247 (with the team's first drift estimate)
+  double circling_turns = 1.5;      // turns: an explorer whose heading has wound this far (in a leaky sum over
+                                    // circling_window_s) goes round a room; its choices are then not held (0: off)
+  double circling_window_s = 120.0; // s: the leaky sum's time constant
   double explore_look_ahead = 3.0;  // m: where along an opening the explorer asks about visits
   double explore_same_visit_s = 20.0;   // s: visits this close in time count as equally old
   double stuck_time_s = 5.0;        // s: commanded forward but not moving this long: Panic
@@ -156,6 +166,7 @@ class Controller {
   VelocityCommand turn_toward(double bearing);
   VelocityCommand panic(const ControlInput& in);
   std::size_t choose_opening(const ControlInput& in);
+  void wind(const ControlInput& in);   // adds the heading change since the last explore step to winding_
 
   ControllerParams p_;
   std::mt19937 rng_;
@@ -180,6 +191,9 @@ class Controller {
   double explore_heading_ = 0.0;           // frame heading the explorer keeps to
   double last_choice_time_ = -1e9;
   std::size_t last_opening_count_ = 1;
+  double winding_ = 0.0;                   // the explorer's heading change, a leaky sum (rad)
+  std::optional<double> wound_at_;         // the heading and time of its last term
+  double wound_time_ = 0.0;
   double panic_until_ = -1e9, panic_min_until_ = -1e9;
   double panic_dir_ = 1.0;
   double stuck_since_ = -1.0;
