@@ -220,12 +220,11 @@ void Controller::wind(const ControlInput& in) {
   // Only turns made while driving count: a robot that turns round on the
   // spot (a dead end, a team-mate in the way) is not going round a room.
   constexpr double kDriving = 0.05;   // m/s
-  if (wound_at_) {
-    const double turned = in.speed > kDriving ? wrap_angle(in.heading - *wound_at_) : 0.0;
-    winding_ = winding_ * std::exp(-(in.now - wound_time_) / p_.circling_window_s) + turned;
+  if (last_wound_) {
+    const double turned = in.speed > kDriving ? wrap_angle(in.heading - last_wound_->heading) : 0.0;
+    winding_ = winding_ * std::exp(-(in.now - last_wound_->time) / p_.circling_window_s) + turned;
   }
-  wound_at_ = in.heading;
-  wound_time_ = in.now;
+  last_wound_ = Wound{in.heading, in.now};
 }
 
 std::size_t Controller::choose_opening(const ControlInput& in) {
@@ -270,7 +269,7 @@ VelocityCommand Controller::step(const ControlInput& in) {
   if (use_hint) {
     state_ = ControlState::follow;
     winding_ = 0.0;   // a trail leads: whatever the explorer went round is left
-    wound_at_.reset();
+    last_wound_.reset();
     const double bearing = wrap_angle(*in.hint_heading - in.heading - std::atan2(p_.keep_right, in.hint_distance));
     if (std::abs(bearing) > p_.behind_angle) turning_ = true;
     if (turning_ && std::abs(bearing) < p_.turn_done_angle) turning_ = false;

@@ -35,6 +35,13 @@ Hint hint_toward(const Vec2& target, const Vec2& at) {
   const Vec2 to = target - at;
   return Hint{0.0, target, std::atan2(to.y(), to.x()), to.norm(), 0};
 }
+
+// The circles the reader looks round, for the search and for open floor: eight points.
+constexpr int kCirclePoints = 8;
+Vec2 circle_point(const Vec2& centre, double radius, double start_angle, int i) {
+  const double a = start_angle + 2.0 * std::numbers::pi * i / kCirclePoints;
+  return centre + radius * Vec2{std::cos(a), std::sin(a)};
+}
 }  // namespace
 
 std::optional<Hint> TrailReader::search(double now, ReadReason why, std::optional<Vec2> where,
@@ -48,14 +55,11 @@ std::optional<Hint> TrailReader::search(double now, ReadReason why, std::optiona
 
 bool TrailReader::open_floor_round(const Vec2& centre, const LineOfSight* sight) const {
   if (params_.open_floor_m <= 0.0 || !sight) return true;   // not asked, or nothing to judge by
-  constexpr int kPoints = 8;
   constexpr int kMinJudged = 3;
   int judged = 0;
   int open = 0;
-  for (int i = 0; i < kPoints; ++i) {
-    const double a = 2.0 * std::numbers::pi * i / kPoints;
-    const auto seen = sight->sees_past(centre + params_.open_floor_m * Vec2{std::cos(a), std::sin(a)},
-                                       params_.sight_tolerance_m);
+  for (int i = 0; i < kCirclePoints; ++i) {
+    const auto seen = sight->sees_past(circle_point(centre, params_.open_floor_m, 0.0, i), params_.sight_tolerance_m);
     if (!seen) continue;
     ++judged;
     open += *seen ? 1 : 0;
@@ -64,7 +68,6 @@ bool TrailReader::open_floor_round(const Vec2& centre, const LineOfSight* sight)
 }
 
 std::optional<Hint> TrailReader::circle(const Vec2& at, double now, const LineOfSight* sight) {
-  constexpr int kPoints = 8;
   Circle& c = *circle_;
   if (c.point < 0) {   // start on the robot's side of the centre
     const Vec2 out = at - c.centre;
@@ -72,9 +75,8 @@ std::optional<Hint> TrailReader::circle(const Vec2& at, double now, const LineOf
     c.point = 0;
     c.point_since = now;
   }
-  for (; c.point < kPoints; ++c.point, c.point_since = now) {
-    const double a = c.start_angle + 2.0 * std::numbers::pi * c.point / kPoints;
-    const Vec2 target = c.centre + params_.circle_radius_m * Vec2{std::cos(a), std::sin(a)};
+  for (; c.point < kCirclePoints; ++c.point, c.point_since = now) {
+    const Vec2 target = circle_point(c.centre, params_.circle_radius_m, c.start_angle, c.point);
     if ((target - at).norm() <= params_.reach_radius_m || now - c.point_since > params_.circle_leg_s) continue;
     if (sight && !sight->clear_to(target)) continue;
     reason_ = ReadReason::circling;

@@ -192,8 +192,10 @@ class Controller {
   double last_choice_time_ = -1e9;
   std::size_t last_opening_count_ = 1;
   double winding_ = 0.0;                   // the explorer's heading change, a leaky sum (rad)
-  std::optional<double> wound_at_;         // the heading and time of its last term
-  double wound_time_ = 0.0;
+  struct Wound {
+    double heading, time;
+  };
+  std::optional<Wound> last_wound_;        // the heading and time of winding_'s last term
   double panic_until_ = -1e9, panic_min_until_ = -1e9;
   double panic_dir_ = 1.0;
   double stuck_since_ = -1.0;
