@@ -12,7 +12,7 @@ out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 printf "%-7s %-8s %10s %10s %12s %10s\n" robots map sim_s wall_s "sim_s/wall_s" max_rss_mb
 for n in $sizes; do
-  if [ "$n" -le 16 ]; then scn=office; dur=3h; else scn=campus; dur=$([ "$n" -le 100 ] && echo 10min || echo 2min); fi
+  if [ "$n" -le 16 ]; then scn=office; dur=3h; else scn=campus; dur=$([ "$n" -le 100 ] && echo 10min || echo 5min); fi
   /usr/bin/time -f "%M" -o "$out/rss" "$sim" --scenario "$here/deploy/scenarios/$scn.yaml" --robots "$n" \
       --duration "$dur" --out "$out/$n" --no-progress > /dev/null
   python3 - "$out/$n/summary.json" "$n" "$scn" "$(cat "$out/rss")" <<'PY'

@@ -40,7 +40,8 @@ Trail::Trail(double cell_m, double decay_s, std::size_t max_crumbs)
     : cell_m_(cell_m), decay_s_(decay_s),
       max_crumbs_(std::min(max_crumbs, kMaxCrumbs)),
       step_(cell_m / 65535.0) {
-  static_assert(sizeof(Stored) == 20, "a large team's trails are sized by it (add_crumb)");
+  static_assert(sizeof(Stored) == 16, "a large team's trails are sized by it (add_crumb)");
+  static_assert(sizeof(Cell) == 20, "a large team's robots hold thousands of cells");
 }
 
 void Trail::experience(EventId e, const Vec2& at, double now) {
@@ -60,13 +61,13 @@ const Place* Trail::place(EventId e) const {
 }
 
 Trail::CellKey Trail::key_of(EventId e, const Vec2& p) const {
-  return CellKey{static_cast<std::int64_t>(std::floor(p.x() / cell_m_)),
-                 static_cast<std::int64_t>(std::floor(p.y() / cell_m_)), e};
-}
-
-Crumb Trail::unpack(const Stored& s, double t_created) const {
-  const CellKey& key = cells_[s.cell].key;
-  return Crumb{key.event, location(s), s.d, t_created, s.t_received, s.own != 0, sender_of(s)};
+  // Cells past 32 bits (3e9 m in 1.5 m cells) hold what lies beyond in their
+  // edge cell; fmax also takes a NaN there.
+  const auto index = [&](double v) {
+    constexpr double lo = std::numeric_limits<std::int32_t>::min(), hi = std::numeric_limits<std::int32_t>::max();
+    return static_cast<std::int32_t>(std::fmin(std::fmax(std::floor(v / cell_m_), lo), hi));
+  };
+  return CellKey{index(p.x()), index(p.y()), e};
 }
 
 void Trail::add_crumb(Crumb c) {
@@ -87,6 +88,7 @@ void Trail::add_crumb(Crumb c) {
     auto& of_event = cells_of_event_[c.event];
     cells_[id].key = key;
     cells_[id].slot = static_cast<std::uint32_t>(of_event.size());
+    cells_[id].newest = ring_.front_seq() - 1;   // not live: the cell is empty
     of_event.push_back(id);
   }
   // Within the cell's closed square, as the sparse search in nearest_crumb() assumes.
@@ -94,27 +96,36 @@ void Trail::add_crumb(Crumb c) {
   const auto inside = [&](double v) { return static_cast<std::uint16_t>(std::clamp(std::lround(v / step_), 0L, 65535L)); };
   const std::uint32_t sender = c.sender <= kMaxStoredSender ? c.sender : kStoredUnknown;
   Cell& cell = cells_[id];
-  const std::uint32_t seq = ring_.push_back(
-      Stored{inside(offset.x()), inside(offset.y()), static_cast<float>(c.d), t_received, id, c.own, sender, cell.newest});
+  const std::uint32_t seq = ring_.front_seq() + static_cast<std::uint32_t>(ring_.size());
+  // Both live, so at most ring_.size() <= kMaxCrumbs apart: the gap fits.
+  const std::uint32_t back = empty_cell(cell) ? 0 : seq - cell.newest;
+  ring_.push_back(Stored{inside(offset.x()), inside(offset.y()), static_cast<float>(c.d), t_received, back, c.own, sender});
   cell.newest = seq;
-  ++cell.count;
   if (c.own) own_created_.push_back(OwnCreated{seq, c.t_created});
   while (ring_.size() > max_crumbs_) pop_oldest();
 }
 
 void Trail::pop_oldest() {
-  const Stored& oldest = ring_.front();
-  if (oldest.own && !own_created_.empty() && own_created_.front().seq == ring_.front_seq()) own_created_.pop_front();
-  const std::uint32_t id = oldest.cell;
+  if (ring_.front().own && !own_created_.empty() && own_created_.front().seq == ring_.front_seq()) own_created_.pop_front();
   ring_.pop_front();
-  Cell& cell = cells_[id];
-  if (--cell.count == 0) {   // the globally oldest crumb is the oldest of its cell
+  // Two cells looked at per crumb gone: every cell is looked at while half
+  // as many crumbs go as there are cells, so empty ones never pile up.
+  sweep_cells(2);
+}
+
+void Trail::sweep_cells(std::size_t count) {
+  for (std::size_t i = 0; i < count && !cells_.empty(); ++i) {
+    if (sweep_at_ >= cells_.size()) sweep_at_ = 0;
+    const std::uint32_t id = static_cast<std::uint32_t>(sweep_at_++);
+    Cell& cell = cells_[id];
+    if (cell.slot == kFreeCell || !empty_cell(cell)) continue;
     auto& of_event = cells_of_event_[cell.key.event];
-    const std::uint32_t last = of_event.back();   // takes the erased cell's slot
+    const std::uint32_t last = of_event.back();   // takes the freed cell's slot
     of_event[cell.slot] = last;
     cells_[last].slot = cell.slot;
     of_event.pop_back();
     index_.erase(CellKeyHash{}(cell.key), [&](std::uint32_t other) { return other == id; });
+    cell.slot = kFreeCell;
     free_cells_.push_back(id);
   }
 }
@@ -134,17 +145,7 @@ void Trail::for_cells_near(EventId e, const Vec2& at, double radius, F&& visit) 
   const auto hi = key_of(e, at + Vec2{radius, radius});
   for (std::int64_t ix = lo.ix; ix <= hi.ix; ++ix)
     for (std::int64_t iy = lo.iy; iy <= hi.iy; ++iy)
-      if (const std::uint32_t id = find_cell(CellKey{ix, iy, e}); id != FlatIndex::kNone) visit(cells_[id]);
-}
-
-template <class F>
-void Trail::for_crumbs_of(const Cell& cell, F&& visit) const {
-  std::uint32_t seq = cell.newest;
-  for (std::uint32_t left = cell.count; left > 0; --left) {
-    const Stored& s = ring_.at(seq);
-    if (!visit(s)) return;
-    seq = s.older;
-  }
+      if (const std::uint32_t id = find_cell(ix, iy, e); id != FlatIndex::kNone) visit(cells_[id]);
 }
 
 std::optional<Hint> Trail::best_crumb_near(EventId goal, const Vec2& at, double radius) const {
@@ -152,7 +153,7 @@ std::optional<Hint> Trail::best_crumb_near(EventId goal, const Vec2& at, double 
   std::optional<Candidate> best;
   for_cells_near(goal, at, radius, [&](const Cell& cell) {
     const Vec2 base = corner(cell.key);
-    for_crumbs_of(cell, [&](const Stored& s) {
+    for_crumbs_of(cell, [&](std::uint32_t, const Stored& s) {
       const Vec2 where = base + offset(s);
       const Candidate c{s.d, (where - at).squaredNorm(), s.t_received, where, sender_of(s)};
       // Newest first, so an exact tie goes to the older crumb, as in the linear scan.
@@ -170,7 +171,7 @@ std::optional<double> Trail::newest_near(const Vec2& at, double radius, std::siz
   for (EventId e = 0; e < event_count; ++e)
     for_cells_near(e, at, radius, [&](const Cell& cell) {
       const Vec2 base = corner(cell.key);
-      for_crumbs_of(cell, [&](const Stored& s) {   // newest first: the first in reach is the cell's answer
+      for_crumbs_of(cell, [&](std::uint32_t, const Stored& s) {   // newest first: the first in reach is the cell's answer
         if ((mates_only && s.own) || (base + offset(s) - at).squaredNorm() > r2) return true;
         if (!newest || s.t_received > *newest) newest = s.t_received;
         return false;
@@ -188,7 +189,7 @@ std::optional<Vec2> Trail::nearest_crumb(EventId e, const Vec2& at) const {
   std::optional<Candidate> best;
   const auto consider = [&](const Cell& cell) {
     const Vec2 base = corner(cell.key);
-    for_crumbs_of(cell, [&](const Stored& s) {
+    for_crumbs_of(cell, [&](std::uint32_t, const Stored& s) {
       const Vec2 where = base + offset(s);
       const double d2 = (where - at).squaredNorm();
       // Newest first, so an exact tie goes to the older crumb.
@@ -207,7 +208,7 @@ std::optional<Vec2> Trail::nearest_crumb(EventId e, const Vec2& at) const {
       const bool edge = ix == centre.ix - ring || ix == centre.ix + ring;
       for (std::int64_t iy = centre.iy - ring; iy <= centre.iy + ring; iy += edge || ring == 0 ? 1 : 2 * ring) {
         ++lookups;
-        if (const std::uint32_t id = find_cell(CellKey{ix, iy, e}); id != FlatIndex::kNone) consider(cells_[id]);
+        if (const std::uint32_t id = find_cell(ix, iy, e); id != FlatIndex::kNone) consider(cells_[id]);
       }
     }
   }

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <deque>
 #include <memory>
 #include <numbers>
 #include <random>
@@ -234,7 +235,7 @@ TEST(Trail, ACopyHoldsItsOwnCrumbs) {
   EXPECT_EQ(moved.crumb_count(), 30u);
 }
 
-// A Trail keeps 20 bytes a crumb: a team-mate's creation time (its own clock)
+// A Trail keeps 16 bytes a crumb: a team-mate's creation time (its own clock)
 // goes, this robot's own stays (its path says where the crumb was dropped);
 // a location is kept to half a step of cell_m / 65535.
 TEST(Trail, KeepsTheCreationTimeOfItsOwnCrumbsOnly) {
@@ -284,4 +285,60 @@ TEST(Trail, HoldsItsBoundToWhatItsCellIndexCanNumber) {
   for (int i = 0; i < 10; ++i) trail.add_crumb(Crumb{A, {1.0 * i, 0.0}, 1.0, 0.0, 1.0 * i});
   EXPECT_EQ(trail.crumb_count(), 10u);
   EXPECT_EQ(trail.max_crumbs(), Trail::kMaxCrumbs);
+}
+
+// A crumb is found only through its cell's list; cells empty as their crumbs
+// decay and fill again. Every live crumb must still come back, in receipt
+// order, and emptied cells must be let go.
+TEST(Trail, KeepsEveryLiveCrumbWhileItsCellsEmptyAndFillAgain) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> jitter(-2.0, 2.0);
+  for (const std::size_t bound : {std::size_t{100'000}, std::size_t{150}}) {
+    Trail trail(1.5, 20.0, bound);
+    std::deque<Crumb> expected;
+    std::size_t most_cells = 0;
+    for (int i = 0; i < 6000; ++i) {
+      // Out along x and back: cells are left, emptied, and filled again.
+      const double t = 0.05 * i, x = 40.0 - std::abs(40.0 - 0.3 * t);
+      Crumb c{static_cast<EventId>(i % 3 == 0), {x + jitter(rng), jitter(rng)}, 1.0 * (i % 17), 0.0, t,
+              i % 5 == 0, static_cast<std::uint16_t>(i % 9)};
+      if (c.own) c.t_created = 1000.0 + t;
+      trail.add_crumb(c);
+      expected.push_back(c);
+      while (expected.size() > bound) expected.pop_front();
+      trail.decay(t);
+      while (!expected.empty() && t - expected.front().t_received > 20.0) expected.pop_front();
+      most_cells = std::max(most_cells, trail.cell_count());
+      if (i % 250 != 0) continue;
+      ASSERT_EQ(trail.crumb_count(), expected.size()) << "after " << i + 1;
+      std::size_t k = 0;
+      trail.for_each_crumb([&](const Crumb& got) {
+        const Crumb& want = expected[k++];
+        EXPECT_EQ(got.event, want.event);
+        EXPECT_EQ(got.own, want.own);
+        EXPECT_EQ(got.sender, want.sender);
+        EXPECT_DOUBLE_EQ(got.d, want.d);
+        EXPECT_DOUBLE_EQ(got.t_received, static_cast<float>(want.t_received));
+        EXPECT_DOUBLE_EQ(got.t_created, want.own ? want.t_created : 0.0);
+        EXPECT_NEAR((got.location - want.location).norm(), 0.0, trail.location_step());
+      });
+      EXPECT_EQ(k, expected.size());
+    }
+    // 20 s of crumbs span 6 m of x and 4 m of y: at most 6 x 4 cells of 1.5 m
+    // per Event are live at once, against the 2 x 27 x 4 the run passes.
+    EXPECT_LE(most_cells, 2u * 2u * 6u * 4u) << "bound " << bound;
+  }
+}
+
+// Locations beyond the cells' 32 bits are kept in the edge cells, not wrapped.
+TEST(Trail, KeepsCrumbsFarOutInItsEdgeCells) {
+  Trail trail(1.5, 1000.0, 1000);
+  trail.add_crumb(Crumb{A, {1e12, -1e12}, 1.0, 0.0, 1.0});
+  trail.add_crumb(Crumb{A, {0.5, 0.0}, 2.0, 0.0, 2.0});
+  EXPECT_EQ(trail.crumb_count(), 2u);
+  const auto hint = trail.best_crumb_near(A, {0.0, 0.0}, 5.0);
+  ASSERT_TRUE(hint);
+  EXPECT_DOUBLE_EQ(hint->d, 2.0);   // the far one is not wrapped round into reach
+  EXPECT_FALSE(trail.best_crumb_near(A, {1e12, -1e12}, 5.0));   // nor found where it is: 3e9 m is the edge
+  EXPECT_EQ(trail.nearest_crumb(A, {0.0, 0.0}), Vec2(0.5, 0.0));
 }

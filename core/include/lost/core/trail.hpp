@@ -55,7 +55,7 @@ class Trail {
  public:
   // cell_m sizes the spatial index (the read radius is the natural choice);
   // decay_s is a; max_crumbs bounds memory, the oldest crumbs going first. It
-  // is held to kMaxCrumbs, which bounds the live cells too (each holds a crumb).
+  // is held to kMaxCrumbs, so that the gap between two live crumbs' numbers fits Stored::back.
   Trail(double cell_m, double decay_s, std::size_t max_crumbs);
   static constexpr std::size_t kMaxCrumbs = (std::size_t{1} << 23) - 1;
   static constexpr std::uint16_t kMaxStoredSender = 254;
@@ -71,18 +71,22 @@ class Trail {
   // Adds a crumb already in this frame. `t_received` is forced monotone so the
   // decay order stays the insertion order.
   // A robot of a large team holds tens of thousands of crumbs, so the Trail
-  // keeps each in 20 bytes: its location within its cell in two 16-bit
+  // keeps each in 16 bytes: its location within its cell in two 16-bit
   // steps (cell_m / 65535: 23 micrometres in a 1.5 m cell), d and the
-  // receipt time as floats (to a millisecond over hours), its cell, own flag
-  // and sender in one word, and the number of the crumb before it in its cell. A sender above kMaxStoredSender comes back as kUnknownSender. A
-  // team-mate's t_created is not kept (it is the sender's clock, which only
-  // the packet's reader uses); this robot's own crumbs keep theirs, which
-  // says where its path was.
+  // receipt time as floats (to a millisecond over hours), and one word for
+  // its own flag, its sender and how far back in receipt order the crumb
+  // before it in its cell lies. A sender above kMaxStoredSender comes back as
+  // kUnknownSender. A team-mate's t_created is not kept (it is the sender's
+  // clock, which only the packet's reader uses); this robot's own crumbs keep
+  // theirs, which says where its path was.
   void add_crumb(Crumb c);
   // II-B: destroys every crumb whose age since receipt exceeds a. Returns how many.
   std::size_t decay(double now);
   std::size_t crumb_count() const { return ring_.size(); }
   std::size_t max_crumbs() const { return max_crumbs_; }
+  // Cells in use, the empty ones among them until they are swept: with the
+  // crumbs, the Trail's memory.
+  std::size_t cell_count() const { return cells_.size() - free_cells_.size(); }
   // A crumb's location comes back within half of this of what was added.
   double location_step() const { return step_; }
 
@@ -122,35 +126,37 @@ class Trail {
 
  private:
   struct CellKey {
-    std::int64_t ix, iy;
+    std::int32_t ix, iy;
     EventId event;
     bool operator==(const CellKey&) const = default;
   };
   struct CellKeyHash {
     std::size_t operator()(const CellKey& k) const noexcept;
   };
-  struct Stored {               // one crumb as kept: 20 bytes
+  // One crumb as kept: 16 bytes. Its cell is not stored: a crumb is reached
+  // through its cell's list, and the ring's order alone says when it decays.
+  struct Stored {
     std::uint16_t dx, dy;       // from its cell's corner, in steps of step_
     float d;
     float t_received;
-    std::uint32_t cell : 23;    // its index in cells_ (at most kMaxCrumbs)
+    std::uint32_t back : 23;    // its number minus that of the crumb before it in its cell; 0: none live
     std::uint32_t own : 1;
     std::uint32_t sender : 8;   // kStoredUnknown for a sender above kMaxStoredSender
-    std::uint32_t older;        // the number of the crumb before it in its cell, if it has one
   };
   static constexpr std::uint32_t kStoredUnknown = 255;
+  static constexpr std::uint32_t kMaxBack = (std::uint32_t{1} << 23) - 1;
   static std::uint16_t sender_of(const Stored& s) {
     return s.sender == kStoredUnknown ? kUnknownSender : static_cast<std::uint16_t>(s.sender);
   }
-  // A cell's crumbs are a list through Stored::older, newest first. Its last
-  // live crumb's link is left pointing at a crumb gone by: the globally
-  // oldest crumb is the oldest of its cell, so decay only counts it off.
+  // A cell's crumbs are a list through Stored::back, newest first; the live
+  // ones are a prefix of it, since the ring's live numbers are one run. A
+  // cell whose newest crumb has decayed is empty; sweep_cells() frees it.
   struct Cell {
     CellKey key;
     std::uint32_t newest = 0;   // its newest crumb's number in ring_
-    std::uint32_t count = 0;    // its live crumbs
-    std::uint32_t slot = 0;     // its place in cells_of_event_[key.event]
+    std::uint32_t slot = 0;     // its place in cells_of_event_[key.event]; kFreeCell when unused
   };
+  static constexpr std::uint32_t kFreeCell = 0xFFFFFFFFu;
   struct OwnCreated {
     std::uint32_t seq;
     double t_created;
@@ -160,16 +166,30 @@ class Trail {
   std::uint32_t find_cell(const CellKey& k) const {   // its index in cells_, or FlatIndex::kNone
     return index_.find(CellKeyHash{}(k), [&](std::uint32_t id) { return cells_[id].key == k; });
   }
+  std::uint32_t find_cell(std::int64_t ix, std::int64_t iy, EventId e) const {   // a search's cell, past 32 bits none
+    constexpr std::int64_t lo = std::numeric_limits<std::int32_t>::min(), hi = std::numeric_limits<std::int32_t>::max();
+    if (ix < lo || ix > hi || iy < lo || iy > hi) return FlatIndex::kNone;
+    return find_cell(CellKey{static_cast<std::int32_t>(ix), static_cast<std::int32_t>(iy), e});
+  }
   Vec2 corner(const CellKey& k) const { return Vec2{static_cast<double>(k.ix) * cell_m_, static_cast<double>(k.iy) * cell_m_}; }
   Vec2 offset(const Stored& s) const { return Vec2{s.dx * step_, s.dy * step_}; }
-  Vec2 location(const Stored& s) const { return corner(cells_[s.cell].key) + offset(s); }
-  Crumb unpack(const Stored& s, double t_created) const;
+  bool live(std::uint32_t seq) const { return seq - ring_.front_seq() < ring_.size(); }   // wrapping
+  bool empty_cell(const Cell& cell) const { return !live(cell.newest); }
   template <class F>
   void for_cells_near(EventId e, const Vec2& at, double radius, F&& visit) const;
-  // Visits a cell's crumbs newest first while `visit` returns true.
+  // Visits a cell's live crumbs newest first, as (number, crumb), while `visit` returns true.
   template <class F>
-  void for_crumbs_of(const Cell& cell, F&& visit) const;
+  void for_crumbs_of(const Cell& cell, F&& visit) const {
+    const std::uint32_t front = ring_.front_seq();
+    const std::size_t size = ring_.size();
+    for (std::uint32_t seq = cell.newest; seq - front < size;) {   // live(seq), held in registers
+      const Stored& s = ring_.at(seq);
+      if (!visit(seq, s) || s.back == 0) return;
+      seq -= s.back;
+    }
+  }
   void pop_oldest();
+  void sweep_cells(std::size_t count);    // frees the empty ones among the next `count` cells
 
   double cell_m_;
   double decay_s_;
@@ -181,21 +201,26 @@ class Trail {
   std::deque<OwnCreated> own_created_;    // t_created of this robot's own live crumbs, in ring order
   std::vector<Cell> cells_;               // a cell's index stays while it lives; free ones are reused
   std::vector<std::uint32_t> free_cells_;
+  std::size_t sweep_at_ = 0;              // sweep_cells()' place in cells_
   FlatIndex index_;                       // the live cells, by CellKeyHash of their keys
   std::vector<std::vector<std::uint32_t>> cells_of_event_;          // the live cells, by Event
 };
 
 template <class F>
 void Trail::for_each_crumb(F&& f) const {
-  auto own = own_created_.begin();
-  const std::uint32_t first = ring_.front_seq();
-  for (std::size_t i = 0; i < ring_.size(); ++i) {
-    const std::uint32_t seq = first + static_cast<std::uint32_t>(i);
-    const Stored& s = ring_.at(seq);
-    double t_created = 0.0;
-    if (s.own && own != own_created_.end() && own->seq == seq) t_created = (own++)->t_created;
-    f(unpack(s, t_created));
+  // Crumbs are found through their cells and put back in receipt order.
+  std::vector<Crumb> all(ring_.size());
+  for (const Cell& cell : cells_) {
+    if (cell.slot == kFreeCell) continue;
+    const Vec2 base = corner(cell.key);
+    for_crumbs_of(cell, [&](std::uint32_t seq, const Stored& s) {
+      all[seq - ring_.front_seq()] =
+          Crumb{cell.key.event, base + offset(s), s.d, 0.0, s.t_received, s.own != 0, sender_of(s)};
+      return true;
+    });
   }
+  for (const OwnCreated& o : own_created_) all[o.seq - ring_.front_seq()].t_created = o.t_created;
+  for (const Crumb& c : all) f(c);
 }
 
 template <class F>
@@ -207,6 +232,7 @@ void Trail::move_all(F&& where) {
   own_created_.clear();
   cells_.clear();
   free_cells_.clear();
+  sweep_at_ = 0;
   index_.clear();
   cells_of_event_.clear();
   last_received_ = std::numeric_limits<float>::lowest();   // re-added in the same receipt order
