@@ -144,7 +144,6 @@ class Trail {
     std::uint32_t sender : 8;   // kStoredUnknown for a sender above kMaxStoredSender
   };
   static constexpr std::uint32_t kStoredUnknown = 255;
-  static constexpr std::uint32_t kMaxBack = (std::uint32_t{1} << 23) - 1;
   static std::uint16_t sender_of(const Stored& s) {
     return s.sender == kStoredUnknown ? kUnknownSender : static_cast<std::uint16_t>(s.sender);
   }
@@ -202,8 +201,8 @@ class Trail {
   std::vector<Cell> cells_;               // a cell's index stays while it lives; free ones are reused
   std::vector<std::uint32_t> free_cells_;
   std::size_t sweep_at_ = 0;              // sweep_cells()' place in cells_
-  FlatIndex index_;                       // the live cells, by CellKeyHash of their keys
-  std::vector<std::vector<std::uint32_t>> cells_of_event_;          // the live cells, by Event
+  FlatIndex index_;                       // the cells in use (empty ones until swept), by CellKeyHash of their keys
+  std::vector<std::vector<std::uint32_t>> cells_of_event_;          // the cells in use, by Event
 };
 
 template <class F>
