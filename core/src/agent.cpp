@@ -79,12 +79,16 @@ std::uint16_t Agent::sender_id(const std::string& name) {
   // Only traces read it; a hostile network must not grow the table without
   // bound, and the Trail keeps a crumb's sender in a byte.
   constexpr std::size_t kMaxSenders = Trail::kMaxStoredSender;
-  if (const auto it = sender_ids_.find(name); it != sender_ids_.end()) return it->second;
+  // FNV-1a: names are short, and a large team's robot hears thousands of trails a second.
+  std::uint64_t hash = 0xCBF29CE484222325ULL;
+  for (const char ch : name) hash = (hash ^ static_cast<unsigned char>(ch)) * 0x100000001B3ULL;
+  const auto is_name = [&](std::uint32_t k) { return senders_[k] == name; };
+  if (const std::uint32_t k = sender_index_.find(hash, is_name); k != FlatIndex::kNone)
+    return static_cast<std::uint16_t>(k + 1);
   if (senders_.size() >= kMaxSenders) return kUnknownSender;
+  sender_index_.insert(hash, static_cast<std::uint32_t>(senders_.size()));
   senders_.push_back(name);
-  const auto id = static_cast<std::uint16_t>(senders_.size());
-  sender_ids_.emplace(name, id);
-  return id;
+  return static_cast<std::uint16_t>(senders_.size());
 }
 
 std::string_view Agent::sender_name(std::uint16_t id) const {
@@ -214,10 +218,11 @@ void Agent::recalibrate_path(double now) {
     p.location = to;
   }
   const auto fit = similarity_from_places(moved, config_.lost.limits);   // 2+ Places: a drift update needs them
+  const auto map = fit ? fit.value().linear() : Similarity2::identity().linear();
   trail_.move_all([&](const Crumb& c) {
     if (c.own)
       if (auto shift = path_.shift_at(c.t_created)) return Vec2{c.location + *shift};
-    return fit ? fit.value().apply(c.location) : c.location;
+    return fit ? map(c.location) : c.location;
   });
   for (const Place& p : places) trail_.experience(p.event, p.location, p.stamp);
 }

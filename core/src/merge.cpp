@@ -115,12 +115,13 @@ Expected<MergeResult, Reject> merge_trail(Trail& mine, const CheckedTrail& their
 
   // A transform may carry a valid point out of range; check before anything
   // changes (mapping a point twice costs less than keeping the mapped ones).
+  const Similarity2::Linear map = result.transform.linear();
   for (const auto& c : theirs.crumbs)
-    if (!in_range(result.transform.apply(c.location), limits)) return fail(Reject::out_of_range);
+    if (!in_range(map(c.location), limits)) return fail(Reject::out_of_range);
 
   for (const Crumb& theirs_crumb : theirs.crumbs) {
     Crumb c = theirs_crumb;
-    c.location = result.transform.apply(theirs_crumb.location);
+    c.location = map(theirs_crumb.location);
     c.t_received = now;
     mine.add_crumb(c);
     ++result.crumbs_added;

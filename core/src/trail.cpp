@@ -172,6 +172,7 @@ std::optional<double> Trail::newest_near(const Vec2& at, double radius, std::siz
     for_cells_near(e, at, radius, [&](const Cell& cell) {
       const Vec2 base = corner(cell.key);
       for_crumbs_of(cell, [&](std::uint32_t, const Stored& s) {   // newest first: the first in reach is the cell's answer
+        if (newest && s.t_received <= *newest) return false;   // and none after it is newer than the answer so far
         if ((mates_only && s.own) || (base + offset(s) - at).squaredNorm() > r2) return true;
         if (!newest || s.t_received > *newest) newest = s.t_received;
         return false;
@@ -223,7 +224,8 @@ std::optional<Vec2> Trail::nearest_crumb(EventId e, const Vec2& at) const {
 }
 
 void Trail::transform_all(const Similarity2& t) {
-  move_all([&](const Crumb& c) { return t.apply(c.location); });
+  const Similarity2::Linear map = t.linear();
+  move_all([&](const Crumb& c) { return map(c.location); });
 }
 
 std::optional<Hint> Trail::best_crumb_near_linear(EventId goal, const Vec2& at, double radius) const {

@@ -6,12 +6,6 @@
 
 namespace lost::core {
 
-Vec2 Similarity2::apply(const Vec2& p) const {
-  const double c = std::cos(rotation) * scale;
-  const double s = std::sin(rotation) * scale;
-  return {c * p.x() - s * p.y() + translation.x(), s * p.x() + c * p.y() + translation.y()};
-}
-
 Similarity2 Similarity2::inverse() const {
   Similarity2 inv{1.0 / scale, -rotation, {0.0, 0.0}};
   inv.translation = -inv.apply(translation);

@@ -91,6 +91,32 @@ TEST(TrailNewestNear, CanLeaveOutTheRobotsOwnCrumbs) {
   EXPECT_FALSE(trail.newest_near({0.0, 3.0}, 1.0, 2, true));
 }
 
+// newest_near() stops early in a cell once nothing in it can be newer than
+// the answer so far; the answer must stay a full scan's.
+TEST(TrailNewestNear, IsTheNewestInReachAsAScanFindsIt) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> coord(-8.0, 8.0);
+  Trail trail(1.5, 240.0, 100'000);
+  for (int i = 0; i < 4000; ++i) {
+    Crumb c = crumb(static_cast<EventId>(i % 3 == 0), {coord(rng), coord(rng)}, 1.0, 0.05 * i);
+    c.own = i % 4 == 0;
+    trail.add_crumb(c);
+  }
+  trail.decay(240.0 + 50.0);
+  for (int q = 0; q < 300; ++q) {
+    const Vec2 at{coord(rng), coord(rng)};
+    const double radius = q % 2 == 0 ? 1.5 : 0.4;
+    for (const bool mates_only : {false, true}) {
+      std::optional<double> scan;
+      trail.for_each_crumb([&](const Crumb& c) {
+        if ((mates_only && c.own) || (c.location - at).norm() > radius) return;
+        if (!scan || c.t_received > *scan) scan = c.t_received;
+      });
+      EXPECT_EQ(trail.newest_near(at, radius, 2, mates_only), scan) << "query " << q;
+    }
+  }
+}
+
 TEST(TrailNearestCrumb, IsTheClosestOfItsEventAtAnyDistanceAsAScanFindsIt) {
   Trail trail(1.5, 240.0, 100'000);
   EXPECT_FALSE(trail.nearest_crumb(A, {0.0, 0.0}));

@@ -64,13 +64,13 @@
 #include <span>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 #include <vector>
 
 #include "lost/core/compass.hpp"
 #include "lost/core/controller.hpp"
 #include "lost/core/drift.hpp"
 #include "lost/core/events.hpp"
+#include "lost/core/flat_index.hpp"
 #include "lost/core/laying.hpp"
 #include "lost/core/merge.hpp"
 #include "lost/core/odometry.hpp"
@@ -208,7 +208,7 @@ class Agent {
   std::optional<Vec2> goal_estimate_;
   GoalSource goal_source_ = GoalSource::none;
   std::vector<std::string> senders_;   // Crumb::sender - 1 indexes it
-  std::unordered_map<std::string, std::uint16_t> sender_ids_;   // its inverse: one lookup per trail received
+  FlatIndex sender_index_;             // its inverse, by name_hash(): one lookup per trail received
   double team_goal_at_ = -1e300;
   PathHistory path_{4.0, 3600};        // 4 h of the path, a keyframe per crumb period
   TrailMemory memory_{*this};

@@ -1,6 +1,7 @@
 #pragma once
 // II-A.5: the similarity transform (translation, rotation, scale) that maps a
 // sender's localization space onto the receiver's, from the Places both know.
+#include <cmath>
 #include <span>
 #include <string>
 
@@ -19,7 +20,15 @@ struct Similarity2 {
   static Similarity2 identity() { return {}; }
   static Similarity2 translate(const Vec2& t) { return {1.0, 0.0, t}; }
 
-  Vec2 apply(const Vec2& p) const;
+  Vec2 apply(const Vec2& p) const { return linear()(p); }
+  // apply() with its cosine and sine taken once, for mapping many points:
+  // the same arithmetic, so the same results to the bit.
+  struct Linear {
+    double c, s;
+    Vec2 t;
+    Vec2 operator()(const Vec2& p) const { return {c * p.x() - s * p.y() + t.x(), s * p.x() + c * p.y() + t.y()}; }
+  };
+  Linear linear() const { return {std::cos(rotation) * scale, std::sin(rotation) * scale, translation}; }
   Similarity2 inverse() const;
   Similarity2 then(const Similarity2& next) const;  // next(this(x))
 };
