@@ -24,6 +24,12 @@ std::optional<EventId> start_event_of(const AgentConfig& c, const EventSet& even
   if (c.start_event.empty()) return std::nullopt;
   return events.find(c.start_event);
 }
+// FNV-1a: names are short, and a large team's robot hears thousands of trails a second.
+std::uint64_t name_hash(std::string_view name) {
+  std::uint64_t hash = 0xCBF29CE484222325ULL;
+  for (const char ch : name) hash = (hash ^ static_cast<unsigned char>(ch)) * 0x100000001B3ULL;
+  return hash;
+}
 }  // namespace
 
 const char* to_string(GoalSource s) {
@@ -79,9 +85,7 @@ std::uint16_t Agent::sender_id(const std::string& name) {
   // Only traces read it; a hostile network must not grow the table without
   // bound, and the Trail keeps a crumb's sender in a byte.
   constexpr std::size_t kMaxSenders = Trail::kMaxStoredSender;
-  // FNV-1a: names are short, and a large team's robot hears thousands of trails a second.
-  std::uint64_t hash = 0xCBF29CE484222325ULL;
-  for (const char ch : name) hash = (hash ^ static_cast<unsigned char>(ch)) * 0x100000001B3ULL;
+  const std::uint64_t hash = name_hash(name);
   const auto is_name = [&](std::uint32_t k) { return senders_[k] == name; };
   if (const std::uint32_t k = sender_index_.find(hash, is_name); k != FlatIndex::kNone)
     return static_cast<std::uint16_t>(k + 1);
@@ -218,11 +222,12 @@ void Agent::recalibrate_path(double now) {
     p.location = to;
   }
   const auto fit = similarity_from_places(moved, config_.lost.limits);   // 2+ Places: a drift update needs them
-  const auto map = fit ? fit.value().linear() : Similarity2::identity().linear();
+  std::optional<Similarity2::Linear> map;
+  if (fit) map = fit.value().linear();
   trail_.move_all([&](const Crumb& c) {
     if (c.own)
       if (auto shift = path_.shift_at(c.t_created)) return Vec2{c.location + *shift};
-    return fit ? map(c.location) : c.location;
+    return map ? (*map)(c.location) : c.location;
   });
   for (const Place& p : places) trail_.experience(p.event, p.location, p.stamp);
 }
