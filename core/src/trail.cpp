@@ -105,6 +105,21 @@ void Trail::add_crumb(Crumb c) {
   while (ring_.size() > max_crumbs_) pop_oldest();
 }
 
+std::vector<Crumb> Trail::crumbs_in_order() const {
+  std::vector<Crumb> all(ring_.size());
+  for (const Cell& cell : cells_) {
+    if (cell.slot == kFreeCell) continue;
+    const Vec2 base = corner(cell.key);
+    for_crumbs_of(cell, [&](std::uint32_t seq, const Stored& s) {
+      all[seq - ring_.front_seq()] =
+          Crumb{cell.key.event, base + offset(s), s.d, 0.0, s.t_received, s.own != 0, sender_of(s)};
+      return true;
+    });
+  }
+  for (const OwnCreated& o : own_created_) all[o.seq - ring_.front_seq()].t_created = o.t_created;
+  return all;
+}
+
 void Trail::pop_oldest() {
   if (ring_.front().own && !own_created_.empty() && own_created_.front().seq == ring_.front_seq()) own_created_.pop_front();
   ring_.pop_front();
@@ -174,7 +189,7 @@ std::optional<double> Trail::newest_near(const Vec2& at, double radius, std::siz
       for_crumbs_of(cell, [&](std::uint32_t, const Stored& s) {   // newest first: the first in reach is the cell's answer
         if (newest && s.t_received <= *newest) return false;   // and none after it is newer than the answer so far
         if ((mates_only && s.own) || (base + offset(s) - at).squaredNorm() > r2) return true;
-        if (!newest || s.t_received > *newest) newest = s.t_received;
+        newest = s.t_received;
         return false;
       });
     });

@@ -187,6 +187,8 @@ class Trail {
       seq -= s.back;
     }
   }
+  // Every live crumb, oldest first: found through the cells, put back in receipt order.
+  std::vector<Crumb> crumbs_in_order() const;
   void pop_oldest();
   void sweep_cells(std::size_t count);    // frees the empty ones among the next `count` cells
 
@@ -207,26 +209,12 @@ class Trail {
 
 template <class F>
 void Trail::for_each_crumb(F&& f) const {
-  // Crumbs are found through their cells and put back in receipt order.
-  std::vector<Crumb> all(ring_.size());
-  for (const Cell& cell : cells_) {
-    if (cell.slot == kFreeCell) continue;
-    const Vec2 base = corner(cell.key);
-    for_crumbs_of(cell, [&](std::uint32_t seq, const Stored& s) {
-      all[seq - ring_.front_seq()] =
-          Crumb{cell.key.event, base + offset(s), s.d, 0.0, s.t_received, s.own != 0, sender_of(s)};
-      return true;
-    });
-  }
-  for (const OwnCreated& o : own_created_) all[o.seq - ring_.front_seq()].t_created = o.t_created;
-  for (const Crumb& c : all) f(c);
+  for (const Crumb& c : crumbs_in_order()) f(c);
 }
 
 template <class F>
 void Trail::move_all(F&& where) {
-  std::vector<Crumb> all;
-  all.reserve(ring_.size());
-  for_each_crumb([&](const Crumb& c) { all.push_back(c); });
+  std::vector<Crumb> all = crumbs_in_order();
   ring_.clear();
   own_created_.clear();
   cells_.clear();
