@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 
@@ -150,14 +151,21 @@ void Agent::experience(EventId e, const Vec2& at, double now) {
     here = mean_visit(e);   // the robot stands at odometry_.pose(), its Place is the mean of its visits
   }
   std::vector<PlacePair> moved;   // this robot's Places: before -> after
-  for (const Place& p : trail_.places()) moved.push_back(PlacePair{p.location, p.event == e ? here : p.location});
+  double leg_start = -std::numeric_limits<double>::infinity();   // this robot's last Event before this one
+  for (const Place& p : trail_.places()) {
+    moved.push_back(PlacePair{p.location, p.event == e ? here : p.location});
+    leg_start = std::max(leg_start, p.stamp);
+  }
   trail_.experience(e, here, now);
   if (!revisit && moved.size() == 1 && team_.any_knows_frame()) calibrate_from_team(e, now);
   if (moved.size() < 2 || !revisit) return;   // one anchor says nothing about rotation
   auto t = similarity_from_places(moved, lp.limits);
   if (!t) return;                 // an ill-conditioned or implausible change: keep the Trail as it is
   if (corrects_frame && lp.reanchor) {
-    trail_.transform_all(t.value());
+    // The robot's own crumbs since its last Event lie in the frame it stands
+    // in now, as its pose does: only what was laid against the old Places moves.
+    const Similarity2::Linear map = t.value().linear();
+    trail_.move_all([&](const Crumb& c) { return c.own && c.t_created >= leg_start ? c.location : map(c.location); });
     ++counters_.reanchors;
   }
 }

@@ -476,6 +476,41 @@ TEST(Agent, ARevisitedPlaceIsTheMeanOfItsVisits) {
   EXPECT_NEAR(last.trail().place(*last.events().find("home"))->location.x(), 1.2, 0.05);
 }
 
+TEST(Agent, ReanchoringMovesOnlyWhatWasLaidAgainstTheOldPlaces) {
+  // Drift-free, the robot comes home 2 m short of where it started: home
+  // moves from x = 0 to 2 and re-anchoring maps the Trail through the
+  // similarity that takes (0, 20) to (2, 20). Its crumbs of the first leg
+  // (laid against the old home) move with it; those of the way back, laid
+  // since source in the frame the robot stands in now, stay put: the newest
+  // lies less than a crumb period's travel (1 m) behind the robot.
+  DriftingShuttle s;
+  s.drift = 0.0;
+  s.short_m = 2.0;
+  s.w.config.lost.calibrate_drift = false;   // re-anchoring alone
+  double source_at = 0.0;
+  s.on_leg = [&](int k, const Agent& a) {
+    if (k == 0) source_at = a.trail().place(*a.events().find("source"))->stamp;
+  };
+  const Agent agent = s.shuttle(2);
+  ASSERT_EQ(agent.counters().reanchors, 1u);
+  EXPECT_NEAR(agent.trail().place(*agent.events().find("home"))->location.x(), 2.0, 1e-6);
+  std::optional<Crumb> newest, first;
+  agent.trail().for_each_crumb([&](const Crumb& c) {
+    ASSERT_TRUE(c.own);
+    if (!first) first = c;
+    newest = c;
+  });
+  ASSERT_TRUE(first && newest);
+  ASSERT_LT(first->t_created, source_at);
+  ASSERT_GT(newest->t_created, source_at);
+  const double robot_x = agent.pose().position.x();
+  EXPECT_NEAR(robot_x, 2.0, 1e-6);
+  EXPECT_GT(newest->location.x(), robot_x);
+  EXPECT_LT(newest->location.x() - robot_x, 1.0) << "a crumb of the way back was moved";
+  // The first leg's first crumb was laid 1 m out (4 s at 0.25 m/s): mapped, 2 + 0.9 x 1.
+  EXPECT_NEAR(first->location.x(), 2.9, 1e-3);
+}
+
 TEST(Agent, BeforeItHasBeenThereTheGoalIsWhereTeamMatesSayThroughACommonPlace) {
   // A team-mate's home is at (5, 5) in its frame and its source 20 m east of
   // it: through home, which both know, source lies at (20, 0) in this
