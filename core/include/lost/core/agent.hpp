@@ -19,10 +19,10 @@
 // similarity, exactly as between two robots (II-A.5): the robot treats its
 // past self as a team-mate and carries its Trail into the present frame. Its
 // own crumbs since its last Event stay where they are: they were laid in the
-// frame it stands in now, like its pose, not against the old Places. Moved,
-// the way back it has just laid lay a Place's shift (at drift 0, the spread
-// of where an Event triggers, up to twice its radius) from the robot, often
-// out of its reach, as it set off along it.
+// frame it stands in now, like its pose, not against the old Places. Carried
+// along, those crumbs (its way back to where it came from) ended up a Place's
+// shift from the robot (at drift 0, the spread of where an Event triggers, up
+// to twice its radius), often out of reach just as it set off along them.
 //
 // Drift calibration (LostParams::calibrate_drift, until the compass has noted
 // the building's direction: a fit on a path the compass has already
