@@ -1,7 +1,5 @@
 #include "lost/core/trail.hpp"
 
-#include "lost/core/transform.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -236,11 +234,6 @@ std::optional<Vec2> Trail::nearest_crumb(EventId e, const Vec2& at) const {
   }
   if (!best) return std::nullopt;
   return best->location;
-}
-
-void Trail::transform_all(const Similarity2& t) {
-  const Similarity2::Linear map = t.linear();
-  move_all([&](const Crumb& c) { return map(c.location); });
 }
 
 std::optional<Hint> Trail::best_crumb_near_linear(EventId goal, const Vec2& at, double radius) const {

@@ -26,13 +26,13 @@ TEST(TrailPlaces, OnePlacePerEventReplaceRule) {
   EXPECT_EQ(trail.place(B)->location, Vec2(10.0, 5.0));
 }
 
-TEST(TrailTransformAll, MovesCrumbsKeepsPlacesAndDecayOrder) {
+TEST(TrailMoveAll, MovesCrumbsKeepsPlacesAndDecayOrder) {
   Trail trail(1.5, 240.0, 1000);
   trail.experience(A, {0.0, 0.0}, 0.0);
   trail.add_crumb(crumb(A, {1.0, 0.0}, 5.0, 10.0));
   trail.add_crumb(crumb(B, {0.0, 2.0}, 6.0, 20.0));
   const Similarity2 quarter{1.0, std::numbers::pi / 2, Vec2{3.0, 0.0}};
-  trail.transform_all(quarter);
+  trail.move_all([map = quarter.linear()](const Crumb& c) { return map(c.location); });
   EXPECT_EQ(trail.place(A)->location, Vec2(0.0, 0.0));   // anchors stay
   auto hint = trail.best_crumb_near(A, {3.0, 1.0}, 0.1);
   ASSERT_TRUE(hint);   // (1, 0) rotated a quarter turn and shifted: (3, 1)

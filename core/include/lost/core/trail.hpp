@@ -112,10 +112,8 @@ class Trail {
   std::optional<double> newest_near(const Vec2& at, double radius, std::size_t event_count,
                                     bool mates_only = false) const;
 
-  // Moves every crumb through `t` (the Places stay: they are the anchors).
-  // Receipt order, and so decay, is kept.
-  void transform_all(const struct Similarity2& t);
-  // Moves every crumb to `where(crumb)`, keeping receipt order.
+  // Moves every crumb to `where(crumb)` (the Places stay: they are the
+  // anchors). Receipt order, and so decay, is kept.
   template <class F>
   void move_all(F&& where);
 
