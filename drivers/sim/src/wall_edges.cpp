@@ -15,6 +15,31 @@ constexpr double kPi = std::numbers::pi;
 // of fewer edges is cast without it. 4, 8 and 12 were alike on the office and
 // the three SLAM maps; testing every bucket cost the office 10%.
 constexpr std::uint32_t kOcclusionTestFrom = 8;
+
+// Each free cell's 4-connected component, numbered from 1; 0 for walls.
+std::vector<std::uint32_t> label_rooms(const OccupancyMap& map) {
+  const int w = map.width(), h = map.height();
+  std::vector<std::uint32_t> rooms(static_cast<std::size_t>(w) * h, 0u);
+  const auto at = [&](int c, int r) -> std::uint32_t& { return rooms[static_cast<std::size_t>(r) * w + c]; };
+  std::uint32_t next = 0;
+  std::vector<std::pair<int, int>> todo;
+  for (int r0 = 0; r0 < h; ++r0)
+    for (int c0 = 0; c0 < w; ++c0) {
+      if (map.occupied(c0, r0) || at(c0, r0) != 0) continue;
+      at(c0, r0) = ++next;
+      todo.push_back({c0, r0});
+      while (!todo.empty()) {
+        const auto [c, r] = todo.back();
+        todo.pop_back();
+        for (const auto& [dc, dr] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+          if (map.occupied(c + dc, r + dr) || at(c + dc, r + dr) != 0) continue;
+          at(c + dc, r + dr) = next;
+          todo.push_back({c + dc, r + dr});
+        }
+      }
+    }
+  return rooms;
+}
 }  // namespace
 
 using core::Vec2;
@@ -23,6 +48,11 @@ WallEdges::WallEdges(const OccupancyMap& map, double bucket_m) : origin_(map.ori
   const int w = map.width(), h = map.height();
   const double res = map.resolution();
   const Vec2 o = map.origin();
+  cells_w_ = w;
+  cells_h_ = h;
+  cells_per_m_ = 1.0 / res;
+  rooms_ = label_rooms(map);
+  const auto room_of = [&](int c, int r) { return rooms_[static_cast<std::size_t>(r) * w + c]; };
   // Horizontal edges lie between rows r-1 and r; vertical ones between columns c-1 and c.
   for (int r = 0; r <= h; ++r) {
     for (int c = 0; c < w;) {
@@ -30,7 +60,8 @@ WallEdges::WallEdges(const OccupancyMap& map, double bucket_m) : origin_(map.ori
       if (below == above) { ++c; continue; }
       const int start = c;
       while (c < w && map.occupied(c, r - 1) == below && map.occupied(c, r) == above) ++c;
-      edges_.push_back(Edge{o.y() + r * res, o.x() + start * res, o.x() + c * res, true, below});
+      edges_.push_back(Edge{o.y() + r * res, o.x() + start * res, o.x() + c * res, 0,
+                            below ? room_of(start, r) : room_of(start, r - 1), true, below});
     }
   }
   for (int c = 0; c <= w; ++c) {
@@ -39,7 +70,8 @@ WallEdges::WallEdges(const OccupancyMap& map, double bucket_m) : origin_(map.ori
       if (left == right) { ++r; continue; }
       const int start = r;
       while (r < h && map.occupied(c - 1, r) == left && map.occupied(c, r) == right) ++r;
-      edges_.push_back(Edge{o.x() + c * res, o.y() + start * res, o.y() + r * res, false, left});
+      edges_.push_back(Edge{o.x() + c * res, o.y() + start * res, o.y() + r * res, 0,
+                            left ? room_of(c, start) : room_of(c - 1, start), false, left});
     }
   }
   w_ = std::max(1, static_cast<int>(std::ceil(map.size_x() / bucket_)) + 1);
@@ -54,14 +86,15 @@ WallEdges::WallEdges(const OccupancyMap& map, double bucket_m) : origin_(map.ori
   };
   shared_ = static_cast<std::uint32_t>(
       std::stable_partition(edges_.begin(), edges_.end(), crosses) - edges_.begin());
-  std::vector<std::vector<std::uint32_t>> buckets(static_cast<std::size_t>(w_) * h_);
+  std::vector<std::vector<Edge>> buckets(static_cast<std::size_t>(w_) * h_);
   boxes_.assign(buckets.size(), Box{INFINITY, INFINITY, -INFINITY, -INFINITY});
   for (std::uint32_t i = 0; i < edges_.size(); ++i) {
+    edges_[i].id = i;
     const auto [x0, y0, x1, y1] = extent(edges_[i]);
     for (int by = bucket_y(y0); by <= bucket_y(y1); ++by)
       for (int bx = bucket_x(x0); bx <= bucket_x(x1); ++bx) {
         const std::size_t b = static_cast<std::size_t>(by) * w_ + bx;
-        buckets[b].push_back(i);
+        buckets[b].push_back(edges_[i]);
         // The part of the edge inside this bucket's square (closed: an end on a side counts for both).
         const double sx0 = o.x() + bx * bucket_, sy0 = o.y() + by * bucket_;
         Box& box = boxes_[b];
@@ -71,10 +104,17 @@ WallEdges::WallEdges(const OccupancyMap& map, double bucket_m) : origin_(map.ori
   }
   first_.reserve(buckets.size() + 1);
   for (const auto& bucket : buckets) {
-    first_.push_back(static_cast<std::uint32_t>(ids_.size()));
-    ids_.insert(ids_.end(), bucket.begin(), bucket.end());
+    first_.push_back(static_cast<std::uint32_t>(binned_.size()));
+    binned_.insert(binned_.end(), bucket.begin(), bucket.end());
   }
-  first_.push_back(static_cast<std::uint32_t>(ids_.size()));
+  first_.push_back(static_cast<std::uint32_t>(binned_.size()));
+}
+
+std::uint32_t WallEdges::room_at(const Vec2& p) const {
+  const int c = static_cast<int>(std::floor((p.x() - origin_.x()) * cells_per_m_));
+  const int r = static_cast<int>(std::floor((p.y() - origin_.y()) * cells_per_m_));
+  if (c < 0 || r < 0 || c >= cells_w_ || r >= cells_h_) return 0;
+  return rooms_[static_cast<std::size_t>(r) * cells_w_ + c];
 }
 
 int WallEdges::bucket_x(double x) const {
@@ -120,6 +160,8 @@ void WallEdges::cast(const Vec2& origin, double heading, double range_max, doubl
     const double ax = box.x0 - origin.x(), bx = box.x1 - origin.x(), ay = box.y0 - origin.y(), by = box.y1 - origin.y();
     return std::max(ax * fx, bx * fx) + std::max(ay * fy, by * fy) < -1e-9;   // the box's most forward corner
   };
+  // In a wall cell (a body pressed into one) every edge may be met.
+  const std::uint32_t here = room_at(origin);
   const auto visit = [&](int bx, int by) {
     const std::size_t b = static_cast<std::size_t>(by) * w_ + bx;
     if (first_[b] == first_[b + 1]) return;
@@ -139,12 +181,13 @@ void WallEdges::cast(const Vec2& origin, double heading, double range_max, doubl
       reach = std::min(range_max, longest + 1e-6);
     }
     for (std::uint32_t k = first_[b]; k < first_[b + 1]; ++k) {
-      const std::uint32_t id = ids_[k];
-      if (id >= shared_) {
-        cast_edge(edges_[id], origin, facing, reach, fan, dirs, ranges);
-      } else if (cast_in[id] != scan) {   // cast whole, once: reach says nothing of its parts elsewhere
-        cast_in[id] = scan;
-        cast_edge(edges_[id], origin, facing, range_max, fan, dirs, ranges);
+      const Edge& e = binned_[k];
+      if (here != 0 && e.room != here) continue;
+      if (e.id >= shared_) {
+        cast_edge(e, origin, facing, reach, fan, dirs, ranges);
+      } else if (cast_in[e.id] != scan) {   // cast whole, once: reach says nothing of its parts elsewhere
+        cast_in[e.id] = scan;
+        cast_edge(e, origin, facing, range_max, fan, dirs, ranges);
       }
     }
   };
@@ -208,15 +251,20 @@ void WallEdges::cast_edge(const Edge& e, const Vec2& origin, double facing, doub
   const double half = 0.5 * std::abs(spread) + kSpanSlack;
   const double centre = rough_wrap(b0 + 0.5 * spread - facing);
   const double a0 = centre - half, a1 = centre + half;
-  const Fan::Span span = fan.between(a0, a1);
-  for (int i = span.first; i <= span.last; ++i) {
-    const double d_across = e.horizontal ? dirs[i].y() : dirs[i].x();
-    if (d_across * across <= 0.0) continue;
-    const double t = across / d_across;
-    if (t >= ranges[i]) continue;
-    const double hit = along + t * (e.horizontal ? dirs[i].x() : dirs[i].y());
-    if (hit >= e.from - 1e-9 && hit <= e.to + 1e-9) ranges[i] = static_cast<float>(t);
-  }
+  const auto cast_beams = [&](const Fan::Span span) {
+    for (int i = span.first; i <= span.last; ++i) {
+      const double d_across = e.horizontal ? dirs[i].y() : dirs[i].x();
+      if (d_across * across <= 0.0) continue;
+      const double t = across / d_across;
+      if (t >= ranges[i]) continue;
+      const double hit = along + t * (e.horizontal ? dirs[i].x() : dirs[i].y());
+      if (hit >= e.from - 1e-9 && hit <= e.to + 1e-9) ranges[i] = static_cast<float>(t);
+    }
+  };
+  cast_beams(fan.between(a0, a1));
+  // An edge behind a wide laser's back: its beams past +-180 degrees are at the fan's other end.
+  if (a1 > kPi) cast_beams(fan.between(a0 - 2.0 * kPi, a1 - 2.0 * kPi));
+  if (a0 < -kPi) cast_beams(fan.between(a0 + 2.0 * kPi, a1 + 2.0 * kPi));
 }
 
 }  // namespace lost::sim

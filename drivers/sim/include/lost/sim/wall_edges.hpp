@@ -13,6 +13,11 @@
 // the bit as when every edge is cast (Culling::none, kept for the tests that
 // hold the two equal).
 //
+// A beam crosses cells through their sides, so it meets a wall first on an
+// edge whose free side lies in the room it started in (the 4-connected free
+// cells around the origin): the edges of a SLAM map's pockets of free noise
+// inside walls and unknown space are never cast from the floor.
+//
 // Call order: construct once per map; cast() is const and may run on several
 // threads at once.
 
@@ -44,6 +49,8 @@ class WallEdges {
   struct Edge {
     double fixed;         // y of a horizontal edge, x of a vertical one
     double from, to;      // extent along the other axis
+    std::uint32_t id;     // in edges_
+    std::uint32_t room;   // of the free cells on its free side
     bool horizontal;
     bool faces_positive;  // free side toward +y (horizontal) or +x (vertical)
   };
@@ -80,9 +87,16 @@ class WallEdges {
   int w_ = 1, h_ = 1;
   std::vector<Edge> edges_;           // those crossing more than one bucket first
   std::uint32_t shared_ = 0;          // how many cross more than one
-  std::vector<std::uint32_t> ids_;    // bucket by bucket, the edges crossing it
-  std::vector<std::uint32_t> first_;  // bucket b's are ids_[first_[b], first_[b + 1])
+  // Bucket by bucket, copies of the edges crossing it, so a bucket's edges are
+  // read in one sweep of memory.
+  std::vector<Edge> binned_;
+  std::vector<std::uint32_t> first_;  // bucket b's are binned_[first_[b], first_[b + 1])
   std::vector<Box> boxes_;            // bucket b's edges' parts inside its square, boxed
+  // Each cell's room (its 4-connected component of free cells, from 1), 0 for walls.
+  int cells_w_ = 0, cells_h_ = 0;
+  double cells_per_m_ = 1.0;
+  std::vector<std::uint32_t> rooms_;
+  std::uint32_t room_at(const core::Vec2& p) const;   // 0 in a wall or off the map
 };
 
 }  // namespace lost::sim
