@@ -32,6 +32,45 @@ struct Free {
     }
   }
 };
+
+constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+
+// A* over the visibility graph of nodes (nodes[0] the start, nodes[1] the
+// goal), trying only labels whose length plus the straight line on to the
+// goal is below bound.
+std::optional<PathResult> search_within(const std::vector<Vec2>& nodes, const Free& free, double bound) {
+  const Vec2& goal = nodes[1];
+  std::vector<double> dist(nodes.size(), kUnbounded);
+  std::vector<int> parent(nodes.size(), -1);
+  std::vector<char> done(nodes.size(), 0);
+  using Item = std::pair<double, std::size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  dist[0] = 0.0;
+  open.push({(goal - nodes[0]).norm(), 0});
+  while (!open.empty()) {
+    const std::size_t u = open.top().second;
+    open.pop();
+    if (done[u]) continue;
+    done[u] = 1;
+    if (u == 1) break;
+    for (std::size_t v = 1; v < nodes.size(); ++v) {
+      if (done[v]) continue;
+      const double via = dist[u] + (nodes[v] - nodes[u]).norm();
+      if (via >= dist[v]) continue;
+      const double estimate = via + (goal - nodes[v]).norm();   // A*: the straight line is a lower bound
+      if (estimate >= bound || !free.segment(nodes[u], nodes[v])) continue;
+      dist[v] = via;
+      parent[v] = static_cast<int>(u);
+      open.push({estimate, v});
+    }
+  }
+  if (!done[1]) return std::nullopt;
+  PathResult out;
+  out.length = dist[1];
+  for (int i = 1; i >= 0; i = parent[static_cast<std::size_t>(i)]) out.waypoints.push_back(nodes[static_cast<std::size_t>(i)]);
+  std::reverse(out.waypoints.begin(), out.waypoints.end());
+  return out;
+}
 }  // namespace
 
 std::optional<PathResult> shortest_path(const DistanceField& field, const Vec2& start, const Vec2& goal,
@@ -53,36 +92,17 @@ std::optional<PathResult> shortest_path(const DistanceField& field, const Vec2& 
         }
     }
 
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> dist(nodes.size(), inf);
-  std::vector<int> parent(nodes.size(), -1);
-  std::vector<char> done(nodes.size(), 0);
-  using Item = std::pair<double, std::size_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  dist[0] = 0.0;
-  open.push({(goal - start).norm(), 0});
-  while (!open.empty()) {
-    const std::size_t u = open.top().second;
-    open.pop();
-    if (done[u]) continue;
-    done[u] = 1;
-    if (u == 1) break;
-    for (std::size_t v = 1; v < nodes.size(); ++v) {
-      if (done[v]) continue;
-      const double via = dist[u] + (nodes[v] - nodes[u]).norm();
-      if (via >= dist[v] || !free.segment(nodes[u], nodes[v])) continue;
-      dist[v] = via;
-      parent[v] = static_cast<int>(u);
-      open.push({via + (goal - nodes[v]).norm(), v});   // A*: the straight line is a lower bound
-    }
-  }
-  if (!done[1]) return std::nullopt;
-
-  PathResult out;
-  out.length = dist[1];
-  for (int i = 1; i >= 0; i = parent[static_cast<std::size_t>(i)]) out.waypoints.push_back(nodes[static_cast<std::size_t>(i)]);
-  std::reverse(out.waypoints.begin(), out.waypoints.end());
-  return out;
+  // A path within a bound: labels whose straight-line estimate reaches it are
+  // never tried, so the sight lines tested are those inside an ellipse around
+  // start and goal. Every node of a shorter path stays inside it, and A*
+  // expands the same nodes in the same order, so a path found is the one an
+  // unbounded search finds. Without one, the bound grows; the last has none.
+  // An ellipse's area grows about as its stretch squared, so each stretch is
+  // about 1.4 times the one before: a failed try costs half the next.
+  const double straight = (goal - start).norm();
+  for (const double stretch : {1.25, 1.75, 2.5, 3.5, 5.0, 7.0, kUnbounded})
+    if (auto path = search_within(nodes, free, stretch * straight + 1.0); path || stretch == kUnbounded) return path;
+  return std::nullopt;
 }
 
 std::optional<double> optimal_trip_s(const Scenario& scenario, const DistanceField& field, double radius,

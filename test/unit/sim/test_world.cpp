@@ -178,6 +178,20 @@ TEST(ShortestPath, StraightInOpenRoomAndAroundAWall) {
   EXPECT_FALSE(shortest_path(u.field(), {2.5, 1.0}, {0.1, 0.1}, 0.25));   // goal in a wall
 }
 
+TEST(ShortestPath, FindsADetourFiveTimesTheStraightLine) {
+  // Two bays side by side, joined by a gap at the top of the wall between
+  // them; start and goal 1.5 m apart across that wall. The path is several
+  // times the straight line, past every bound but the last.
+  World bays(test::carve(12.0, 6.0, {{0.5, 0.5, 5.5, 5.5}, {6.0, 0.5, 11.5, 5.5}, {5.5, 4.5, 6.0, 5.5}}), {});
+  const auto path = shortest_path(bays.field(), {5.0, 1.0}, {6.5, 1.0}, 0.25);
+  ASSERT_TRUE(path);
+  // Up to the gap (the wall's top at y = 4.5, the disc's centre 0.25 above
+  // it) and down again: at least twice from y = 1.0 to y = 4.75, and no more
+  // than the path up at x = 5.0, across at y = 4.75 and down at x = 6.5.
+  EXPECT_GT(path->length, 2 * 3.75);
+  EXPECT_LT(path->length, 3.75 + 1.5 + 3.75);
+}
+
 TEST(RoughAngles, StayWithinTheSlackThatCastEdgesAllows) {
   // cast_edges widens each edge's beams by 1e-4 rad: the error must stay below half of it.
   double worst = 0.0;
