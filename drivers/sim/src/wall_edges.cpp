@@ -20,7 +20,7 @@ constexpr std::uint32_t kOcclusionTestFrom = 8;
 std::vector<std::uint32_t> label_rooms(const OccupancyMap& map) {
   const int w = map.width(), h = map.height();
   std::vector<std::uint32_t> rooms(static_cast<std::size_t>(w) * h, 0u);
-  const auto at = [&](int c, int r) -> std::uint32_t& { return rooms[static_cast<std::size_t>(r) * w + c]; };
+  const auto at = [&](int c, int r) -> std::uint32_t& { return rooms[map.index(c, r)]; };
   std::uint32_t next = 0;
   std::vector<std::pair<int, int>> todo;
   for (int r0 = 0; r0 < h; ++r0)
@@ -44,15 +44,12 @@ std::vector<std::uint32_t> label_rooms(const OccupancyMap& map) {
 
 using core::Vec2;
 
-WallEdges::WallEdges(const OccupancyMap& map, double bucket_m) : origin_(map.origin()), bucket_(bucket_m) {
+WallEdges::WallEdges(const OccupancyMap& map, double bucket_m)
+    : origin_(map.origin()), bucket_(bucket_m), map_(&map), rooms_(label_rooms(map)) {
   const int w = map.width(), h = map.height();
   const double res = map.resolution();
   const Vec2 o = map.origin();
-  cells_w_ = w;
-  cells_h_ = h;
-  cells_per_m_ = 1.0 / res;
-  rooms_ = label_rooms(map);
-  const auto room_of = [&](int c, int r) { return rooms_[static_cast<std::size_t>(r) * w + c]; };
+  const auto room_of = [&](int c, int r) { return rooms_[map.index(c, r)]; };
   // Horizontal edges lie between rows r-1 and r; vertical ones between columns c-1 and c.
   for (int r = 0; r <= h; ++r) {
     for (int c = 0; c < w;) {
@@ -111,10 +108,8 @@ WallEdges::WallEdges(const OccupancyMap& map, double bucket_m) : origin_(map.ori
 }
 
 std::uint32_t WallEdges::room_at(const Vec2& p) const {
-  const int c = static_cast<int>(std::floor((p.x() - origin_.x()) * cells_per_m_));
-  const int r = static_cast<int>(std::floor((p.y() - origin_.y()) * cells_per_m_));
-  if (c < 0 || r < 0 || c >= cells_w_ || r >= cells_h_) return 0;
-  return rooms_[static_cast<std::size_t>(r) * cells_w_ + c];
+  const int c = map_->col_of(p.x()), r = map_->row_of(p.y());
+  return map_->occupied(c, r) ? 0 : rooms_[map_->index(c, r)];   // off the map is wall
 }
 
 int WallEdges::bucket_x(double x) const {

@@ -18,8 +18,8 @@
 // cells around the origin): the edges of a SLAM map's pockets of free noise
 // inside walls and unknown space are never cast from the floor.
 //
-// Call order: construct once per map; cast() is const and may run on several
-// threads at once.
+// Call order: construct once per map, which must outlive it; cast() is const
+// and may run on several threads at once.
 
 #include <cstdint>
 #include <vector>
@@ -92,9 +92,8 @@ class WallEdges {
   std::vector<Edge> binned_;
   std::vector<std::uint32_t> first_;  // bucket b's are binned_[first_[b], first_[b + 1])
   std::vector<Box> boxes_;            // bucket b's edges' parts inside its square, boxed
+  const OccupancyMap* map_;
   // Each cell's room (its 4-connected component of free cells, from 1), 0 for walls.
-  int cells_w_ = 0, cells_h_ = 0;
-  double cells_per_m_ = 1.0;
   std::vector<std::uint32_t> rooms_;
   std::uint32_t room_at(const core::Vec2& p) const;   // 0 in a wall or off the map
 };
