@@ -9,6 +9,7 @@ namespace lost::core {
 const char* to_string(ReadReason r) {
   switch (r) {
     case ReadReason::hint: return "hint";
+    case ReadReason::ahead: return "ahead";
     case ReadReason::home_in: return "home_in";
     case ReadReason::nothing_in_reach: return "nothing_in_reach";
     case ReadReason::no_better: return "no_better";
@@ -146,6 +147,37 @@ std::optional<Hint> TrailReader::read(const Trail& trail, EventId goal, const Ve
     if (!mate || now - *mate > p.still_after_s) return search(now, ReadReason::still);
   }
   reason_ = ReadReason::hint;
+  if (p.look_ahead_m > 0.0 && sight) return look_ahead(trail, goal, at, *hint, *sight);
+  return hint;
+}
+
+namespace {
+double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+constexpr std::size_t kLookAheadHops = 8;   // crumbs followed on from the hint (hops of up to r)
+}  // namespace
+
+Hint TrailReader::look_ahead(const Trail& trail, EventId goal, const Vec2& at, const Hint& hint,
+                             const LineOfSight& sight) {
+  // From the hint itself, or a crumb beyond it. A crumb more than r beyond
+  // look_ahead_m from the hint is beyond look_ahead_m from the robot.
+  trail.descend(goal, hint.target, read_radius_, kLookAheadHops, way_, params_.look_ahead_m + read_radius_);
+  for (std::size_t k = way_.size(); k-- > 0;) {
+    const Hint& c = way_[k];
+    if ((c.target - hint.target).squaredNorm() < 1e-12) break;
+    if ((c.target - at).norm() > params_.look_ahead_m || !sight.clear_to(c.target)) continue;
+    bool hugs = distance_to_segment(hint.target, at, c.target) <= params_.look_ahead_chord_m;
+    for (std::size_t j = 0; j < k && hugs; ++j)
+      hugs = distance_to_segment(way_[j].target, at, c.target) <= params_.look_ahead_chord_m;
+    if (!hugs) continue;
+    reason_ = ReadReason::ahead;
+    const Vec2 to = c.target - at;
+    return Hint{c.d, c.target, std::atan2(to.y(), to.x()), to.norm(), c.sender};
+  }
   return hint;
 }
 

@@ -249,16 +249,17 @@ std::optional<Hint> Trail::best_crumb_near_linear(EventId goal, const Vec2& at, 
   return make_hint(*best, at);
 }
 
-std::vector<Vec2> Trail::descend(EventId goal, const Vec2& from, double radius, std::size_t max_points) const {
-  std::vector<Vec2> out;
+void Trail::descend(EventId goal, const Vec2& from, double radius, std::size_t max_points, std::vector<Hint>& out,
+                    double max_from) const {
+  out.clear();
   std::optional<Hint> h = best_crumb_near(goal, from, radius);
   while (h && out.size() < max_points) {
-    out.push_back(h->target);
+    out.push_back(*h);
+    if ((h->target - from).squaredNorm() > max_from * max_from) break;
     const std::optional<Hint> next = best_crumb_near(goal, h->target, radius);
     if (!next || next->d >= h->d) break;
     h = next;
   }
-  return out;
 }
 
 }  // namespace lost::core

@@ -195,7 +195,9 @@ void AgentNode::show_mind() {
   drivers::MindView view;
   view.pose = agent_->pose();
   if (const auto& hint = agent_->last_hint()) view.hint = hint->target;
-  view.trail = agent_->trail().descend(agent_->task().goal(), agent_->pose().position, config_.lost.read_radius_m, 200);
+  std::vector<core::Hint> way;
+  agent_->trail().descend(agent_->task().goal(), agent_->pose().position, config_.lost.read_radius_m, 200, way);
+  for (const core::Hint& crumb : way) view.trail.push_back(crumb.target);
   driver_->show(view);
 }
 

@@ -118,7 +118,7 @@ TEST(AgentConfigFile, ReadsTheInterfacesByNameOrAddress) {
 TEST(AgentConfigFile, ReadsControllerReadingAndCompassKeysAndLeavesTheRestAtTheirDefaults) {
   ConfigFile f("name: bug\ndriver: {scenario: s.yaml}\n"
                "controller: {cruise_speed: 0.4, stop_bearing_deg: 90, explore_by_memory: true, keep_right: 0, circling_turns: 0}\n"
-               "reading: {search_s: 45, meeting_radius_m: 2, home_in_m: 3, sight_tolerance_m: 0.5}\n"
+               "reading: {search_s: 45, meeting_radius_m: 2, home_in_m: 3, sight_tolerance_m: 0.5, look_ahead_m: 0}\n"
                "compass: {enabled: false, period_s: 2}\n");
   auto c = load_agent_config(f.path);
   ASSERT_TRUE(c) << c.error().code.what();
@@ -135,6 +135,8 @@ TEST(AgentConfigFile, ReadsControllerReadingAndCompassKeysAndLeavesTheRestAtThei
   EXPECT_DOUBLE_EQ(c->reading.meeting_radius_m, 2.0);
   EXPECT_DOUBLE_EQ(c->reading.home_in_m, 3.0);
   EXPECT_DOUBLE_EQ(c->reading.sight_tolerance_m, 0.5);
+  EXPECT_DOUBLE_EQ(c->reading.look_ahead_m, 0.0);
+  EXPECT_DOUBLE_EQ(c->reading.look_ahead_chord_m, dr.look_ahead_chord_m);
   EXPECT_DOUBLE_EQ(c->reading.stuck_after_s, dr.stuck_after_s);
   EXPECT_DOUBLE_EQ(c->reading.circle_radius_m, dr.circle_radius_m);
   EXPECT_FALSE(c->compass.enabled);
@@ -276,6 +278,8 @@ INSTANTIATE_TEST_SUITE_P(
                                 "reading.search_s"},
                       BadConfig{"sight_a_word", "name: a\ndriver: {scenario: s.yaml}\nreading: {sight_tolerance_m: far}\n",
                                 "reading.sight_tolerance_m"},
+                      BadConfig{"look_ahead_too_far", "name: a\ndriver: {scenario: s.yaml}\nreading: {look_ahead_m: 50}\n",
+                                "reading.look_ahead_m"},
                       BadConfig{"negative_circle", "name: a\ndriver: {scenario: s.yaml}\nreading: {circle_radius_m: -1}\n",
                                 "reading.circle_radius_m"},
                       BadConfig{"ros2_sim_key", "name: a\ndriver: {kind: ros2, scenario: s.yaml}\n", "driver.scenario"},

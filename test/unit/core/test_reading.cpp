@@ -212,3 +212,70 @@ TEST(TrailReader, CirclesAndHomesInOnlyOnOpenFloorWhenAskedTo) {
     EXPECT_EQ(s.reader.last_reason(), corridor ? ReadReason::searching : ReadReason::circling);
   }
 }
+
+namespace {
+// A zigzag trail of Event 0 along x: crumbs 1 m apart, 0.3 m either side of
+// the axis, d falling toward +x; and a laser at `at` facing +x that sees 8 m
+// everywhere unless told otherwise.
+struct Zigzag {
+  Trail trail{1.5, 240.0, 1000};
+  TrailReader reader;
+  std::vector<float> ranges = std::vector<float>(181, 8.0f);
+  explicit Zigzag(ReadingParams p) : reader(p, 1.5, 1) {
+    for (int i = 1; i <= 10; ++i)
+      trail.add_crumb(Crumb{0, {1.0 * i, i % 2 ? 0.3 : -0.3}, 100.0 - 4.0 * i, 0.0, 0.0, false});
+  }
+  std::optional<Hint> read(const Vec2& at, double now = 1.0) {
+    const ScanView scan{-std::numbers::pi / 2, deg_to_rad(1.0), 8.0, ranges};
+    const LineOfSight sight(scan, Pose2{at, 0.0}, ReadingParams{}.sight_tolerance_m);
+    return reader.read(trail, 0, at, now, &sight);
+  }
+};
+ReadingParams looking_ahead(double look_ahead_m, double chord_m) {
+  ReadingParams p = trail_only();
+  p.look_ahead_m = look_ahead_m;
+  p.look_ahead_chord_m = chord_m;
+  return p;
+}
+}  // namespace
+
+TEST(TrailReader, LooksAheadToTheFarthestCrumbOfTheWayInViewAndInReach) {
+  Zigzag s(looking_ahead(2.25, 0.75));
+  const auto hint = s.read({0.0, 0.0});
+  ASSERT_TRUE(hint);
+  EXPECT_EQ(s.reader.last_reason(), ReadReason::ahead);
+  // (1, 0.3) is the lowest d within r; (2, -0.3) is 2.02 m off and the chord
+  // to it passes 0.45 m from (1, 0.3); (3, 0.3) is beyond 2.25 m.
+  EXPECT_NEAR((hint->target - Vec2{2.0, -0.3}).norm(), 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(hint->d, 100.0 - 4.0 * 2);
+  EXPECT_NEAR(hint->distance, std::hypot(2.0, 0.3), 1e-12);
+  EXPECT_NEAR(hint->heading, std::atan2(-0.3, 2.0), 1e-12);
+
+  Zigzag off(looking_ahead(0.0, 0.75));
+  const auto near = off.read({0.0, 0.0});
+  ASSERT_TRUE(near);
+  EXPECT_EQ(off.reader.last_reason(), ReadReason::hint) << "look_ahead_m 0: II-D's hint alone";
+  EXPECT_NEAR((near->target - Vec2{1.0, 0.3}).norm(), 0.0, 1e-12);
+
+  Zigzag blind(looking_ahead(2.25, 0.75));
+  ASSERT_TRUE(blind.reader.read(blind.trail, 0, {0.0, 0.0}, 1.0));
+  EXPECT_EQ(blind.reader.last_reason(), ReadReason::hint) << "no laser to vouch for the way: no look ahead";
+}
+
+TEST(TrailReader, DoesNotLookAheadToACrumbTheLaserShowsBehindSomething) {
+  Zigzag s(looking_ahead(2.25, 0.75));
+  for (int i = 70; i <= 85; ++i) s.ranges[i] = 1.2f;   // a post 1.2 m off, from -20 to -5 degrees: (2, -0.3) is at -8.5
+  const auto hint = s.read({0.0, 0.0});
+  ASSERT_TRUE(hint);
+  EXPECT_EQ(s.reader.last_reason(), ReadReason::hint);
+  EXPECT_NEAR((hint->target - Vec2{1.0, 0.3}).norm(), 0.0, 1e-12);
+}
+
+TEST(TrailReader, LooksAheadOnlyAlongAChordThatHugsTheWay) {
+  // At 0.75 m the chord from the robot to (2, -0.3) passes 0.45 m from (1, 0.3); at 0.4 m that is too far.
+  Zigzag tight(looking_ahead(2.25, 0.4));
+  const auto hint = tight.read({0.0, 0.0});
+  ASSERT_TRUE(hint);
+  EXPECT_EQ(tight.reader.last_reason(), ReadReason::hint);
+  EXPECT_NEAR((hint->target - Vec2{1.0, 0.3}).norm(), 0.0, 1e-12);
+}

@@ -231,12 +231,22 @@ TEST(TrailDescend, FollowsFallingDistanceAndStopsWhereItNoLongerFalls) {
   for (int i = 0; i <= 10; ++i) trail.add_crumb(crumb(A, {1.0 * i, 0.0}, 100.0 - 8.0 * i));
   trail.add_crumb(crumb(B, {3.0, 0.5}, 1.0));
   trail.add_crumb(crumb(A, {10.5, 3.0}, 90.0));   // beyond the end, d rises again: not followed
-  const auto path = trail.descend(A, {0.2, 0.0}, 1.5, 100);
+  std::vector<Hint> path;
+  trail.descend(A, {0.2, 0.0}, 1.5, 100, path);
   ASSERT_GE(path.size(), 5u);
-  for (std::size_t k = 1; k < path.size(); ++k) EXPECT_GT(path[k].x(), path[k - 1].x());   // onward, never back
-  EXPECT_EQ(path.back(), Vec2(10.0, 0.0));
-  EXPECT_EQ(trail.descend(A, {0.2, 0.0}, 1.5, 3).size(), 3u);   // bounded
-  EXPECT_TRUE(trail.descend(A, {0.0, 20.0}, 1.5, 100).empty());   // nothing within reach
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    EXPECT_GT(path[k].target.x(), path[k - 1].target.x());   // onward, never back
+    EXPECT_LT(path[k].d, path[k - 1].d);
+    EXPECT_NEAR(path[k].distance, (path[k].target - path[k - 1].target).norm(), 1e-12);
+  }
+  EXPECT_EQ(path.back().target, Vec2(10.0, 0.0));
+  trail.descend(A, {0.2, 0.0}, 1.5, 3, path);
+  EXPECT_EQ(path.size(), 3u);   // bounded
+  trail.descend(A, {0.2, 0.0}, 1.5, 100, path, 3.0);
+  ASSERT_FALSE(path.empty());
+  EXPECT_EQ(path.back().target, Vec2(4.0, 0.0)) << "ends with the first crumb beyond 3 m of where it began";
+  trail.descend(A, {0.0, 20.0}, 1.5, 100, path);
+  EXPECT_TRUE(path.empty());   // nothing within reach
 }
 
 // The FIFO points into the trail's own cells: a copy must stand on its own

@@ -44,6 +44,17 @@
 // off in its frame: homing stops until the next goal, and the trail leads
 // (or, with circling on, the robot circles the Place).
 //
+// Looking ahead (look_ahead_m): the lowest-d crumb within r is at most r
+// ahead, and steering from one such crumb to the next keeps every zigzag of
+// the trails the robot hops between (robots passing each other, frames a
+// little apart). So the reader follows the trail on from the hint as
+// Trail::descend does (hops of up to r, while d falls) and steers instead
+// for the farthest crumb of that way that lies within look_ahead_m, in the
+// laser's view, and whose chord from the robot passes within
+// look_ahead_chord_m of every crumb of the way it skips: zigzags are cut,
+// bends are kept. What the reader remembers (progress, the chase) stays
+// with the lowest d in reach, so the rules above work as without it.
+//
 // Open floor (open_floor_m): the robot circles a point, or homes in on a
 // Place, only where the laser shows open floor round it: of eight points
 // open_floor_m round it, at least three lie in the scan's view, and at
@@ -55,6 +66,7 @@
 // skip, and a search down the corridor finds the Place sooner.
 #include <cstddef>
 #include <optional>
+#include <vector>
 
 #include "lost/core/geometry.hpp"
 #include "lost/core/sight.hpp"
@@ -79,11 +91,14 @@ struct ReadingParams {
   double open_floor_m = 1.5;        // m: circle and home in only where a circle this far round the point is open (0: everywhere)
   double open_floor_share = 1.0;    // ... the share of its points in view that the laser sees past
   double sight_tolerance_m = 0.3;   // m: a laser return this much short of a point hides it (sight.hpp)
+  double look_ahead_m = 2.25;       // m: steer for a crumb down the trail this far off, in view (0: off)
+  double look_ahead_chord_m = 0.75; // m: ... whose chord passes this near every crumb it skips
 };
 
 // Why the last read() answered as it did.
 enum class ReadReason {
   hint,             // the lowest d in reach, lower than any reached
+  ahead,            // a crumb further down the trail from that one (looking ahead)
   home_in,          // the goal's own Place, near and in view
   nothing_in_reach, // no crumb of the goal within r
   no_better,        // nothing in reach lower than the d already reached
@@ -123,12 +138,14 @@ class TrailReader {
   bool open_floor_round(const Vec2& centre, const LineOfSight* sight) const;
   std::optional<Hint> circle(const Vec2& at, double now, const LineOfSight* sight);
   std::optional<Hint> none(ReadReason why);
+  Hint look_ahead(const Trail& trail, EventId goal, const Vec2& at, const Hint& hint, const LineOfSight& sight);
 
   ReadingParams params_;
   double read_radius_;
   std::size_t event_count_;
   std::optional<Hint> home_in(const Trail& trail, EventId goal, const Vec2& at, const LineOfSight* sight);
 
+  std::vector<Hint> way_;              // the trail on from the hint (looking ahead), kept to spare an allocation a step
   std::optional<Progress> progress_;   // lowest d reached toward the current goal
   bool homing_failed_ = false;         // reached the goal's own Place without its Event: off in this frame
   struct Circle {

@@ -100,8 +100,11 @@ class Trail {
 
   // The trail toward `goal` as a robot at `from` would follow it: from the best
   // crumb within `radius`, the best within `radius` of that, while d falls,
-  // up to `max_points`. For showing the trail (RViz); steering uses one hint.
-  std::vector<Vec2> descend(EventId goal, const Vec2& from, double radius, std::size_t max_points) const;
+  // up to `max_points` and ending with the first crumb farther than `max_from`
+  // from `from`, into `out` (cleared first; each hint's distance is from the
+  // point before it). The reader looks ahead along it; a driver shows it (RViz).
+  void descend(EventId goal, const Vec2& from, double radius, std::size_t max_points, std::vector<Hint>& out,
+               double max_from = std::numeric_limits<double>::infinity()) const;
 
   // The location of the crumb of Event `e` nearest `at`, at any distance (ties
   // break by age, then by position): where a trail to `e` comes closest.
