@@ -8,6 +8,8 @@ namespace lost::core {
 namespace {
 constexpr double kCandidateStep = deg_to_rad(5.0);
 constexpr double kCandidateMax = deg_to_rad(80.0);   // beyond this the 180-degree laser cannot vouch for a path
+// Which of a scan's summaries a beam counts in, fixed by its bearing (Controller::sectors_).
+enum BeamSector : std::uint8_t { kLeftHalf = 1, kFront = 2, kLeftSide = 4, kRightSide = 8, kOpeningPoint = 16 };
 }  // namespace
 
 std::string_view to_string(ControlState s) {
@@ -41,32 +43,54 @@ void Controller::analyse(const ScanView& scan, double exact_within) {
     cos_.resize(n);
     sin_.resize(n);
     steps_.resize(n);
+    sectors_.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       const double a = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
       cos_[i] = std::cos(a);
       sin_[i] = std::sin(a);
       steps_[i] = fan_.steps_from_first(a);
+      // Openings need no finer than a degree: every other beam of a SICK's half-degree scan.
+      const bool opening_point = i % 2 == 0 || scan.angle_increment >= deg_to_rad(0.75);
+      sectors_[i] = static_cast<std::uint8_t>((a > 0 ? kLeftHalf : 0) | (std::abs(a) < deg_to_rad(60.0) ? kFront : 0) |
+                                              (a > deg_to_rad(25.0) ? kLeftSide : 0) |
+                                              (a < -deg_to_rad(25.0) ? kRightSide : 0) |
+                                              (opening_point ? kOpeningPoint : 0));
     }
     cached_min_ = scan.angle_min;
     cached_inc_ = scan.angle_increment;
   }
-  points_.clear();
+  range_.resize(n);
+  points_.make_room(n);
   // Locals, not members, while the beams are read: a member would be stored
   // and loaded again every beam, since the points' stores might alias it.
-  double front_min = 1e9, left_min = 1e9, right_min = 1e9, left_space = 0.0, right_space = 0.0;
+  // Whether a beam returned selects values rather than branches: it is data,
+  // which a branch predictor cannot learn.
+  constexpr double kNone = 1e9;
+  double front_min = kNone, left_min = kNone, right_min = kNone, left_space = 0.0, right_space = 0.0;
+  double* const px = points_.x.data();
+  double* const py = points_.y.data();
+  double* const ps = points_.steps.data();
+  std::size_t count = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const double r = scan.ranges[i];
-    const double a = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
-    const double seen = std::isfinite(r) ? std::min(r, scan.range_max) : scan.range_max;
-    if (a > 0) left_space += seen; else right_space += seen;
-    if (!std::isfinite(r) || r >= scan.range_max || r <= 0.0) continue;
-    if (std::abs(a) < deg_to_rad(60.0)) front_min = std::min(front_min, r);
-    if (a > deg_to_rad(25.0)) left_min = std::min(left_min, r);
-    if (a < -deg_to_rad(25.0)) right_min = std::min(right_min, r);
-    // Openings need no finer than a degree: every other beam of a SICK's half-degree scan.
-    if (i % 2 == 1 && scan.angle_increment < deg_to_rad(0.75)) continue;
-    points_.push_back(r * cos_[i], r * sin_[i], steps_[i]);
+    const unsigned sector = sectors_[i];
+    const bool finite = std::isfinite(r);
+    const double seen = finite ? std::min(r, scan.range_max) : scan.range_max;
+    if (sector & kLeftHalf) left_space += seen; else right_space += seen;
+    const bool hit = (r < scan.range_max) & (r > 0.0);   // false for NaN and both infinities
+    range_[i] = hit ? r : scan.range_max;
+    // Which sectors a beam is in follows the beam's index, which the branches
+    // below learn; whether it hit does not.
+    const double returned = hit ? r : kNone;
+    if (sector & kFront) front_min = std::min(front_min, returned);
+    if (sector & kLeftSide) left_min = std::min(left_min, returned);
+    if (sector & kRightSide) right_min = std::min(right_min, returned);
+    px[count] = r * cos_[i];
+    py[count] = r * sin_[i];
+    ps[count] = steps_[i];
+    count += static_cast<std::size_t>(hit & ((sector & kOpeningPoint) != 0));
   }
+  points_.size = count;
   front_min_ = front_min;
   left_min_ = left_min;
   right_min_ = right_min;
@@ -98,18 +122,15 @@ void Controller::find_bodies(const ScanView& scan) {
   bodies_.clear();
   if (p_.pass_clearance <= 0.0) return;
   const std::size_t n = scan.ranges.size();
-  const double near = p_.pass_look_ahead + 1.0;
-  range_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double r = scan.ranges[i];
-    range_[i] = std::isfinite(r) && r > 0.0 && r < scan.range_max ? r : scan.range_max;
-  }
+  const double near = p_.pass_look_ahead + 1.0;   // range_: filled by analyse()
   const auto point = [&](std::size_t i) { return Vec2{range_[i] * cos_[i], range_[i] * sin_[i]}; };
   constexpr double kJoin2 = 0.15 * 0.15, kStandOut = 0.3;
   const double max_width2 = std::pow(2.8 * p_.body_radius, 2);
   for (std::size_t i = 1; i + 1 < n; ++i) {
     // Cut by the scan's edge, a run may be the near end of a wall: runs start after beam 0.
-    if (range_[i] > near || range_[i - 1] <= range_[i] + kStandOut) continue;
+    // Both tests at once, then one branch that is seldom taken and so predicted.
+    const bool starts = (range_[i] <= near) & (range_[i - 1] > range_[i] + kStandOut);
+    if (!starts) continue;
     const Vec2 first = point(i);
     Vec2 last = first;
     std::size_t j = i;

@@ -1,5 +1,6 @@
 #include "lost/team/parallel_for.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 namespace lost::team {
@@ -19,13 +20,24 @@ ParallelFor::~ParallelFor() {
 }
 
 void ParallelFor::take_jobs() {
-  for (std::size_t i; (i = next_.fetch_add(1)) < n_;) {
-    try {
-      (*job_)(i);
-    } catch (...) {
-      std::lock_guard lock(failure_mutex_);
-      if (!failure_) failure_ = std::current_exception();
+  // Guided: each take is a share of what is left, so the threads work on
+  // runs of neighbouring indices (whose data lie side by side, where calls
+  // taken one by one would write alternate neighbours on different cores)
+  // and the last takes are single calls, which end the threads together.
+  const std::size_t share = 2 * threads();
+  for (std::size_t first = next_.load();;) {
+    if (first >= n_) return;
+    const std::size_t count = std::max<std::size_t>(1, (n_ - first) / share);
+    if (!next_.compare_exchange_weak(first, first + count)) continue;   // first now holds the current value
+    for (std::size_t i = first; i < first + count; ++i) {
+      try {
+        (*job_)(i);
+      } catch (...) {
+        std::lock_guard lock(failure_mutex_);
+        if (!failure_) failure_ = std::current_exception();
+      }
     }
+    first = next_.load();
   }
 }
 

@@ -60,7 +60,7 @@ void World::rebuild_body_grid() {
     const Vec2 rel = bodies_[i].pose.position - map_.origin();
     const int cx = std::clamp(static_cast<int>(rel.x() / grid_cell_), 0, grid_w_ - 1);
     const int cy = std::clamp(static_cast<int>(rel.y() / grid_cell_), 0, grid_h_ - 1);
-    grid_[static_cast<std::size_t>(cy) * grid_w_ + cx].push_back(i);
+    grid_[static_cast<std::size_t>(cy) * grid_w_ + cx].push_back(Placed{i, bodies_[i].pose.position});
   }
 }
 
@@ -73,16 +73,16 @@ void World::for_bodies_near(const Vec2& p, double reach, F&& f) const {
   const int y1 = std::clamp(static_cast<int>(std::floor((rel.y() + reach) / grid_cell_)), 0, grid_h_ - 1);
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x)
-      for (BodyId other : grid_[static_cast<std::size_t>(y) * grid_w_ + x]) f(other);
+      for (const Placed& other : grid_[static_cast<std::size_t>(y) * grid_w_ + x]) f(other);
 }
 
 bool World::blocked_by_body(BodyId id, const Vec2& p) const {
   bool blocked = false;
   const double min_gap2 = 4.0 * body_.radius * body_.radius;
   const Vec2& here = bodies_[id].pose.position;
-  for_bodies_near(p, 2.0 * body_.radius, [&](BodyId other) {
-    if (other == id || blocked) return;
-    const Vec2& q = bodies_[other].pose.position;
+  for_bodies_near(p, 2.0 * body_.radius, [&](const Placed& other) {
+    if (other.id == id || blocked) return;
+    const Vec2& q = bodies_[other.id].pose.position;   // moved already, perhaps, in this step
     // Moving apart is always allowed, so two touching bodies never lock.
     if ((q - p).squaredNorm() < min_gap2 && (q - p).squaredNorm() < (q - here).squaredNorm()) blocked = true;
   });
@@ -201,9 +201,9 @@ void World::scan(BodyId id, std::vector<float>& ranges) {
   std::fill(ranges.begin(), ranges.end(), static_cast<float>(laser_.range_max));
   walls_.cast(origin, b.pose.theta, laser_.range_max, laser_angle_min(), inc, laser_.beams, dirs.data(), ranges.data());
   // Other bodies: each shadows the beams its disc subtends.
-  for_bodies_near(origin, laser_.range_max + body_.radius, [&](BodyId other) {
-    if (other == id) return;
-    const Vec2 rel = bodies_[other].pose.position - origin;
+  for_bodies_near(origin, laser_.range_max + body_.radius, [&](const Placed& other) {
+    if (other.id == id) return;
+    const Vec2 rel = other.position - origin;
     const double dist = rel.norm();
     if (dist <= body_.radius || dist > laser_.range_max + body_.radius) return;
     const double bearing = core::wrap_angle(std::atan2(rel.y(), rel.x()) - b.pose.theta);

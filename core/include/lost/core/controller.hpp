@@ -176,13 +176,14 @@ class Controller {
   std::vector<double> cos_, sin_;
   FanPoints points_;                       // scan points (returns only), as fan_ takes them
   std::vector<double> steps_;              // each beam's bearing in fan_'s steps from the first candidate
+  std::vector<std::uint8_t> sectors_;      // each beam's BeamSector bits (controller.cpp)
   std::vector<double> candidate_;          // candidate bearings
   CorridorFan fan_;                        // their free distances
   std::vector<double> free_;               // free distance along each candidate
   std::vector<bool> is_open_, was_open_;   // per candidate, this scan and the last
   std::vector<Opening> openings_;
   std::vector<Vec2> bodies_;               // centres of robot-like obstacles, robot frame
-  std::vector<double> range_;              // per beam: the range, range_max for no return
+  std::vector<double> range_;              // per beam: the range, range_max for no return (analyse)
   double front_min_ = 1e9, left_min_ = 1e9, right_min_ = 1e9;
   double left_space_ = 0.0, right_space_ = 0.0;
   double cached_min_ = 0.0, cached_inc_ = 0.0;

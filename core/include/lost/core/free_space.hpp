@@ -26,18 +26,26 @@
 namespace lost::core {
 
 // Scan points in the robot frame, and each one's bearing counted in the fan's
-// steps from its first direction (CorridorFan::steps_from_first).
+// steps from its first direction (CorridorFan::steps_from_first). The arrays
+// are room for points, of which the first `size` are the points: a scan's
+// points are written at `size` whether they count or not, and counted after,
+// so a beam's test is arithmetic, not a branch (controller.cpp).
 struct FanPoints {
   std::vector<double> x, y, steps;
-  void clear() {
-    x.clear();
-    y.clear();
-    steps.clear();
+  std::size_t size = 0;
+  void clear() { size = 0; }
+  void make_room(std::size_t n) {
+    if (x.size() >= n) return;
+    x.resize(n);
+    y.resize(n);
+    steps.resize(n);
   }
   void push_back(double px, double py, double step) {
-    x.push_back(px);
-    y.push_back(py);
-    steps.push_back(step);
+    make_room(size + 1);
+    x[size] = px;
+    y[size] = py;
+    steps[size] = step;
+    ++size;
   }
 };
 

@@ -4,7 +4,8 @@
 // returns once every call has returned. Which thread runs which i is not
 // fixed, so f(i) must touch only what belongs to i; the caller then combines
 // the results in index order, and the outcome is the same for any thread
-// count. A worker spins briefly before it sleeps: lost-sim calls run() ten
+// count. Each thread takes runs of neighbouring indices, a share of what is
+// left, so that no two cores write neighbouring data by turns. A worker spins briefly before it sleeps: lost-sim calls run() ten
 // times a simulated second, and waking a sleeping thread costs more than a
 // small team's step.
 #include <atomic>

@@ -134,10 +134,17 @@ class World {
 
   WallEdges walls_;
 
-  // Uniform grid of bodies, rebuilt every step: cell -> body ids.
+  // Uniform grid of bodies, rebuilt every step: cell -> the bodies in it,
+  // each with its position at the rebuild, which is where it still is while
+  // scans run (between steps); a scan reads those instead of each Body's
+  // cache lines. A body moving within a step reads the others' live poses.
+  struct Placed {
+    BodyId id;
+    core::Vec2 position;
+  };
   double grid_cell_ = 2.0;
   int grid_w_ = 0, grid_h_ = 0;
-  std::vector<std::vector<BodyId>> grid_;
+  std::vector<std::vector<Placed>> grid_;
 };
 
 }  // namespace lost::sim
