@@ -128,9 +128,10 @@ void Controller::find_bodies(const ScanView& scan) {
   const double max_width2 = std::pow(2.8 * p_.body_radius, 2);
   for (std::size_t i = 1; i + 1 < n; ++i) {
     // Cut by the scan's edge, a run may be the near end of a wall: runs start after beam 0.
-    // Both tests at once, then one branch that is seldom taken and so predicted.
-    const bool starts = (range_[i] <= near) & (range_[i - 1] > range_[i] + kStandOut);
-    if (!starts) continue;
+    // Both tests first, then one branch that is seldom taken and so predicted.
+    const bool near_enough = range_[i] <= near;
+    const bool stands_out = range_[i - 1] > range_[i] + kStandOut;
+    if (!(near_enough & stands_out)) continue;
     const Vec2 first = point(i);
     Vec2 last = first;
     std::size_t j = i;
