@@ -33,7 +33,6 @@ namespace lost::core {
 struct FanPoints {
   std::vector<double> x, y, steps;
   std::size_t size = 0;
-  void clear() { size = 0; }
   void make_room(std::size_t n) {
     if (x.size() >= n) return;
     x.resize(n);
