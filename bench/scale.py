@@ -3,6 +3,7 @@
 
     bench/scale.py [--sizes 10 50 100] [--seconds 60] [--discovery simple server both] [--domain 90]
                    [--security plain secure both] [--profiles FILE] [--participant-profile P] [--hosts H]
+                   [--servers K]
 
 For each size and discovery mode it starts a lost-monitor, then N lost-agent
 processes on office.yaml (robots beyond the scenario's four use the last
@@ -29,6 +30,10 @@ them; needs root), with the monitor and the discovery server on one more,
 all on the UDP-only profile lost_participant (or the --participant-profile
 given, unless it is a loopback-only *_local* one); the namespaces are removed
 however the run ends.
+
+With --servers K (server discovery), K servers share the team: server 0
+and each other linked to it, agent i a client of server i mod K alone
+(dds.discovery_server ';'*k + 'IP:PORT'), the monitor of server 0.
 
 With --security secure (or both), each run first makes a keystore with
 deploy/lost-keys (an enclave per agent and the monitor) and runs the team
@@ -163,9 +168,35 @@ def make_keystore(out, team, domain, names):
     return keys
 
 
-def start(n, mode, domain, work, secure, hosts=None, host_count=0):
+def server_xml(out, k, address, ports):
+    """The profile of discovery server k of len(ports): servers 1 and on are
+    each linked to server 0 (a star). A full mesh, each server linked to every
+    one before it, relayed so much among the servers that 12 agents over 4
+    servers had not all heard each other after 15 s."""
+    def locator(port):
+        return (f"<metatrafficUnicastLocatorList><locator><udpv4><address>{address}</address><port>{port}</port>"
+                f"</udpv4></locator></metatrafficUnicastLocatorList>")
+    remotes = "".join(f'<RemoteServer prefix="{server_prefix(j)}">{locator(ports[j])}</RemoteServer>' for j in range(min(k, 1)))
+    remotes = f"<discoveryServersList>{remotes}</discoveryServersList>" if remotes else ""   # Fast DDS refuses an empty list
+    path = os.path.join(out, f"server-{k}.xml")
+    with open(path, "w") as f:
+        f.write('<?xml version="1.0" encoding="UTF-8" ?>\n<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">'
+                f'<profiles><participant profile_name="server{k}" is_default_profile="true"><rtps>'
+                f"<prefix>{server_prefix(k)}</prefix><builtin><discovery_config><discoveryProtocol>SERVER</discoveryProtocol>"
+                f"{remotes}</discovery_config>{locator(ports[k])}</builtin>"
+                "</rtps></participant></profiles></dds>\n")
+    return path
+
+
+def server_prefix(k):
+    """The GUID prefix `fastdds discovery -i k` gives its server."""
+    return f"44.53.{k:02x}.5f.45.50.52.4f.53.49.4d.41"
+
+
+def start(n, mode, domain, work, secure, hosts=None, host_count=0, servers=1):
     """Starts a monitor and n agents (over host_count hosts of `hosts`, else on
-    this host's loopback); returns what finish() needs."""
+    this host's loopback), and with mode server `servers` discovery servers;
+    returns what finish() needs."""
     security = "secure" if secure else "plain"
     out = os.path.join(work, f"{mode}-{security}-{n}")
     os.makedirs(out)
@@ -174,14 +205,18 @@ def start(n, mode, domain, work, secure, hosts=None, host_count=0):
     address = Hosts.address(host_count + 1) if hosts else "127.0.0.1"
     profile = "lost_participant" if hosts and "_local" in PROFILE else PROFILE
     server = []
-    ds_args, ds_key = [], ""
+    ds_args = []
+    agent_servers = [""] * n
     if mode == "server":
-        port = 11811 + domain
-        server = [subprocess.Popen(home + ["fastdds", "discovery", "-i", "0", "-l", address, "-p", str(port)],
-                                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)]
+        ports = [11811 + domain + 256 * k for k in range(servers)]
+        server = [subprocess.Popen(home + ["fastdds", "discovery", "-i", str(k), "-l", address, "-p", str(port)]
+                                   + (["-x", server_xml(out, k, address, ports)] if servers > 1 else []),
+                                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+                  for k, port in enumerate(ports)]
         time.sleep(1.0)
-        ds_args = ["--discovery-server", f"{address}:{port}"]
-        ds_key = f", discovery_server: '{address}:{port}'"
+        # Agent i is a client of server i mod K alone, the monitor of server 0.
+        ds_args = ["--discovery-server", f"{address}:{ports[0]}"]
+        agent_servers = [f", discovery_server: '{';' * (i % servers)}{address}:{ports[i % servers]}'" for i in range(n)]
     team = f"scale-{mode}-{security}-{n}"
     names = robot_names(n)
     keys = make_keystore(out, team, domain, names) if secure else None
@@ -197,7 +232,7 @@ def start(n, mode, domain, work, secure, hosts=None, host_count=0):
     started = time.time()
     for i, name in enumerate(names):
         cfg = os.path.join(out, f"{name}.yaml")
-        write_agent_config(cfg, name, i, team, domain, 1, epoch, profile, ds_key + sec_key)
+        write_agent_config(cfg, name, i, team, domain, 1, epoch, profile, agent_servers[i] + sec_key)
         where = hosts.on(1 + i % host_count) if hosts else []
         with open(os.path.join(out, f"{name}.log"), "w") as log:
             agents.append(subprocess.Popen(where + [os.path.join(BIN, "lost-agent"), "--config", cfg], stderr=log))
@@ -286,7 +321,11 @@ def main():
     p.add_argument("--participant-profile", default=PROFILE,
                    help="the participant profile on this host's loopback (with --hosts: lost_participant)")
     p.add_argument("--hosts", type=int, default=0, help="spread the agents over this many network-namespace hosts")
+    p.add_argument("--servers", type=int, default=1,
+                   help="with server discovery: this many linked servers, agent i a client of server i mod K")
     args = p.parse_args()
+    if args.servers < 1 or args.servers > 16:
+        sys.exit("scale: --servers: 1 to 16")
     if args.hosts < 0 or args.hosts > 200:
         sys.exit("scale: --hosts: 0 (this host's loopback) to 200")
     PROFILES = os.path.realpath(args.profiles)
@@ -304,7 +343,8 @@ def main():
                 kinds = " and ".join("secure" if s else "plain" for s in securities)
                 where = f" over {args.hosts} hosts" if args.hosts else ""
                 print(f"scale: {n} agents{where}, {mode} discovery, {kinds}, {args.seconds:g} s ...", file=sys.stderr, flush=True)
-                runs = [start(n, mode, args.domain + k, work, secure, hosts, args.hosts) for k, secure in enumerate(securities)]
+                runs = [start(n, mode, args.domain + k, work, secure, hosts, args.hosts, args.servers)
+                        for k, secure in enumerate(securities)]
                 time.sleep(args.seconds)
                 rows += [finish(r) for r in runs]
     finally:

@@ -1,6 +1,6 @@
 # The team's DDS edge, shared by lost-agent, lost-monitor and lost-ctl: the
 # one conversion between wire types and core types, and the team participant.
-add_library(lost_dds STATIC src/convert.cpp src/interfaces.cpp src/profiles.cpp src/run_folder.cpp src/security.cpp
+add_library(lost_dds STATIC src/convert.cpp src/discovery_servers.cpp src/interfaces.cpp src/profiles.cpp src/run_folder.cpp src/security.cpp
             src/static_discovery.cpp src/team_participant.cpp src/wire_types.cpp)
 add_library(lost::dds ALIAS lost_dds)
 target_include_directories(lost_dds PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

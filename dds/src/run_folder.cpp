@@ -1,9 +1,10 @@
 #include "lost/dds/run_folder.hpp"
 
-
 #include <cstdlib>
 #include <fstream>
 #include <utility>
+
+#include "lost/dds/discovery_servers.hpp"
 
 
 namespace lost::dds {
@@ -71,6 +72,9 @@ std::optional<std::string> read_run_folder(const std::filesystem::path& dir, Par
       if (value.empty()) return where + ": participant_profile is empty";
       config.participant_profile = value;
     } else if (key == "discovery_server") {
+      if (!value.empty())
+        if (const auto servers = parse_discovery_servers(value); !servers)
+          return where + ": discovery_server " + servers.error().message;
       config.discovery_server = value;
     } else if (key == "keystore") {   // lost-team --secure: the tool takes its own enclave of it
       config.security_enclave = value.empty() ? std::filesystem::path{} : std::filesystem::path(value) / "enclaves";

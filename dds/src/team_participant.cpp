@@ -24,6 +24,7 @@
 #include <stdexcept>
 
 #include "lost/core/events.hpp"
+#include "lost/dds/discovery_servers.hpp"
 #include "lost/dds/interfaces.hpp"
 #include "lost/dds/profiles.hpp"
 #include "lost/dds/security.hpp"
@@ -135,28 +136,24 @@ class TeamParticipant::WriterTags : public fdds::DomainParticipantListener {
 
 namespace {
 [[noreturn]] void fail(const std::string& what) { throw std::runtime_error("DDS: " + what); }
-// Client of server 0 (the GUID prefix `fastdds discovery -i 0` takes) at "IPV4:PORT".
-void use_discovery_server(fdds::DomainParticipantQos& pqos, const std::string& address) {
-  const auto colon = address.rfind(':');
-  const std::string host = colon == std::string::npos ? "" : address.substr(0, colon);
-  int port = 0;
-  try {
-    port = colon == std::string::npos ? 0 : std::stoi(address.substr(colon + 1));
-  } catch (const std::exception&) {
-    port = 0;
-  }
-  if (host.empty() || !rtps::IPLocator::isIPv4(host) || port <= 0 || port > 65535)
-    fail("discovery server '" + address + "': expected IPV4:PORT");
-  rtps::RemoteServerAttributes server;
-  server.ReadguidPrefix(fastdds::rtps::DEFAULT_ROS2_SERVER_GUIDPREFIX);
-  rtps::Locator_t locator;
-  rtps::IPLocator::setIPv4(locator, host);
-  locator.port = static_cast<uint32_t>(port);
-  server.metatrafficUnicastLocatorList.push_back(locator);
+// Client of the servers `list` names (discovery_servers.hpp); each one's GUID
+// prefix is the one `fastdds discovery -i ID` gives server ID.
+void use_discovery_servers(fdds::DomainParticipantQos& pqos, const std::string& list) {
+  const auto servers = parse_discovery_servers(list);
+  if (!servers) throw ConfigError("discovery server: " + servers.error().message);
   auto& discovery = pqos.wire_protocol().builtin.discovery_config;
   discovery.discoveryProtocol = rtps::DiscoveryProtocol_t::CLIENT;
   discovery.m_DiscoveryServers.clear();
-  discovery.m_DiscoveryServers.push_back(server);
+  for (const auto& s : *servers) {
+    rtps::RemoteServerAttributes server;
+    if (!rtps::get_server_client_default_guidPrefix(static_cast<int>(s.id), server.guidPrefix))
+      throw ConfigError("discovery server " + std::to_string(s.id) + ": Fast DDS has no GUID prefix for that id");
+    rtps::Locator_t locator;
+    rtps::IPLocator::setIPv4(locator, s.ipv4);
+    locator.port = s.port;
+    server.metatrafficUnicastLocatorList.push_back(locator);
+    discovery.m_DiscoveryServers.push_back(server);
+  }
 }
 // UDPv4 on the whitelisted addresses only, in place of the profile's transports.
 void use_interfaces(fdds::DomainParticipantQos& pqos, const std::vector<std::string>& entries) {
@@ -185,7 +182,7 @@ TeamParticipant::TeamParticipant(const ParticipantConfig& config, const Endpoint
     throw ConfigError("no participant profile '" + config.participant_profile + "'" +
                       (config.profiles_file.empty() ? " (no profiles file given: FASTRTPS_DEFAULT_PROFILES_FILE or --profiles)" : ""));
   pqos.name(config.security_enclave.empty() ? config.name : member_tag(config.team, config.name));
-  if (!config.discovery_server.empty()) use_discovery_server(pqos, config.discovery_server);
+  if (!config.discovery_server.empty()) use_discovery_servers(pqos, config.discovery_server);
   if (!config.interfaces.empty()) use_interfaces(pqos, config.interfaces);
   if (!config.security_enclave.empty()) {
     if (auto why = check_enclave(config.security_enclave)) throw ConfigError(*why);

@@ -157,7 +157,7 @@ int main(int argc, char** argv) {
       lost::common::validator_from(lost::core::is_plain_name, "a team name"));
   app.add_option("--profiles", pc.profiles_file,
                  "Fast DDS XML profiles (default: FASTRTPS_DEFAULT_PROFILES_FILE, else the source tree's beside a build tree, else the installed)");
-  app.add_option("--discovery-server", pc.discovery_server, "IPV4:PORT of a Fast DDS discovery server");
+  app.add_option("--discovery-server", pc.discovery_server, "IPV4:PORT of a Fast DDS discovery server (server 0), or a ';'-separated list, position the server id");
   app.add_option("--participant-profile", pc.participant_profile, "participant profile")->capture_default_str();
   app.add_option("--interfaces", pc.interfaces, "only these network interfaces, by name or IPv4 address (wlan0,10.0.0.5)")
       ->delimiter(',')

@@ -90,7 +90,7 @@ int main(int argc, char** argv) {
                  "the team's robots (tanis,bug,...): samples of any other are rejected as not_in_team (default: any)")
       ->delimiter(',')
       ->check(lost::common::validator_from(lost::core::is_plain_name, "a robot name"));
-  app.add_option("--discovery-server", config.discovery_server, "IPV4:PORT of a Fast DDS discovery server");
+  app.add_option("--discovery-server", config.discovery_server, "IPV4:PORT of a Fast DDS discovery server (server 0), or a ';'-separated list, position the server id");
   app.add_option("--participant-profile", config.participant_profile, "participant profile")->capture_default_str();
   app.add_option("--interfaces", config.interfaces, "only these network interfaces, by name or IPv4 address (wlan0,10.0.0.5)")
       ->delimiter(',')

@@ -1,5 +1,6 @@
 #include "lost/agent/agent_config.hpp"
 
+#include "lost/dds/discovery_servers.hpp"
 #include "lost/dds/interfaces.hpp"
 #include "lost/dds/security.hpp"
 #include "lost/dds/profiles.hpp"
@@ -12,7 +13,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 namespace lost::agent {
 
@@ -27,12 +27,6 @@ using sim::yaml::value;
 std::filesystem::path relative_to(const std::filesystem::path& file, const std::string& p) {
   std::filesystem::path path(p);
   return path.is_relative() ? file.parent_path() / path : path;
-}
-bool valid_server_address(const std::string& s) {
-  unsigned a, b, c, d, port;
-  char end;
-  return std::sscanf(s.c_str(), "%u.%u.%u.%u:%u%c", &a, &b, &c, &d, &port, &end) == 5 && a < 256 && b < 256 &&
-         c < 256 && d < 256 && port > 0 && port < 65536;
 }
 // dds.interfaces: a list of interface names or IPv4 addresses. Whether this
 // host has them is the DDS edge's to decide, when the participant starts.
@@ -153,8 +147,9 @@ core::Expected<AgentFileConfig, sim::FileError> load_agent_config(const std::fil
       c.participant_profile = value<std::string>(d, "participant_profile", "dds", c.participant_profile);
       c.ros2_participant_profile = value<std::string>(d, "ros2_participant_profile", "dds", c.ros2_participant_profile);
       c.discovery_server = value<std::string>(d, "discovery_server", "dds", "");
-      if (!c.discovery_server.empty() && !valid_server_address(c.discovery_server))
-        throw KeyError{"dds.discovery_server", "'" + c.discovery_server + "' is not IPV4:PORT"};
+      if (!c.discovery_server.empty())
+        if (const auto servers = dds::parse_discovery_servers(c.discovery_server); !servers)
+          throw KeyError{"dds.discovery_server", servers.error().message};
       if (const YAML::Node i = d["interfaces"]) c.interfaces = interface_list(i);
       if (const YAML::Node o = d["operators"]) c.operators = name_list(o, "dds.operators");
       if (const YAML::Node sec = d["security"]) {

@@ -38,7 +38,7 @@ target_link_libraries(test_agent PRIVATE lost::agent_node)
 lost_unit_test(test_monitor monitor/test_logs.cpp monitor/test_report.cpp monitor/test_web.cpp)
 target_link_libraries(test_monitor PRIVATE lost::monitor PkgConfig::HTTPLIB)
 
-lost_unit_test(test_dds_edge dds/test_convert.cpp dds/test_interfaces.cpp dds/test_profiles.cpp dds/test_wire_types.cpp)
+lost_unit_test(test_dds_edge dds/test_convert.cpp dds/test_discovery_servers.cpp dds/test_interfaces.cpp dds/test_profiles.cpp dds/test_run_folder.cpp dds/test_wire_types.cpp)
 target_link_libraries(test_dds_edge PRIVATE lost::dds)
 target_compile_definitions(test_dds_edge PRIVATE LOST_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml")
 

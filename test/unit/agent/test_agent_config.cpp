@@ -115,6 +115,13 @@ TEST(AgentConfigFile, ReadsTheInterfacesByNameOrAddress) {
   EXPECT_EQ(c->interfaces, (std::vector<std::string>{"wlan0", "192.168.1.5"}));
 }
 
+TEST(AgentConfigFile, ReadsAListOfDiscoveryServers) {
+  ConfigFile f("name: bug\ndriver: {scenario: s.yaml}\ndds: {discovery_server: ';10.0.0.6:11812'}\n");
+  auto c = load_agent_config(f.path);
+  ASSERT_TRUE(c) << c.error().code.what();
+  EXPECT_EQ(c->discovery_server, ";10.0.0.6:11812");
+}
+
 TEST(AgentConfigFile, ReadsControllerReadingAndCompassKeysAndLeavesTheRestAtTheirDefaults) {
   ConfigFile f("name: bug\ndriver: {scenario: s.yaml}\n"
                "controller: {cruise_speed: 0.4, stop_bearing_deg: 90, explore_by_memory: true, keep_right: 0, circling_turns: 0}\n"
@@ -307,6 +314,11 @@ INSTANTIATE_TEST_SUITE_P(
                       BadConfig{"compass_window_a_half_turn", "name: a\ndriver: {scenario: s.yaml}\ncompass: {window_deg: 180}\n",
                                 "compass.window_deg"},
                       BadConfig{"reading_not_a_map", "name: a\ndriver: {scenario: s.yaml}\nreading: 3\n", "reading"},
+                      BadConfig{"server_without_port", "name: a\ndriver: {scenario: s.yaml}\ndds: {discovery_server: 10.0.0.5}\n",
+                                "dds.discovery_server"},
+                      BadConfig{"second_server_a_name",
+                                "name: a\ndriver: {scenario: s.yaml}\ndds: {discovery_server: '10.0.0.5:11811;ds.local:11811'}\n",
+                                "dds.discovery_server"},
                       BadConfig{"interface_a_map", "name: a\ndriver: {scenario: s.yaml}\ndds: {interfaces: [{name: wlan0}]}\n",
                                 "dds.interfaces[0]"},
                       BadConfig{"security_without_keystore", "name: a\ndriver: {scenario: s.yaml}\ndds: {security: {enclave: a}}\n",

@@ -52,9 +52,10 @@ struct ParticipantConfig {
   // tag instead, with security). A robot's is the robot's name; with
   // security, its enclave's (a grant allows its own partition only).
   std::string name = "lost";
-  // "IPV4:PORT" of a Fast DDS discovery server (fastdds discovery -i 0): the
-  // participant becomes its client, for networks without multicast. Empty:
-  // the profile's discovery.
+  // "IPV4:PORT" of a Fast DDS discovery server (fastdds discovery -i 0), or
+  // a list of servers (dds/discovery_servers.hpp): the participant becomes
+  // their client, for networks without multicast. Empty: the profile's
+  // discovery.
   std::string discovery_server;
   // Interface names or IPv4 addresses (dds/interfaces.hpp) the team's traffic
   // may use. Non-empty: the profile's transports give way to UDPv4 on exactly

@@ -39,7 +39,7 @@ struct MonitorConfig {
   std::string team = "lost";
   std::filesystem::path profiles;                    // empty: Fast DDS's own lookup
   std::string participant_profile = "lost_participant";
-  std::string discovery_server;                      // "IPV4:PORT"; empty: the profile's discovery
+  std::string discovery_server;                      // "IPV4:PORT[;...]" (dds/discovery_servers.hpp); empty: the profile's discovery
   std::vector<std::string> interfaces;               // names or IPv4 addresses; empty: the profile's transports
   std::filesystem::path security_enclave;            // a lost-keys enclave (DDS Security); empty: none
   std::filesystem::path out_dir = "lost-monitor-out";

@@ -51,7 +51,8 @@
 //                                FASTRTPS_DEFAULT_PROFILES_FILE, else the source tree's beside a build
 //                                tree's binary, else the installed one: dds::find_profiles)
 //     participant_profile: lost_participant
-//     discovery_server: ""       IPV4:PORT of a Fast DDS discovery server (fastdds discovery -i 0);
+//     discovery_server: ""       IPV4:PORT of a Fast DDS discovery server (fastdds discovery -i 0), or a
+//                                ';'-separated list whose positions are the servers' ids (lost/dds/discovery_servers.hpp);
 //                                empty: the profile's discovery (multicast by default)
 //     ros2_participant_profile: ros2_participant   the ROS 2 graph's participant (driver kind ros2)
 //     interfaces: []             the only network interfaces the team's traffic uses, by name (wlan0)
