@@ -11,6 +11,7 @@ into OUT/worlds. Conditions (default paper,drift0,none):
   paper     the scenarios' drifts (the paper's 0.35 to 2 deg/min), optimistic
   drift0    every drift 0, optimistic
   pess0     every drift 0, pessimistic
+  pess      the scenarios' drifts, pessimistic
   drift10   every drift 10 deg/min, optimistic
   none      every drift 0, policy none (no frame correction: the base behaviour)
 --set passes lost-sim's --set to every run (a parameter to try on the whole
@@ -34,6 +35,7 @@ CONDITIONS = {
     "paper": [],
     "drift0": ["--drift", "0"],
     "pess0": ["--drift", "0", "--policy", "pessimistic"],
+    "pess": ["--policy", "pessimistic"],
     "drift10": ["--drift", "10"],
     "none": ["--drift", "0", "--policy", "none"],
 }

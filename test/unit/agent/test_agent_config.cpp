@@ -124,7 +124,7 @@ TEST(AgentConfigFile, ReadsAListOfDiscoveryServers) {
 
 TEST(AgentConfigFile, ReadsControllerReadingAndCompassKeysAndLeavesTheRestAtTheirDefaults) {
   ConfigFile f("name: bug\ndriver: {scenario: s.yaml}\n"
-               "controller: {cruise_speed: 0.4, stop_bearing_deg: 90, explore_by_memory: true, keep_right: 0, circling_turns: 0}\n"
+               "controller: {cruise_speed: 0.4, stop_bearing_deg: 90, explore_by_memory: false, keep_right: 0, circling_turns: 0}\n"
                "reading: {search_s: 45, meeting_radius_m: 2, home_in_m: 3, sight_tolerance_m: 0.5, look_ahead_m: 0}\n"
                "compass: {enabled: false, period_s: 2}\n");
   auto c = load_agent_config(f.path);
@@ -133,7 +133,7 @@ TEST(AgentConfigFile, ReadsControllerReadingAndCompassKeysAndLeavesTheRestAtThei
   const lost::core::ReadingParams dr;
   EXPECT_DOUBLE_EQ(c->controller.cruise_speed, 0.4);
   EXPECT_NEAR(c->controller.stop_bearing, lost::core::deg_to_rad(90.0), 1e-12);   // degrees in the file
-  EXPECT_TRUE(c->controller.explore_by_memory);
+  EXPECT_FALSE(c->controller.explore_by_memory);
   EXPECT_DOUBLE_EQ(c->controller.keep_right, 0.0);
   EXPECT_DOUBLE_EQ(c->controller.circling_turns, 0.0);
   EXPECT_DOUBLE_EQ(c->controller.max_turn_rate, dc.max_turn_rate);

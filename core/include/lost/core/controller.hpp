@@ -7,9 +7,10 @@
 // wide as the robot plus a margin is free for open_distance_m). With a hint
 // it takes the opening nearest the hint's bearing and steers along it; with
 // none it explores, keeping to the opening nearest its current way and
-// choosing when a new opening appears (an intersection or a door): at
-// random, as in the paper, or (explore_by_memory) the opening least recently
-// visited by the team, at random among equals. When the robot knows where
+// choosing when a new opening appears (an intersection or a door): the
+// opening least recently visited by the team (explore_by_memory; the
+// robot's Trail holds its own crumbs and those it took from team-mates), at
+// random among equals, or at random as in the paper (III-D). When the robot knows where
 // its goal's Place lies (its own odometry: path integration), a share
 // explore_toward_goal of the choices takes the opening nearest that bearing
 // instead; the rest stay random, so a wall between robot and goal does not
@@ -96,8 +97,9 @@ struct ControllerParams {
   double wall_keep = 0.55;          // m: range below which a side wall pushes the robot away
   double behind_angle = deg_to_rad(100.0);   // a way beyond this bearing means turn in place
   double explore_commit_s = 8.0;    // s: after a choice, hold it this long
-  bool explore_by_memory = false;   // true: the least recently visited opening; false: at random (III-D).
-                                    // Over 6 seeds of 2 h, random made 80.0 trips and memory 72.2.
+  bool explore_by_memory = true;    // true: the least recently visited opening; false: at random (III-D).
+                                    // World suite, seeds 1-8: 151.7 / 154.5 trips per run at the paper's drifts /
+                                    // drift 0, against 150.7 / 147.7 at random (docs/experiments.md)
   double explore_toward_goal = 0.5; // chance that a choice takes the opening nearest the goal's Place, when the
                                     // robot has one (path integration); 0 is III-D's pure random search.
                                     // lost-sim office, 24 seeds of 3 h: 0.5 made 263 trips per run, 0.8 made 261,
