@@ -176,14 +176,14 @@ def server_xml(out, k, address, ports):
     def locator(port):
         return (f"<metatrafficUnicastLocatorList><locator><udpv4><address>{address}</address><port>{port}</port>"
                 f"</udpv4></locator></metatrafficUnicastLocatorList>")
-    remotes = "".join(f'<RemoteServer prefix="{server_prefix(j)}">{locator(ports[j])}</RemoteServer>' for j in range(min(k, 1)))
-    remotes = f"<discoveryServersList>{remotes}</discoveryServersList>" if remotes else ""   # Fast DDS refuses an empty list
+    hub = (f'<discoveryServersList><RemoteServer prefix="{server_prefix(0)}">{locator(ports[0])}</RemoteServer>'
+           "</discoveryServersList>") if k > 0 else ""   # Fast DDS refuses an empty list
     path = os.path.join(out, f"server-{k}.xml")
     with open(path, "w") as f:
         f.write('<?xml version="1.0" encoding="UTF-8" ?>\n<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">'
                 f'<profiles><participant profile_name="server{k}" is_default_profile="true"><rtps>'
                 f"<prefix>{server_prefix(k)}</prefix><builtin><discovery_config><discoveryProtocol>SERVER</discoveryProtocol>"
-                f"{remotes}</discovery_config>{locator(ports[k])}</builtin>"
+                f"{hub}</discovery_config>{locator(ports[k])}</builtin>"
                 "</rtps></participant></profiles></dds>\n")
     return path
 
