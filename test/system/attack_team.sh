@@ -105,14 +105,16 @@ wait "$team" || true
 rc=$(cat "$work/attacked.rc")
 cat "$work/attack.txt"
 attacked=$(logged_trips "$work/attacked/monitor/trips.csv")
-echo "attacked: $attacked trips in $robot_minutes min of robot time"
+reported=$(reported_trips "$work/attacked/monitor/status.csv")
+echo "attacked: $attacked trips logged in $robot_minutes min of robot time ($reported by the robots' statuses)"
 mlog=$work/attacked/logs/monitor.log
 
 check "the attacked team ends by itself: no agent or monitor died (exit $rc)" "[ $rc -eq 0 ]"
 sent=$(sed -n 's/^lost_attack: sent \([0-9]*\) samples in.*/\1/p' "$work/attack.txt")
 check "the attack delivered at least $MIN_RATE samples a second for its time (${sent:-0} samples in $((PHASE - 5)) s)" \
       "[ ${sent:-0} -ge $((MIN_RATE * (PHASE - 5))) ]"
-check "the attacked team still makes trips ($attacked)" "[ $attacked -ge 1 ]"
+check "the attacked team still makes trips ($reported by the robots' statuses)" "[ $reported -ge 1 ]"
+check "the monitor logged the trips the robots report ($attacked logged)" "[ $attacked -ge 1 ] && [ $attacked -ge $((reported - 4)) ]"
 if [ "$compare" = 1 ]; then
   check "the attacked team made at least $MIN_SHARE of the undisturbed trips ($attacked against $calm)" \
         "python3 -c 'import sys; sys.exit(0 if $attacked >= $MIN_SHARE * $calm else 1)'"

@@ -28,7 +28,9 @@ timeout 120 "$src/deploy/lost-team" --scenario "$src/deploy/scenarios/office.yam
 check "lost-team runs three agents and a monitor and ends with exit 0 (got $rc)" "[ $rc -eq 0 ]"
 check "they used the local profile" "grep -q 'participant_profile: lost_participant_local' '$work/run/agents/tanis.yaml'"
 trips=$(logged_trips "$work/run/monitor/trips.csv")
-check "the team made trips, logged by the monitor ($trips, at least 1)" "[ $trips -ge 1 ]"
+reported=$(reported_trips "$work/run/monitor/status.csv")
+check "the team made trips ($reported by the robots' statuses, at least 1)" "[ $reported -ge 1 ]"
+check "the monitor logged them ($trips of $reported)" "[ $trips -ge 1 ] && [ $trips -ge $((reported - 3)) ]"
 rc=0
 bash "$here/offhost_guard.sh" stop "$work/guard" > "$work/guard.txt" || rc=$?
 rm -f "$work/guard/pids"

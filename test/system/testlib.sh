@@ -26,6 +26,15 @@ stop_pids() {
 }
 # logged_trips FILE: the trips in a monitor's trips.csv (0 before it exists).
 logged_trips() { [ -f "$1" ] && echo $(($(wc -l < "$1") - 1)) || echo 0; }
+# reported_trips FILE: the trips the robots themselves count, the sum of each
+# robot's last `trips` in a monitor's status.csv (0 before it exists). Set
+# beside logged_trips, it tells a team that made no trip from trips that
+# never reached the monitor's log.
+reported_trips() {
+  [ -f "$1" ] || { echo 0; return; }
+  awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "trips") col = i; next }
+           col { last[$1] = $col } END { n = 0; for (r in last) n += last[r]; print n }' "$1"
+}
 # stop_on_exit WORK: when the test ends, whatever happens, the logs of WORK
 # (when a check failed), every process in the array pids stopped, WORK removed.
 pids=()
