@@ -114,7 +114,7 @@ sent=$(sed -n 's/^lost_attack: sent \([0-9]*\) samples in.*/\1/p' "$work/attack.
 check "the attack delivered at least $MIN_RATE samples a second for its time (${sent:-0} samples in $((PHASE - 5)) s)" \
       "[ ${sent:-0} -ge $((MIN_RATE * (PHASE - 5))) ]"
 check "the attacked team still makes trips ($reported by the robots' statuses)" "[ $reported -ge 1 ]"
-check "the monitor logged the trips the robots report ($attacked logged)" "[ $attacked -ge 1 ] && [ $attacked -ge $((reported - 4)) ]"
+check "the monitor logged the trips the robots report ($attacked of $reported, at most one short per robot)" "[ $attacked -ge 1 ] && [ $attacked -ge $((reported - 4)) ]"
 if [ "$compare" = 1 ]; then
   check "the attacked team made at least $MIN_SHARE of the undisturbed trips ($attacked against $calm)" \
         "python3 -c 'import sys; sys.exit(0 if $attacked >= $MIN_SHARE * $calm else 1)'"

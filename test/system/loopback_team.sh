@@ -30,7 +30,7 @@ check "they used the local profile" "grep -q 'participant_profile: lost_particip
 trips=$(logged_trips "$work/run/monitor/trips.csv")
 reported=$(reported_trips "$work/run/monitor/status.csv")
 check "the team made trips ($reported by the robots' statuses, at least 1)" "[ $reported -ge 1 ]"
-check "the monitor logged them ($trips of $reported)" "[ $trips -ge 1 ] && [ $trips -ge $((reported - 3)) ]"
+check "the monitor logged them ($trips of $reported, at most one short per robot)" "[ $trips -ge 1 ] && [ $trips -ge $((reported - 3)) ]"
 rc=0
 bash "$here/offhost_guard.sh" stop "$work/guard" > "$work/guard.txt" || rc=$?
 rm -f "$work/guard/pids"
