@@ -147,7 +147,7 @@ std::optional<Hint> TrailReader::read(const Trail& trail, EventId goal, const Ve
     if (!mate || now - *mate > p.still_after_s) return search(now, ReadReason::still);
   }
   reason_ = ReadReason::hint;
-  if (p.look_ahead_m > 0.0 && sight) return look_ahead(trail, goal, at, *hint, *sight);
+  if ((p.look_ahead_m > 0.0 || p.open_look_ahead_m > 0.0) && sight) return look_ahead(trail, goal, at, *hint, *sight);
   return hint;
 }
 
@@ -161,15 +161,30 @@ double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
 constexpr std::size_t kLookAheadHops = 8;   // crumbs followed on from the hint (hops of up to r)
 }  // namespace
 
+bool TrailReader::open_beside_chord(const Vec2& at, const Vec2& to, const LineOfSight& sight) const {
+  const Vec2 along = (to - at).normalized(), side{-along.y(), along.x()};
+  for (const double share : {0.25, 0.5, 0.75}) {
+    const Vec2 on_chord = at + share * (to - at);
+    for (const double s : {params_.open_floor_m, -params_.open_floor_m}) {
+      const auto seen = sight.sees_past(on_chord + s * side, params_.sight_tolerance_m);
+      if (!seen || !*seen) return false;   // a wall, or nothing to judge by: not open floor
+    }
+  }
+  return true;
+}
+
 Hint TrailReader::look_ahead(const Trail& trail, EventId goal, const Vec2& at, const Hint& hint,
                              const LineOfSight& sight) {
   // From the hint itself, or a crumb beyond it. A crumb more than r beyond
-  // look_ahead_m from the hint is beyond look_ahead_m from the robot.
-  trail.descend(goal, hint.target, read_radius_, kLookAheadHops, way_, params_.look_ahead_m + read_radius_);
+  // `far` from the hint is beyond `far` from the robot.
+  const double far = std::max(params_.look_ahead_m, params_.open_look_ahead_m);
+  trail.descend(goal, hint.target, read_radius_, kLookAheadHops, way_, far + read_radius_);
   for (std::size_t k = way_.size(); k-- > 0;) {
     const Hint& c = way_[k];
     if ((c.target - hint.target).squaredNorm() < 1e-12) break;
-    if ((c.target - at).norm() > params_.look_ahead_m || !sight.clear_to(c.target)) continue;
+    const double dist = (c.target - at).norm();
+    if (dist > far || !sight.clear_to(c.target)) continue;
+    if (dist > params_.look_ahead_m && !open_beside_chord(at, c.target, sight)) continue;
     bool hugs = distance_to_segment(hint.target, at, c.target) <= params_.look_ahead_chord_m;
     for (std::size_t j = 0; j < k && hugs; ++j)
       hugs = distance_to_segment(way_[j].target, at, c.target) <= params_.look_ahead_chord_m;

@@ -136,6 +136,7 @@ core::ReadingParams read_reading_params(const YAML::Node& node, core::ReadingPar
       num("sight_tolerance_m", &R::sight_tolerance_m, 0.0, 10.0),
       num("look_ahead_m", &R::look_ahead_m, 0.0, 20.0),
       num("look_ahead_chord_m", &R::look_ahead_chord_m, 0.0, 10.0),
+      num("open_look_ahead_m", &R::open_look_ahead_m, 0.0, 20.0),
   };
   read_fields(node, "reading", fields, p);
   return p;

@@ -125,7 +125,7 @@ TEST(AgentConfigFile, ReadsAListOfDiscoveryServers) {
 TEST(AgentConfigFile, ReadsControllerReadingAndCompassKeysAndLeavesTheRestAtTheirDefaults) {
   ConfigFile f("name: bug\ndriver: {scenario: s.yaml}\n"
                "controller: {cruise_speed: 0.4, stop_bearing_deg: 90, explore_by_memory: false, keep_right: 0, circling_turns: 0}\n"
-               "reading: {search_s: 45, meeting_radius_m: 2, home_in_m: 3, sight_tolerance_m: 0.5, look_ahead_m: 0}\n"
+               "reading: {search_s: 45, meeting_radius_m: 2, home_in_m: 3, sight_tolerance_m: 0.5, look_ahead_m: 0, open_look_ahead_m: 4}\n"
                "compass: {enabled: false, period_s: 2}\n");
   auto c = load_agent_config(f.path);
   ASSERT_TRUE(c) << c.error().code.what();
@@ -143,6 +143,7 @@ TEST(AgentConfigFile, ReadsControllerReadingAndCompassKeysAndLeavesTheRestAtThei
   EXPECT_DOUBLE_EQ(c->reading.home_in_m, 3.0);
   EXPECT_DOUBLE_EQ(c->reading.sight_tolerance_m, 0.5);
   EXPECT_DOUBLE_EQ(c->reading.look_ahead_m, 0.0);
+  EXPECT_DOUBLE_EQ(c->reading.open_look_ahead_m, 4.0);
   EXPECT_DOUBLE_EQ(c->reading.look_ahead_chord_m, dr.look_ahead_chord_m);
   EXPECT_DOUBLE_EQ(c->reading.stuck_after_s, dr.stuck_after_s);
   EXPECT_DOUBLE_EQ(c->reading.circle_radius_m, dr.circle_radius_m);

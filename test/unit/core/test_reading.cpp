@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -177,16 +178,21 @@ TEST(TrailReader, SkipsAPointOfTheCircleItCannotReach) {
 }
 
 namespace {
+// The laser's ranges in a corridor along x with walls `half_width_m` either side of the robot.
+void walls_either_side(std::vector<float>& ranges, double half_width_m) {
+  for (std::size_t i = 0; i < ranges.size(); ++i) {
+    const double s = std::abs(std::sin(deg_to_rad(static_cast<double>(i) - 90.0)));
+    if (s > 1e-6) ranges[i] = static_cast<float>(std::min(8.0, half_width_m / s));
+  }
+}
+
 // A robot at (20.9, 0) facing +x, toward the Place at (21, 0), in a corridor
 // 2 m wide along x (walls at y = +-1) or on open floor.
 struct ScanAtTheTrailsEnd {
   std::vector<float> ranges;
   ScanView view;
   explicit ScanAtTheTrailsEnd(bool corridor) : ranges(181, std::numeric_limits<float>::infinity()) {
-    for (int i = 0; i < 181; ++i) {
-      const double s = std::abs(std::sin(deg_to_rad(i - 90.0)));
-      if (corridor && s > 1e-6) ranges[i] = static_cast<float>(std::min(7.9, 1.0 / s));
-    }
+    if (corridor) walls_either_side(ranges, 1.0);
     view = ScanView{-std::numbers::pi / 2, deg_to_rad(1.0), 8.0, ranges};
   }
 };
@@ -231,10 +237,11 @@ struct Zigzag {
     return reader.read(trail, 0, at, now, &sight);
   }
 };
-ReadingParams looking_ahead(double look_ahead_m, double chord_m) {
+ReadingParams looking_ahead(double look_ahead_m, double chord_m, double open_look_ahead_m = 0.0) {
   ReadingParams p = trail_only();
   p.look_ahead_m = look_ahead_m;
   p.look_ahead_chord_m = chord_m;
+  p.open_look_ahead_m = open_look_ahead_m;
   return p;
 }
 }  // namespace
@@ -278,4 +285,42 @@ TEST(TrailReader, LooksAheadOnlyAlongAChordThatHugsTheWay) {
   ASSERT_TRUE(hint);
   EXPECT_EQ(tight.reader.last_reason(), ReadReason::hint);
   EXPECT_NEAR((hint->target - Vec2{1.0, 0.3}).norm(), 0.0, 1e-12);
+}
+
+TEST(TrailReader, LooksFurtherAheadOnlyOverOpenFloor) {
+  const ReadingParams p = looking_ahead(2.25, 0.75, 6.0);
+  // Open floor: (5, 0.3) is 5.01 m off, its chord passes within 0.54 m of
+  // every crumb it skips, and the laser sees past the points open_floor_m
+  // either side of it along its length; (6, -0.3) is beyond 6 m.
+  Zigzag open(p);
+  const auto far = open.read({0.0, 0.0});
+  ASSERT_TRUE(far);
+  EXPECT_EQ(open.reader.last_reason(), ReadReason::ahead);
+  EXPECT_NEAR((far->target - Vec2{5.0, 0.3}).norm(), 0.0, 1e-12);
+
+  // A corridor 2 m wide: walls hide the points beside the chord, so no crumb beyond look_ahead_m counts.
+  Zigzag corridor(p);
+  walls_either_side(corridor.ranges, 1.0);
+  const auto near = corridor.read({0.0, 0.0});
+  ASSERT_TRUE(near);
+  EXPECT_EQ(corridor.reader.last_reason(), ReadReason::ahead);
+  EXPECT_NEAR((near->target - Vec2{2.0, -0.3}).norm(), 0.0, 1e-12);
+
+  // A wall along one side only is enough to keep the reader to look_ahead_m.
+  Zigzag by_a_wall(p);
+  std::vector<float> corridor_ranges(by_a_wall.ranges.size(), 8.0f);
+  walls_either_side(corridor_ranges, 1.0);
+  std::copy_n(corridor_ranges.begin(), 90, by_a_wall.ranges.begin());   // bearings -90 to -1 degrees: the right
+  const auto beside = by_a_wall.read({0.0, 0.0});
+  ASSERT_TRUE(beside);
+  EXPECT_NEAR((beside->target - Vec2{2.0, -0.3}).norm(), 0.0, 1e-12);
+
+  // So is a post 1.2 m off at bearings 45 to 60 degrees: it hides the point
+  // beside the first quarter of the chord to (5, 0.3) (at 54 degrees), though
+  // not the one beside its middle (at 34).
+  Zigzag by_a_post(p);
+  for (std::size_t i = 135; i <= 150; ++i) by_a_post.ranges[i] = 1.2f;
+  const auto short_of_it = by_a_post.read({0.0, 0.0});
+  ASSERT_TRUE(short_of_it);
+  EXPECT_NEAR((short_of_it->target - Vec2{2.0, -0.3}).norm(), 0.0, 1e-12);
 }

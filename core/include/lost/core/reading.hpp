@@ -55,6 +55,15 @@
 // bends are kept. What the reader remembers (progress, the chase) stays
 // with the lowest d in reach, so the rules above work as without it.
 //
+// Looking further over open floor (open_look_ahead_m): in a hall the trails
+// of a team wander apart, and a robot that follows them crumb by crumb keeps
+// their detours (a U along the walls where the straight way is open). So a
+// crumb of that way up to open_look_ahead_m off also counts when the chord
+// crosses open floor: at a quarter, half and three quarters of the way along
+// it, the laser sees past both points open_floor_m either side. In a
+// corridor, or where a wall or shelf runs beside part of the chord, one of
+// them is hidden, and the reader looks no further than look_ahead_m.
+//
 // Open floor (open_floor_m): the robot circles a point, or homes in on a
 // Place, only where the laser shows open floor round it: of eight points
 // open_floor_m round it, at least three lie in the scan's view, and at
@@ -88,11 +97,13 @@ struct ReadingParams {
   double circle_radius_m = 1.5;     // m: a search where the goal should be first circles it at this radius (0: off)
   double circle_leg_s = 15.0;       // s: a point of the circle not reached in this long is skipped
   double home_in_m = 2.5;           // m: this near its own Place of the goal, in view, the robot steers for it (0: off)
-  double open_floor_m = 1.5;        // m: circle and home in only where a circle this far round the point is open (0: everywhere)
+  double open_floor_m = 1.5;        // m: circle and home in only where a circle this far round the point is open,
+                                    // look further only where the floor this far either side of the chord is (0: everywhere)
   double open_floor_share = 1.0;    // ... the share of its points in view that the laser sees past
   double sight_tolerance_m = 0.3;   // m: a laser return this much short of a point hides it (sight.hpp)
-  double look_ahead_m = 2.25;       // m: steer for a crumb down the trail this far off, in view (0: off)
+  double look_ahead_m = 2.25;       // m: steer for a crumb down the trail this far off, in view (0: only over open floor)
   double look_ahead_chord_m = 0.75; // m: ... whose chord passes this near every crumb it skips
+  double open_look_ahead_m = 6.0;   // m: ... or this far off, where the chord crosses open floor (0: off)
 };
 
 // Why the last read() answered as it did.
@@ -136,6 +147,7 @@ class TrailReader {
   std::optional<Hint> search(double now, ReadReason why, std::optional<Vec2> where = std::nullopt,
                              const LineOfSight* sight = nullptr);
   bool open_floor_round(const Vec2& centre, const LineOfSight* sight) const;
+  bool open_beside_chord(const Vec2& at, const Vec2& to, const LineOfSight& sight) const;
   std::optional<Hint> circle(const Vec2& at, double now, const LineOfSight* sight);
   std::optional<Hint> none(ReadReason why);
   Hint look_ahead(const Trail& trail, EventId goal, const Vec2& at, const Hint& hint, const LineOfSight& sight);
