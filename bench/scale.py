@@ -3,7 +3,7 @@
 
     bench/scale.py [--sizes 10 50 100] [--seconds 60] [--discovery simple server both] [--domain 90]
                    [--security plain secure both] [--profiles FILE] [--participant-profile P] [--hosts H]
-                   [--servers K]
+                   [--servers K] [--server-period-ms MS]
 
 For each size and discovery mode it starts a lost-monitor, then N lost-agent
 processes on office.yaml (robots beyond the scenario's four use the last
@@ -34,6 +34,10 @@ however the run ends.
 With --servers K (server discovery), K servers share the team: server 0
 and each other linked to it, agent i a client of server i mod K alone
 (dds.discovery_server ';'*k + 'IP:PORT'), the monitor of server 0.
+With --server-period-ms, each server runs its discovery routine (the
+processing and sending of what it has learnt, and its pings to the other
+servers) at that period instead of Fast DDS's 450 ms: in its profile,
+discovery_config's clientAnnouncementPeriod, which a server reads as its own.
 
 With --security secure (or both), each run first makes a keystore with
 deploy/lost-keys (an enclave per agent and the monitor) and runs the team
@@ -168,7 +172,7 @@ def make_keystore(out, team, domain, names):
     return keys
 
 
-def server_xml(out, k, address, ports):
+def server_xml(out, k, address, ports, period_ms=None):
     """The profile of discovery server k of len(ports): servers 1 and on are
     each linked to server 0 (a star). A full mesh, each server linked to every
     one before it, relayed so much among the servers that 12 agents over 4
@@ -178,12 +182,14 @@ def server_xml(out, k, address, ports):
                 f"</udpv4></locator></metatrafficUnicastLocatorList>")
     hub = (f'<discoveryServersList><RemoteServer prefix="{server_prefix(0)}">{locator(ports[0])}</RemoteServer>'
            "</discoveryServersList>") if k > 0 else ""   # Fast DDS refuses an empty list
+    period = (f"<clientAnnouncementPeriod><sec>{int(period_ms // 1000)}</sec>"
+              f"<nanosec>{int(period_ms % 1000) * 1000000}</nanosec></clientAnnouncementPeriod>") if period_ms else ""
     path = os.path.join(out, f"server-{k}.xml")
     with open(path, "w") as f:
         f.write('<?xml version="1.0" encoding="UTF-8" ?>\n<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">'
                 f'<profiles><participant profile_name="server{k}" is_default_profile="true"><rtps>'
                 f"<prefix>{server_prefix(k)}</prefix><builtin><discovery_config><discoveryProtocol>SERVER</discoveryProtocol>"
-                f"{hub}</discovery_config>{locator(ports[k])}</builtin>"
+                f"{hub}{period}</discovery_config>{locator(ports[k])}</builtin>"
                 "</rtps></participant></profiles></dds>\n")
     return path
 
@@ -193,7 +199,7 @@ def server_prefix(k):
     return f"44.53.{k:02x}.5f.45.50.52.4f.53.49.4d.41"
 
 
-def start(n, mode, domain, work, secure, hosts=None, host_count=0, servers=1):
+def start(n, mode, domain, work, secure, hosts=None, host_count=0, servers=1, server_period_ms=None):
     """Starts a monitor and n agents (over host_count hosts of `hosts`, else on
     this host's loopback), and with mode server `servers` discovery servers;
     returns what finish() needs."""
@@ -210,7 +216,8 @@ def start(n, mode, domain, work, secure, hosts=None, host_count=0, servers=1):
     if mode == "server":
         ports = [11811 + domain + 256 * k for k in range(servers)]
         server = [subprocess.Popen(home + ["fastdds", "discovery", "-i", str(k), "-l", address, "-p", str(port)]
-                                   + (["-x", server_xml(out, k, address, ports)] if servers > 1 else []),
+                                   + (["-x", server_xml(out, k, address, ports, server_period_ms)]
+                                      if servers > 1 or server_period_ms else []),
                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
                   for k, port in enumerate(ports)]
         time.sleep(1.0)
@@ -323,7 +330,11 @@ def main():
     p.add_argument("--hosts", type=int, default=0, help="spread the agents over this many network-namespace hosts")
     p.add_argument("--servers", type=int, default=1,
                    help="with server discovery: this many linked servers, agent i a client of server i mod K")
+    p.add_argument("--server-period-ms", type=int, default=None,
+                   help="with server discovery: each server's routine period (Fast DDS's default 450 ms)")
     args = p.parse_args()
+    if args.server_period_ms is not None and not 1 <= args.server_period_ms <= 60000:
+        sys.exit("scale: --server-period-ms: 1 to 60000")
     if args.servers < 1 or args.servers > 16:
         sys.exit("scale: --servers: 1 to 16")
     if args.hosts < 0 or args.hosts > 200:
@@ -343,7 +354,8 @@ def main():
                 kinds = " and ".join("secure" if s else "plain" for s in securities)
                 where = f" over {args.hosts} hosts" if args.hosts else ""
                 print(f"scale: {n} agents{where}, {mode} discovery, {kinds}, {args.seconds:g} s ...", file=sys.stderr, flush=True)
-                runs = [start(n, mode, args.domain + k, work, secure, hosts, args.hosts, args.servers)
+                runs = [start(n, mode, args.domain + k, work, secure, hosts, args.hosts, args.servers,
+                              args.server_period_ms)
                         for k, secure in enumerate(securities)]
                 time.sleep(args.seconds)
                 rows += [finish(r) for r in runs]

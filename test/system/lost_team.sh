@@ -12,6 +12,7 @@ src=$(cd "$1" && pwd) bin=$(cd "$2" && pwd)
 work=$(mktemp -d)
 cleanup() {
   pkill -KILL -f "$work/" 2>/dev/null || true
+  show_logs "$work/run/logs"
   rm -rf "$work"
 }
 trap cleanup EXIT
@@ -24,9 +25,12 @@ cat "$work/out.txt"
 check "lost-team ends by itself with exit 0 (got $rc)" "[ $rc -eq 0 ]"
 check "it ran on a domain it chose and says so" "grep -qE 'on domain [0-9]+' '$work/err.txt'"
 check "it wrote each agent's config" "[ \$(ls '$work/run/agents' | wc -l) -eq 4 ]"
-logged=$(($(wc -l < "$work/run/monitor/trips.csv") - 1))
-check "Table I counts the $logged trips the monitor logged (at least 1)" \
-      "[ $logged -ge 1 ] && grep -qE '^total +$logged ' '$work/out.txt'"
+logged=$(logged_trips "$work/run/monitor/trips.csv")
+reported=$(reported_trips "$work/run/monitor/status.csv")
+check "the team makes trips ($reported by the robots' statuses)" "[ $reported -ge 1 ]"
+check "the monitor logged the trips the robots report ($logged of $reported, at most one short per robot)" \
+      "[ $logged -ge 1 ] && [ $logged -ge $((reported - 4)) ]"
+check "Table I counts the $logged trips the monitor logged" "grep -qE '^total +$logged ' '$work/out.txt'"
 check "no process outlives it" "[ \$(left run) -eq 0 ]"
 check "it says each body is alone in its world, and which binaries it ran" \
       "grep -q 'robots do not see each other' '$work/err.txt' && grep -q \"binaries $bin/lost-agent\" '$work/err.txt'"
