@@ -8,6 +8,12 @@ namespace lost::core {
 namespace {
 constexpr double kCandidateStep = deg_to_rad(5.0);
 constexpr double kCandidateMax = deg_to_rad(80.0);   // beyond this the 180-degree laser cannot vouch for a path
+// Turning round from dead ends: at the first few the explorer chooses its way
+// round afresh (2 to 10 pass the unit worlds), then it keeps it for a few
+// more (three of 0.9 of a half turn: right round), then squeezes out.
+constexpr int kFreshTurnsRound = 3;
+constexpr int kTurnsRoundBeforeSqueeze = 3;
+constexpr double kSqueezeS = 15.0;   // s the squeeze out holds before a dead end counts again
 // Which of a scan's summaries a beam counts in, fixed by its bearing (Controller::sectors_).
 enum BeamSector : std::uint8_t { kLeftHalf = 1, kFront = 2, kLeftSide = 4, kRightSide = 8, kOpeningPoint = 16 };
 }  // namespace
@@ -292,6 +298,7 @@ VelocityCommand Controller::step(const ControlInput& in) {
     state_ = ControlState::follow;
     winding_ = 0.0;   // a trail leads: whatever the explorer went round is left
     last_wound_.reset();
+    round_.active = false;
     const double bearing = wrap_angle(*in.hint_heading - in.heading - std::atan2(p_.keep_right, in.hint_distance));
     if (std::abs(bearing) > p_.behind_angle) turning_ = true;
     if (turning_ && std::abs(bearing) < p_.turn_done_angle) turning_ = false;
@@ -325,10 +332,34 @@ VelocityCommand Controller::step(const ControlInput& in) {
     turning_ = false;
     wind(in);
     double bearing = wrap_angle(explore_heading_ - in.heading);
-    if (openings_.empty() && free_along(0.0) < p_.dead_end_distance && std::abs(bearing) <= p_.behind_angle) {
-      // A dead end, reached: turn round toward the side with more room.
-      explore_heading_ = in.heading + (left_space_ >= right_space_ ? 1.0 : -1.0) * 0.9 * std::numbers::pi;
+    if (round_.active && free_along(0.0) > round_.best_free) {
+      round_.best_free = free_along(0.0);
+      round_.best_heading = in.heading;
+    }
+    if (openings_.empty() && free_along(0.0) < p_.dead_end_distance && std::abs(bearing) <= p_.behind_angle &&
+        in.now >= round_.squeeze_until) {
+      // A dead end, reached: turn round toward the side with more room. A
+      // robot may meet another on the way round (a door frame's edge, a
+      // corridor's side wall) and choose again, but only a few times: then
+      // it keeps turning the same way until it sees a way out. Choosing
+      // afresh at each wall, a robot in a wide corridor's end turned from
+      // one side wall to the other for hours. Turned right round with no
+      // way out (it came in through a gap narrower than an opening's
+      // corridor), it squeezes out the freest way it saw.
+      round_.fires = round_.active ? round_.fires + 1 : 1;
+      if (!round_.active) round_.best_free = -1.0;
+      if (round_.fires <= kFreshTurnsRound) round_.dir = left_space_ >= right_space_ ? 1.0 : -1.0;
+      if (round_.fires > kFreshTurnsRound + kTurnsRoundBeforeSqueeze) {
+        explore_heading_ = round_.best_heading;
+        round_ = RoundTurn{};
+        round_.squeeze_until = in.now + kSqueezeS;
+      } else {
+        explore_heading_ = in.heading + round_.dir * 0.9 * std::numbers::pi;
+        round_.active = true;
+      }
       bearing = wrap_angle(explore_heading_ - in.heading);
+    } else if (round_.active && std::abs(bearing) <= p_.turn_done_angle) {
+      round_.active = false;
     }
     if (std::abs(bearing) > p_.behind_angle) {
       state_ = ControlState::turn;

@@ -156,6 +156,20 @@ TEST(ControllerWorlds, TurnsRoundAtADeadEnd) {
   EXPECT_EQ(drive.world.contacts(drive.body), 0u);
 }
 
+TEST(ControllerWorlds, TurnsRoundNearOneWallOfAWideDeadEnd) {
+  // A 1.8 m corridor's closed end, the robot 2 m from it and near one of its
+  // walls: turning round, it faces a side wall on the way, and must not take
+  // that for another dead end and turn back (it turned to and fro for hours).
+  for (const double x : {1.5, 1.9, 2.2, 2.4})
+    for (const double heading : {-2.6, -2.0, -1.57, -1.0, -0.5}) {
+      SCOPED_TRACE("x " + std::to_string(x) + ", heading " + std::to_string(heading));
+      Drive drive(sim::test::carve(4.0, 20.0, {{1.0, 1.0, 2.8, 19.5}}), core::Pose2{{x, 3.0}, heading});
+      drive.run(60.0);
+      EXPECT_GT(drive.max_y, 10.0) << "never left the dead end";
+      EXPECT_EQ(drive.world.contacts(drive.body), 0u);
+    }
+}
+
 TEST(ControllerWorlds, PanicsAndRecoversWhenBoxedIn) {
   // Started facing a wall 0.07 m from its edge: Panic turns it away, then it drives on.
   Drive drive(sim::test::carve(8.0, 4.0, {{0.5, 0.5, 7.5, 3.5}}), core::Pose2{{7.18, 2.0}, 0.0});

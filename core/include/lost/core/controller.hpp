@@ -47,6 +47,15 @@
 // drove (a leaky sum over circling_window_s, so a ring corridor's slow lap
 // does not count, nor turning round on the spot), a new opening seen while
 // it drives at half its cruise speed or more is a choice at once: the door.
+// At a dead end (no opening, and the way ahead shorter than
+// dead_end_distance) the explorer turns round toward the side with more
+// room. Another met on the way round (a door frame's edge) may change that
+// side, a few times; then it keeps turning one way until a way opens, since
+// in a wide corridor's end each side wall in turn looked like the dead end
+// (lost-sim, corridors-4, seed 1, drift 0, pessimistic: one robot turned
+// there for 2 h and kept the others from home, 7 trips; 67 with the rule).
+// Turned right round with no way open (it came in through a gap narrower
+// than an opening's corridor), it drives for the freest way it saw.
 // Panic subsumes Navigate when anything is too close in front, or when the
 // robot has made no progress for a while: it turns in place, away from the
 // nearer obstacles, until there is room to navigate again. A disc can always
@@ -204,6 +213,14 @@ class Controller {
   double stuck_since_ = -1.0;
   double turn_dir_ = 0.0;
   bool turning_ = false;
+  struct RoundTurn {                       // the explorer turning round from dead ends
+    bool active = false;
+    int fires = 0;                         // dead ends met in a row
+    double dir = 1.0;                      // +1: counter-clockwise
+    double best_free = -1.0;               // the freest way seen meanwhile (m) and its frame heading
+    double best_heading = 0.0;
+    double squeeze_until = -1e9;           // robot time until which it squeezes out that way
+  } round_;
   double ignore_hint_until_ = -1e9;
   double detour_since_ = -1.0;             // going round an obstacle since then
 };
