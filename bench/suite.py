@@ -17,8 +17,9 @@ into OUT/worlds. Conditions (default paper,drift0,none):
 --set passes lost-sim's --set to every run (a parameter to try on the whole
 suite, e.g. --set lost.decay_s=720). Per run it reads summary.json and trips.csv and reports trips, the hour-3
 efficiency (optimal trip over mean trip duration, trips ending in the run's
-last hour), idle robots (robots with no trip ending in the last hour) and the
-first trip's time. Every run's row goes to OUT/results.csv, so two builds can
+last hour), idle robots (robots with no trip ending in the last hour), the
+first trip's time and stuck robot-seconds (spells of 10 min or more in which a
+robot stayed within 1.5 m, from crumbs.csv's true positions). Every run's row goes to OUT/results.csv, so two builds can
 be compared pairwise by world and seed. Progress goes to stderr.
 """
 import argparse
@@ -51,6 +52,35 @@ def seconds(text):
     raise argparse.ArgumentTypeError("'%s' is not a duration (90s, 20min, 3h)" % text)
 
 
+STUCK_WINDOW_S, STUCK_RADIUS_M = 600.0, 1.5
+
+
+def stuck_seconds(crumbs_csv, duration):
+    """Robot-seconds in spells of STUCK_WINDOW_S or more in which a robot's
+    true position stayed within STUCK_RADIUS_M of where the spell began: robots
+    that stopped for good, or turn on the spot. A robot that does not move
+    lays no crumb, so its last crumb holds until the run's end."""
+    tracks = {}
+    with open(crumbs_csv, newline="") as f:
+        for row in csv.DictReader(f):
+            tracks.setdefault(row["robot"], []).append((float(row["t"]), float(row["true_x"]), float(row["true_y"])))
+    total = 0.0
+    for points in tracks.values():
+        points.append((duration, points[-1][1], points[-1][2]))
+        k = 0
+        while k < len(points):
+            t0, x0, y0 = points[k]
+            m = k
+            while m + 1 < len(points) and (points[m + 1][1] - x0) ** 2 + (points[m + 1][2] - y0) ** 2 <= STUCK_RADIUS_M ** 2:
+                m += 1
+            if points[m][0] - t0 >= STUCK_WINDOW_S:
+                total += points[m][0] - t0
+                k = m + 1
+            else:
+                k += 1
+    return total
+
+
 def run_one(sim, scenario, seed, condition, duration, out, settings):
     cmd = [sim, "--scenario", scenario, "--seed", str(seed), "--duration", "%gs" % duration, "--out", out,
            "--no-progress", "--threads", "1", "--no-html"] + CONDITIONS[condition] + [a for s in settings for a in ("--set", s)]
@@ -72,6 +102,7 @@ def run_one(sim, scenario, seed, condition, duration, out, settings):
         "idle": summary["robots"] - len(robots_late),
         "first_trip_s": summary["first_trip_s"] if summary["first_trip_s"] is not None else duration,
         "wall_s": summary["wall_seconds"],
+        "stuck_s": stuck_seconds(os.path.join(out, "crumbs.csv"), duration),
     }
 
 
@@ -119,17 +150,17 @@ def main():
 
     with open(os.path.join(out, "results.csv"), "w", newline="") as f:
         wr = csv.writer(f)
-        wr.writerow(["world", "seed", "condition", "trips", "hour3_eff", "idle", "first_trip_s", "wall_s"])
+        wr.writerow(["world", "seed", "condition", "trips", "hour3_eff", "idle", "first_trip_s", "wall_s", "stuck_s"])
         for (w, s, c) in jobs:
             r = results[(w, s, c)]
             wr.writerow([w, s, c, r["trips"], "%.4f" % r["hour3_eff"], r["idle"], "%.1f" % r["first_trip_s"],
-                         "%.2f" % r["wall_s"]])
+                         "%.2f" % r["wall_s"], "%.0f" % r["stuck_s"]])
 
     family = lambda w: w.rpartition("-")[0]
     families = sorted({family(w) for w in worlds})
     mean = lambda xs: sum(xs) / len(xs) if xs else 0.0
     print("world suite: %d worlds, seeds %d-%d, %g s each; means per run" % (len(worlds), seeds[0], seeds[-1], args.duration))
-    print("%-14s %-8s %8s %9s %9s %8s %8s" % ("family", "cond", "trips", "hour3", "worst", "idle", "first_s"))
+    print("%-14s %-8s %8s %9s %9s %8s %8s %8s" % ("family", "cond", "trips", "hour3", "worst", "idle", "first_s", "stuck_s"))
     for group in families + ["all"]:
         for c in conditions:
             rows = [results[(w, s, c)] for w in worlds for s in seeds
@@ -139,10 +170,10 @@ def main():
             for w in worlds:
                 if group == "all" or family(w) == group:
                     per_world[w] = mean([results[(w, s, c)]["hour3_eff"] for s in seeds])
-            print("%-14s %-8s %8.1f %8.1f%% %8.1f%% %8.2f %8.0f" % (
+            print("%-14s %-8s %8.1f %8.1f%% %8.1f%% %8.2f %8.0f %8.0f" % (
                 group, c, mean([r["trips"] for r in rows]), 100 * mean([r["hour3_eff"] for r in rows]),
                 100 * min(per_world.values()), mean([r["idle"] for r in rows]),
-                mean([r["first_trip_s"] for r in rows])))
+                mean([r["first_trip_s"] for r in rows]), mean([r["stuck_s"] for r in rows])))
     print("results: %s" % os.path.join(out, "results.csv"))
 
 
