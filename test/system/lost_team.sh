@@ -13,6 +13,7 @@ work=$(mktemp -d)
 cleanup() {
   pkill -KILL -f "$work/" 2>/dev/null || true
   show_logs "$work/run/logs"
+  show_statuses "$work/run/monitor/status.csv"
   rm -rf "$work"
 }
 trap cleanup EXIT

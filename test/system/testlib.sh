@@ -18,6 +18,15 @@ show_logs() {
   for f in "$1"/*.log; do [ -f "$f" ] && { echo "--- $f"; tail -20 "$f"; }; done
   return 0
 }
+# show_statuses STATUS_CSV: each robot's last status a monitor logged (state,
+# goal, Places...), when a check failed: what the robots were doing.
+show_statuses() {
+  [ "$fails" -eq 0 ] || [ ! -f "$1" ] && return 0
+  echo "--- last status per robot, $1"
+  head -1 "$1"
+  tail -n +2 "$1" | awk -F, '{last[$1] = $0} END {for (r in last) print last[r]}' | sort
+  return 0
+}
 # stop_pids PID...: SIGTERM, a second's grace, then SIGKILL.
 stop_pids() {
   for p in "$@"; do kill -TERM "$p" 2>/dev/null || true; done

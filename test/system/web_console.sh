@@ -23,6 +23,7 @@ work=$(mktemp -d)
 pids=()
 cleanup() {
   show_logs "$work"
+  show_statuses "$work/team/monitor/status.csv"
   stop_pids "${pids[@]}"
   pkill -KILL -f "$work/" 2>/dev/null || true
   rm -rf "$work"
