@@ -139,5 +139,6 @@ for who in tanis bug; do
         "grep -q 'samples as forged_sender' '$work/attacked/logs/$who.log' && grep -q 'samples as not_an_operator' '$work/attacked/logs/$who.log'"
 done
 show_logs "$work/attacked/logs"
+show_statuses "$work/attacked/monitor/status.csv"
 echo "attack_team: $fails failed"
 [ "$fails" -eq 0 ]
