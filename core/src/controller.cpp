@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace lost::core {
 
@@ -180,6 +181,14 @@ double Controller::free_along(double bearing) const {
   return free_[k];
 }
 
+double Controller::range_along(double bearing) const {
+  // As LineOfSight's beam_toward (sight.cpp), from the ranges analyse() kept.
+  const double beam = std::round((bearing - cached_min_) / cached_inc_);
+  if (!(cached_inc_ > 0.0) || !(beam >= 0.0) || beam >= static_cast<double>(range_.size()))
+    return std::numeric_limits<double>::infinity();   // not seen: nothing known to stand in the way
+  return range_[static_cast<std::size_t>(beam)];
+}
+
 double Controller::Opening::gap(double bearing) const {
   return bearing < lo ? lo - bearing : (bearing > hi ? bearing - hi : 0.0);
 }
@@ -255,7 +264,7 @@ void Controller::wind(const ControlInput& in) {
   last_wound_ = Wound{in.heading, in.now};
 }
 
-std::size_t Controller::choose_opening(const ControlInput& in) {
+std::size_t Controller::choose_opening(const ControlInput& in, bool circling) {
   if (in.goal_heading && std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < p_.explore_toward_goal) {
     const auto o = nearest_opening(wrap_angle(*in.goal_heading - in.heading));
     if (o) return *o;
@@ -263,8 +272,14 @@ std::size_t Controller::choose_opening(const ControlInput& in) {
   constexpr double never = -1e18;
   std::vector<double> visited(openings_.size(), never);
   if (in.memory && p_.explore_by_memory)
-    for (std::size_t i = 0; i < openings_.size(); ++i)
-      visited[i] = in.memory->last_visit(0.5 * (openings_[i].lo + openings_[i].hi), p_.explore_look_ahead).value_or(never);
+    for (std::size_t i = 0; i < openings_.size(); ++i) {
+      // Going round a room, the point beyond its far wall lies outside it:
+      // never visited, so chosen lap after lap over the way out. Asked
+      // about the wall's near side, the room is seen to be visited.
+      const double middle = 0.5 * (openings_[i].lo + openings_[i].hi);
+      const double ahead = circling ? std::min(p_.explore_look_ahead, range_along(middle)) : p_.explore_look_ahead;
+      visited[i] = in.memory->last_visit(middle, ahead).value_or(never);
+    }
   const double oldest = *std::min_element(visited.begin(), visited.end());
   std::vector<std::size_t> equals;
   for (std::size_t i = 0; i < openings_.size(); ++i)
@@ -374,7 +389,7 @@ VelocityCommand Controller::step(const ControlInput& in) {
       const bool new_choice = openings_.size() > last_opening_count_ && openings_.size() >= 2 &&
                               (circling || in.now - last_choice_time_ > p_.explore_commit_s);
       if (new_choice) {
-        const std::size_t k = choose_opening(in);
+        const std::size_t k = choose_opening(in, circling);
         bearing = 0.5 * (openings_[k].lo + openings_[k].hi);
         explore_heading_ = wrap_angle(in.heading + bearing);
         last_choice_time_ = in.now;

@@ -42,6 +42,25 @@ void lay_trail_into(core::Trail& trail, const std::vector<Vec2>& line) {
   }
 }
 
+// Where a body has been: its true position every crumb period (4 s), and
+// the newest of them near a point, as the Agent's Trail answers (1.5 m).
+struct PathMemory final : core::VisitMemory {
+  const sim::World& world;
+  sim::BodyId body;
+  std::vector<std::pair<Vec2, double>> visits;
+  PathMemory(const sim::World& w, sim::BodyId b) : world(w), body(b) {}
+  void record(double now) {
+    if (visits.empty() || now - visits.back().second >= 4.0) visits.emplace_back(world.true_pose(body).position, now);
+  }
+  std::optional<double> last_visit(double bearing, double ahead) const override {
+    const core::Pose2& pose = world.true_pose(body);
+    const Vec2 at = pose.position + ahead * Vec2{std::cos(pose.theta + bearing), std::sin(pose.theta + bearing)};
+    for (auto v = visits.rbegin(); v != visits.rend(); ++v)
+      if ((v->first - at).norm() < 1.5) return v->second;
+    return std::nullopt;
+  }
+};
+
 // One body in a hand-made world, driven by the core controller. Heading and
 // position come from ground truth: these tests are about behaviour, not drift.
 struct Drive {
@@ -52,7 +71,9 @@ struct Drive {
   std::vector<float> ranges;
   std::optional<double> goal_heading;   // where the goal's Place lies, if the robot has one
   double now = 0.0;
-  double max_x = -1e9, max_y = -1e9, min_y = 1e9;
+  bool remember = false;   // the explorer's choices use `memory`, as the Agent's do
+  PathMemory memory{world, body};
+  double min_x = 1e9, max_x = -1e9, max_y = -1e9, min_y = 1e9;
 
   Drive(sim::OccupancyMap map, core::Pose2 start)
       : world(std::move(map), {}), body(*world.add_body(start, sim::OdometryError{0.0, 0.0, 0.0})) {}
@@ -62,10 +83,15 @@ struct Drive {
       const core::Pose2& pose = world.true_pose(body);
       core::ControlInput in = control_input(world, body, trail, now, ranges);
       in.goal_heading = goal_heading;
+      if (remember) {
+        memory.record(now);
+        in.memory = &memory;
+      }
       const auto cmd = controller.step(in);
       world.command(body, cmd.v, cmd.omega);
       world.step(0.1);
       now += 0.1;
+      min_x = std::min(min_x, pose.position.x());
       max_x = std::max(max_x, pose.position.x());
       max_y = std::max(max_y, pose.position.y());
       min_y = std::min(min_y, pose.position.y());
@@ -146,6 +172,28 @@ TEST(ControllerWorlds, FindsTheDoorOutOfARoom) {
       EXPECT_LT(drive.min_y, 2.5) << "never left the room in 10 minutes";
     }
   }
+}
+
+TEST(ControllerWorlds, LeavesTheRoomAtACorridorsEnd) {
+  // A 2 m corridor's far end widens into a 5 m room (as the office's home
+  // corridor does). An explorer that remembers where it has been drives in,
+  // goes round, and must find the corridor again.
+  int trapped = 0, runs = 0;
+  for (const double y : {1.5, 1.9, 2.3})
+    for (std::uint32_t seed = 1; seed <= 8; ++seed) {
+      SCOPED_TRACE("y " + std::to_string(y) + ", seed " + std::to_string(seed));
+      Drive drive(sim::test::carve(28.0, 6.0, {{1.0, 0.9, 22.0, 2.9}, {22.0, 0.5, 27.0, 5.4}}), core::Pose2{{16.0, y}, 0.0});
+      drive.controller = core::Controller(core::ControllerParams{}, seed);
+      drive.remember = true;
+      while (drive.now < 120.0 && drive.world.true_pose(drive.body).position.x() < 23.0) drive.run(0.1);
+      ASSERT_GE(drive.world.true_pose(drive.body).position.x(), 23.0) << "never reached the room";
+      drive.min_x = 1e9;
+      drive.run(300.0);
+      ++runs;
+      trapped += drive.min_x > 20.0;
+      EXPECT_EQ(drive.world.contacts(drive.body), 0u);
+    }
+  EXPECT_EQ(trapped, 0) << "of " << runs;
 }
 
 TEST(ControllerWorlds, TurnsRoundAtADeadEnd) {

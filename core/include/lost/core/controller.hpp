@@ -47,6 +47,13 @@
 // drove (a leaky sum over circling_window_s, so a ring corridor's slow lap
 // does not count, nor turning round on the spot), a new opening seen while
 // it drives at half its cruise speed or more is a choice at once: the door.
+// While it goes round, the memory is asked about each opening no farther
+// along it than the laser's return: 3 m toward a small room's far wall
+// lies outside the room, never visited, and a robot in a 5 m room at a
+// corridor's end chose that way lap after lap over the corridor it came
+// in by. Only then: while a robot explores, what lies beyond a wall is
+// often the building's part yet unexplored (docs/experiments.md, "Going
+// round a room's middle").
 // At a dead end (no opening, and the way ahead shorter than
 // dead_end_distance) the explorer turns round toward the side with more
 // room. Another met on the way round (a door frame's edge) may change that
@@ -168,6 +175,7 @@ class Controller {
   };
   void analyse(const ScanView& scan, double exact_within);
   double free_along(double bearing) const;
+  double range_along(double bearing) const;   // the range on the beam nearest `bearing`; +inf off the scan
   std::optional<std::size_t> nearest_opening(double bearing) const;
   double steer_within(const Opening& o, double bearing) const;
   std::optional<double> detour(double bearing) const;
@@ -176,7 +184,7 @@ class Controller {
   VelocityCommand drive_toward(double wanted);
   VelocityCommand turn_toward(double bearing);
   VelocityCommand panic(const ControlInput& in);
-  std::size_t choose_opening(const ControlInput& in);
+  std::size_t choose_opening(const ControlInput& in, bool circling);
   void wind(const ControlInput& in);   // adds the heading change since the last explore step to winding_
 
   ControllerParams p_;
